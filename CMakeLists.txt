@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(fragcheck LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FRAGCHECK_WERROR "Treat warnings as errors" OFF)
+option(FRAGCHECK_SANITIZE "Build with ASan + UBSan" OFF)
+
+find_package(Threads REQUIRED)          # must precede glslang (its config lacks find_dependency)
+find_package(glslang CONFIG REQUIRED)
+# OpenImageIO through pkg-config: Debian's CMake config for it names opencv include paths and
+# tool binaries that its -dev package does not pull in.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(glm CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(GTest CONFIG REQUIRED)
+find_package(benchmark CONFIG REQUIRED)
+
+add_library(fragcheck_warnings INTERFACE)
+target_compile_options(fragcheck_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
+if(FRAGCHECK_WERROR)
+  target_compile_options(fragcheck_warnings INTERFACE -Werror)
+endif()
+if(FRAGCHECK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# Strict IEEE: results must stay within the spec's precision, so no fast-math anywhere.
+add_compile_options(-fno-fast-math -ffp-contract=off)
+
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(ir)
+add_subdirectory(frontend)
+add_subdirectory(interp)
+add_subdirectory(harness)
+add_subdirectory(conformance)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,49 @@
+// GLSL source -> ir::Module through glslang. One call compiles and links a vertex+fragment
+// pair; diagnostics carry file:line:col, and anything the lowering cannot handle is an
+// "unsupported: <what>" error, never an abort.
+#pragma once
+
+#include <string>
+
+#include "ir/diagnostic.h"
+#include "ir/module.h"
+
+namespace fragcheck::frontend {
+
+struct ShaderSource {
+  std::string text;
+  std::string name;  // used in diagnostics ("shader.frag")
+};
+
+struct CompileOptions {
+  /// Version assumed when the source has no #version line (100 = GLSL ES 1.00; 110/120 desktop).
+  int default_version = 100;
+  /// gl_MaxDrawBuffers and the size of gl_FragData.
+  int max_draw_buffers = 4;
+  /// Run DCE and constant folding after lowering (off only for IR debugging).
+  bool optimize = true;
+  /// Hard limits against hostile input.
+  uint32_t max_registers = 1u << 20;
+};
+
+struct BuildResult {
+  enum class Status { kOk, kCompileError, kLinkError };
+  Status status = Status::kOk;
+  Diagnostics diagnostics;  // errors and warnings from both stages and the link
+  ir::Module vertex, fragment;
+  bool ok() const { return status == Status::kOk; }
+};
+
+/// Compile one stage on its own (for `fragcheck ir`).
+struct StageResult {
+  bool ok = false;
+  Diagnostics diagnostics;
+  ir::Module module;
+};
+StageResult compile_stage(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts);
+
+/// Compile both stages and link them: interface matching, then lowering to IR.
+BuildResult build_program(const ShaderSource& vertex, const ShaderSource& fragment,
+                          const CompileOptions& opts);
+
+}  // namespace fragcheck::frontend

@@ -1,0 +1,165 @@
+// Lowering of one glslang AST (one stage) into ir::Module. The Lowerer walks the tree by
+// recursive descent (as GlslangToSpv does, taking loops and selections over itself): values
+// are flattened into scalar registers, l-values are lists of scalar slots (a register, or a
+// dynamically indexed register range), and every user function call is inlined.
+// The implementation is split by node kind: lower_decls.cpp (symbols and interfaces),
+// lower_expr.cpp (operators, constructors, access chains), lower_builtins.cpp (built-in
+// functions), lower_texture.cpp (lookups), lower_control.cpp (statements and calls).
+#pragma once
+
+#include <glslang/Include/intermediate.h>
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "ir/builder.h"
+#include "ir/diagnostic.h"
+#include "ir/module.h"
+
+namespace fragcheck::frontend {
+
+/// Thrown inside lowering for input the frontend cannot handle; becomes a diagnostic.
+struct LowerError : std::runtime_error {
+  LowerError(const std::string& msg, const glslang::TSourceLoc& l)
+      : std::runtime_error(msg), loc(l) {}
+  glslang::TSourceLoc loc;
+};
+
+/// A flattened r-value: slot_count(type) registers.
+struct Value {
+  ir::Type type;
+  std::vector<ir::Reg> regs;
+  ir::Precision precision = ir::Precision::kNone;
+};
+
+/// One scalar of an l-value: a fixed register, or element `index` of a register range.
+struct Slot {
+  ir::Reg reg = ir::kNoReg;        // static slot
+  ir::Reg range_first = ir::kNoReg;  // dynamic slot: range and flat index into it
+  uint32_t range_len = 0;
+  ir::Reg index = ir::kNoReg;
+  ir::Reg valid = ir::kNoReg;      // bool: inner indices in range (kNoReg = always)
+  bool dynamic() const { return index != ir::kNoReg; }
+};
+
+struct LValue {
+  ir::Type type;
+  std::vector<Slot> slots;
+  ir::Precision precision = ir::Precision::kNone;
+};
+
+struct VarInfo {
+  ir::Type type;
+  ir::Reg first = ir::kNoReg;
+  ir::Precision precision = ir::Precision::kNone;
+  ir::RegClass cls = ir::RegClass::kVariable;
+  int interface_index = -1;  // index into inputs/outputs/uniforms when it is one
+};
+
+class Lowerer {
+ public:
+  Lowerer(ir::Module& module, glslang::TIntermediate& intermediate, const std::string& file_name,
+          uint32_t max_registers);
+
+  /// Lower the whole stage. Errors are appended to `diags`; returns false on any error.
+  bool run(Diagnostics& diags);
+
+  // ---- lower_decls.cpp
+  ir::Type convert_type(const glslang::TType& t, const glslang::TSourceLoc& loc);
+  ir::Precision convert_precision(const glslang::TQualifier& q) const;
+  ir::Precision precision_of(const glslang::TIntermTyped* n) const;
+  VarInfo& symbol(const glslang::TIntermSymbol* s);
+  void declare_linker_objects(glslang::TIntermAggregate* objects);
+  Value constant_value(const glslang::TType& type, const glslang::TConstUnionArray& c,
+                       const glslang::TSourceLoc& loc, bool contiguous);
+
+  // ---- lower_expr.cpp
+  Value rvalue(glslang::TIntermTyped* n);
+  LValue lvalue(glslang::TIntermTyped* n);
+  Value load(const LValue& lv);
+  void store(const LValue& lv, const Value& v);
+  Value binary(glslang::TIntermBinary* n);
+  Value unary(glslang::TIntermUnary* n);
+  Value aggregate(glslang::TIntermAggregate* n);
+  Value construct(glslang::TIntermAggregate* n);
+  Value selection_value(glslang::TIntermSelection* n);
+  Value arith(glslang::TOperator op, const ir::Type& result, const Value& a, const Value& b,
+              const glslang::TSourceLoc& loc);
+  Value compare_all(bool equal, const Value& a, const Value& b);
+  ir::Reg convert_scalar(ir::Reg r, ir::ScalarType to, ir::Precision p);
+  Value convert(const Value& v, const ir::Type& to);
+  Value index_value(const Value& base, ir::Reg index, const glslang::TSourceLoc& loc);
+  Value make_value(const ir::Type& t, ir::Precision p);
+  bool has_side_effects(TIntermNode* n);
+
+  // ---- lower_builtins.cpp
+  /// Built-in function ops; returns false when `op` is not a built-in function.
+  bool builtin(glslang::TOperator op, glslang::TIntermTyped* node,
+               const std::vector<glslang::TIntermTyped*>& args, Value* out);
+
+  // ---- lower_texture.cpp
+  Value texture(glslang::TOperator op, glslang::TIntermTyped* node,
+                const std::vector<glslang::TIntermTyped*>& args);
+
+  // ---- lower_control.cpp
+  void statement(TIntermNode* n);
+  void if_statement(glslang::TIntermSelection* n);
+  void loop_statement(glslang::TIntermLoop* n);
+  void switch_statement(glslang::TIntermSwitch* n);
+  void branch_statement(glslang::TIntermBranch* n);
+  Value call(glslang::TIntermAggregate* n);
+
+  // helpers shared by all files
+  ir::Builder& b() { return builder_; }
+  ir::Module& module() { return m_; }
+  void set_loc(const glslang::TSourceLoc& loc);
+  [[noreturn]] void unsupported(const std::string& what, const glslang::TSourceLoc& loc);
+  [[noreturn]] void fail(const std::string& what, const glslang::TSourceLoc& loc);
+  ir::Reg emit(ir::Op op, ir::ScalarType t, ir::Precision p, ir::Reg a, ir::Reg c2 = ir::kNoReg,
+               ir::Reg c3 = ir::kNoReg) {
+    ir::Reg r = builder_.emit(op, t, p, a, c2, c3);
+    if (r >= max_registers_) check_limits(glslang::TSourceLoc{});
+    return r;
+  }
+  ir::Reg fconst(float v) { return builder_.const_float(v); }
+  /// A register range that holds a copy of v: v's own registers when they already are one.
+  ir::Reg contiguous(const Value& v);
+  /// Check the module's register count against the limit.
+  void check_limits(const glslang::TSourceLoc& loc);
+
+ private:
+  struct Frame {
+    std::unordered_map<long long, VarInfo> locals;
+    VarInfo return_var;
+    std::string function;
+  };
+  friend struct ControlAccess;
+
+  VarInfo* find_symbol(long long id);
+  VarInfo& create_symbol(const glslang::TIntermSymbol* s);
+
+  ir::Module& m_;
+  glslang::TIntermediate& intermediate_;
+  ir::Builder builder_;
+  std::string file_name_;
+  uint32_t max_registers_;
+  std::unordered_map<long long, VarInfo> globals_;
+  std::vector<Frame> frames_;
+  std::map<std::string, glslang::TIntermAggregate*> functions_;
+  std::vector<std::string> call_stack_;
+  int loop_depth_ = 0;
+
+ public:
+  // control-flow helpers used by lower_control.cpp
+  std::vector<Frame>& frames() { return frames_; }
+  std::map<std::string, glslang::TIntermAggregate*>& functions() { return functions_; }
+  std::vector<std::string>& call_stack() { return call_stack_; }
+  std::unordered_map<long long, VarInfo>& globals() { return globals_; }
+};
+
+ir::ScalarType scalar_of(glslang::TBasicType bt);
+
+}  // namespace fragcheck::frontend

@@ -1,0 +1,111 @@
+// The fragcheck command line: ir, render, test.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "frontend/frontend.h"
+#include "harness/image_io.h"
+#include "harness/scene.h"
+#include "harness/test_command.h"
+#include "ir/check.h"
+#include "ir/print.h"
+
+using namespace fragcheck;
+
+namespace {
+
+void print_diags(const Diagnostics& d) {
+  for (const Diagnostic& x : d) std::fprintf(stderr, "%s\n", x.str().c_str());
+}
+
+int cmd_ir(const std::string& file, const std::string& stage_name, bool no_opt) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    std::fprintf(stderr, "%s: error: cannot read file\n", file.c_str());
+    return 2;
+  }
+  std::ostringstream s;
+  s << in.rdbuf();
+  ir::Stage stage = ir::Stage::kFragment;
+  if (stage_name == "vertex" || (stage_name.empty() && (file.size() > 5 && file.substr(file.size() - 5) == ".vert")))
+    stage = ir::Stage::kVertex;
+  frontend::CompileOptions opts;
+  opts.optimize = !no_opt;
+  frontend::StageResult r = frontend::compile_stage({s.str(), file}, stage, opts);
+  print_diags(r.diagnostics);
+  if (!r.ok) return 1;
+  std::fputs(ir::print_module(r.module).c_str(), stdout);
+  return 0;
+}
+
+int cmd_render(const std::string& scene_path, const std::string& out, int threads) {
+  harness::Scene scene;
+  Diagnostics diags;
+  if (!harness::load_scene(scene_path, &scene, &diags)) {
+    print_diags(diags);
+    return 1;
+  }
+  interp::Framebuffer fb;
+  harness::StageTimes t;
+  bool ok = harness::render_scene(scene, threads, &fb, &t, &diags);
+  print_diags(diags);
+  if (!ok) return 1;
+  std::string err;
+  auto t0 = std::chrono::steady_clock::now();
+  if (!out.empty() && !harness::write_image(out, fb, &err)) {
+    std::fprintf(stderr, "%s\n", err.c_str());
+    return 1;
+  }
+  double write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  double px = double(fb.width) * fb.height;
+  std::printf("rendered %dx%d  compile %.2f ms  textures %.2f ms  vertex %.2f ms  raster+fragment %.2f ms (%.1f Mpixels/s)  write %.2f ms\n",
+              fb.width, fb.height, t.compile_ms, t.textures_ms, t.vertex_ms, t.fragment_ms,
+              t.fragment_ms > 0 ? px / (t.fragment_ms * 1000.0) : 0.0, write_ms);
+  if (!out.empty()) std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fragcheck: GLSL ES reference evaluator and test harness"};
+  app.require_subcommand(1);
+
+  std::string ir_file, ir_stage;
+  bool ir_no_opt = false;
+  auto* ir_cmd = app.add_subcommand("ir", "print a shader's IR after passes");
+  ir_cmd->add_option("file", ir_file, "shader file (.vert = vertex, else fragment)")->required();
+  ir_cmd->add_option("--stage", ir_stage, "vertex or fragment")->check(CLI::IsMember({"vertex", "fragment"}));
+  ir_cmd->add_flag("--no-opt", ir_no_opt, "skip constant folding and DCE");
+
+  std::string scene_path, out_path;
+  int threads = 0;
+  auto* render_cmd = app.add_subcommand("render", "render a scene with the interpreter");
+  render_cmd->add_option("scene", scene_path, "scene JSON file")->required();
+  render_cmd->add_option("-o,--output", out_path, "output image (.png RGBA8, .exr float)");
+  render_cmd->add_option("--threads", threads, "threads (0 = one per core)");
+
+  harness::TestOptions topts;
+  auto* test_cmd = app.add_subcommand("test", "run dEQP .test and piglit .shader_test files");
+  test_cmd->add_option("files", topts.files, "test files")->required();
+  test_cmd->add_option("--junit", topts.junit, "write a JUnit XML report");
+  test_cmd->add_option("--expected-failures", topts.expected_fail, "list of expected failures with reasons");
+  test_cmd->add_flag("-v,--verbose", topts.verbose, "print every case");
+  test_cmd->add_option("--threads", topts.threads, "renderer threads per draw");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*ir_cmd) return cmd_ir(ir_file, ir_stage, ir_no_opt);
+    if (*render_cmd) return cmd_render(scene_path, out_path, threads);
+    if (*test_cmd) return harness::run_test_command(topts);
+  } catch (const InternalError& e) {
+    std::fprintf(stderr, "fragcheck: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fragcheck: error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

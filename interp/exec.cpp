@@ -1,0 +1,396 @@
+// Executor: structured control flow over execution masks, and the op kernels.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+#include "interp/executor.h"
+#include "interp/policy.h"
+#include "interp/texture_sample.h"
+#include "ir/check.h"
+#include "ir/semantics.h"
+
+namespace fragcheck::interp {
+
+using ir::Op;
+using ir::Reg;
+namespace sem = ir::sem;
+
+template <class P>
+Executor<P>::Executor(const CompiledStage& stage, const Budget& budget)
+    : stage_(stage), m_(*stage.module), budget_(budget) {
+  file_.assign(size_t(stage.reg_count) * kLanes, 0u);
+  scratch_.assign(kLanes * 4, 0u);
+  for (uint32_t r : stage.constant_regs) std::fill_n(reg(r), kLanes, m_.regs[r].const_bits);
+}
+
+template <class P>
+void Executor<P>::set_uniform_words(Reg first, const std::vector<uint32_t>& words) {
+  for (size_t k = 0; k < words.size(); ++k) std::fill_n(reg(first + Reg(k)), kLanes, words[k]);
+}
+
+template <class P>
+uint64_t Executor<P>::run(uint64_t active) {
+  for (uint32_t r : stage_.variable_regs) std::memset(reg(r), 0, kLanes * sizeof(uint32_t));
+  exec_ = batch_ = active;
+  killed_ = 0;
+  executed_ = 0;
+  breakables_.clear();
+  returns_.clear();
+  block(m_.body);
+  return active & ~killed_;
+}
+
+template <class P>
+uint64_t Executor<P>::mask_of(Reg cond) const {
+  const uint32_t* c = &file_[size_t(cond) * kLanes];
+  uint64_t m = 0;
+  for (int l = 0; l < kLanes; ++l) m |= uint64_t(c[l] != 0) << l;
+  return m;
+}
+
+template <class P>
+void Executor<P>::count(const ir::SourceLoc& loc) {
+  if (++executed_ > budget_.max_instructions)
+    throw RuntimeError("instruction budget of " + std::to_string(budget_.max_instructions) +
+                           " exceeded (endless loop?)",
+                       loc);
+}
+
+template <class P>
+void Executor<P>::block(const ir::Block& b) {
+  for (const ir::Stmt& s : b) {
+    if (exec_ == 0) return;
+    stmt(s);
+  }
+}
+
+template <class P>
+void Executor<P>::stmt(const ir::Stmt& s) {
+  if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
+    inst(*i);
+  } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
+    uint64_t saved = exec_, c = mask_of(f->cond);
+    exec_ = saved & c;
+    if (exec_) block(f->then_block);
+    uint64_t then_exit = exec_;
+    exec_ = saved & ~c;
+    if (exec_) block(f->else_block);
+    exec_ |= then_exit;
+  } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
+    breakables_.push_back(Breakable{0, 0, true});
+    size_t me = breakables_.size() - 1;
+    uint64_t iterations = 0;
+    while (exec_) {
+      if (++iterations > budget_.max_loop_iterations)
+        throw RuntimeError("loop ran more than " + std::to_string(budget_.max_loop_iterations) +
+                               " iterations (endless loop?)",
+                           l->loc);
+      count(l->loc);
+      block(l->body);
+      exec_ |= breakables_[me].continue_mask;
+      breakables_[me].continue_mask = 0;
+      block(l->continuing);
+      exec_ |= breakables_[me].continue_mask;
+      breakables_[me].continue_mask = 0;
+    }
+    exec_ = breakables_[me].break_mask;
+    breakables_.pop_back();
+  } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
+    uint64_t saved = exec_;
+    const uint32_t* sel = reg(sw->selector);
+    uint64_t any_label = 0;
+    std::vector<uint64_t> matches(sw->cases.size(), 0);
+    for (size_t c = 0; c < sw->cases.size(); ++c) {
+      for (int32_t v : sw->cases[c].values)
+        for (int l = 0; l < kLanes; ++l) matches[c] |= uint64_t(sel[l] == uint32_t(v)) << l;
+      any_label |= matches[c];
+    }
+    breakables_.push_back(Breakable{0, 0, false});
+    size_t me = breakables_.size() - 1;
+    uint64_t active = 0;
+    for (size_t c = 0; c < sw->cases.size(); ++c) {
+      uint64_t m = matches[c] | (sw->cases[c].is_default ? ~any_label : 0);
+      active |= saved & m;
+      exec_ = active;
+      if (exec_) block(sw->cases[c].body);
+      active = exec_;
+    }
+    exec_ = active | breakables_[me].break_mask;
+    // continue inside a switch belongs to the enclosing loop: forward it
+    uint64_t cont = breakables_[me].continue_mask;
+    breakables_.pop_back();
+    if (cont) {
+      for (auto it = breakables_.rbegin(); it != breakables_.rend(); ++it)
+        if (it->is_loop) {
+          it->continue_mask |= cont;
+          break;
+        }
+    }
+  } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
+    returns_.push_back(0);
+    std::vector<Breakable> saved;
+    saved.swap(breakables_);  // break/continue never cross a function boundary
+    block(sc->body);
+    saved.swap(breakables_);
+    exec_ |= returns_.back();
+    returns_.pop_back();
+  } else if (const auto* j = std::get_if<ir::JumpStmt>(&s.node)) {
+    switch (j->kind) {
+      case ir::JumpKind::kBreak:
+        FC_CHECK(!breakables_.empty());
+        breakables_.back().break_mask |= exec_;
+        break;
+      case ir::JumpKind::kContinue:
+        FC_CHECK(!breakables_.empty());
+        breakables_.back().continue_mask |= exec_;  // a switch forwards it to its loop
+        break;
+      case ir::JumpKind::kReturn:
+        FC_CHECK(!returns_.empty());
+        returns_.back() |= exec_;
+        break;
+      case ir::JumpKind::kDiscard: killed_ |= exec_; break;
+    }
+    exec_ = 0;
+  }
+}
+
+namespace {
+
+template <class F>
+inline void lanes1(float* d, const float* a, F f) {
+  for (int l = 0; l < kLanes; ++l) d[l] = f(a[l]);
+}
+template <class F>
+inline void lanes2(float* d, const float* a, const float* b, F f) {
+  for (int l = 0; l < kLanes; ++l) d[l] = f(a[l], b[l]);
+}
+template <class T, class U, class F>
+inline void lanes1t(T* d, const U* a, F f) {
+  for (int l = 0; l < kLanes; ++l) d[l] = f(a[l]);
+}
+template <class T, class U, class F>
+inline void lanes2t(T* d, const U* a, const U* b, F f) {
+  for (int l = 0; l < kLanes; ++l) d[l] = f(a[l], b[l]);
+}
+
+}  // namespace
+
+template <class P>
+void Executor<P>::inst(const ir::Inst& i) {
+  count(i.loc);
+  if (i.op == Op::kStoreIdx) {
+    const uint32_t* v = reg(i.src[0]);
+    const int32_t* idx = reinterpret_cast<const int32_t*>(reg(i.src[1]));
+    const uint32_t* valid = i.src[2] != ir::kNoReg ? reg(i.src[2]) : nullptr;
+    uint32_t len = uint32_t(i.imm2);
+    for (int l = 0; l < kLanes; ++l) {
+      if (!((exec_ >> l) & 1) || uint32_t(idx[l]) >= len || (valid && !valid[l])) continue;
+      file_[size_t(i.imm + idx[l]) * kLanes + l] = v[l];
+    }
+    return;
+  }
+  if (i.op == Op::kSample) {
+    sample(i);
+    return;
+  }
+  bool masked = stage_.masked[i.dst] && (exec_ | ~batch_) != ~0ull;
+  uint32_t* du = masked ? scratch_.data() : reg(i.dst);
+  float* df = reinterpret_cast<float*>(du);
+  int32_t* di = reinterpret_cast<int32_t*>(du);
+  const uint32_t* au = i.src[0] != ir::kNoReg ? reg(i.src[0]) : nullptr;
+  const uint32_t* bu = i.src[1] != ir::kNoReg ? reg(i.src[1]) : nullptr;
+  const uint32_t* cu = i.src[2] != ir::kNoReg ? reg(i.src[2]) : nullptr;
+  const float* af = reinterpret_cast<const float*>(au);
+  const float* bf = reinterpret_cast<const float*>(bu);
+  const int32_t* ai = reinterpret_cast<const int32_t*>(au);
+  const int32_t* bi = reinterpret_cast<const int32_t*>(bu);
+
+  switch (i.op) {
+    case Op::kMov:
+    case Op::kBitcast: std::memcpy(du, au, kLanes * sizeof(uint32_t)); break;
+    case Op::kSelect:
+      for (int l = 0; l < kLanes; ++l) du[l] = au[l] ? bu[l] : cu[l];
+      break;
+    case Op::kFAdd: lanes2(df, af, bf, [](float x, float y) { return P::round(x + y); }); break;
+    case Op::kFSub: lanes2(df, af, bf, [](float x, float y) { return P::round(x - y); }); break;
+    case Op::kFMul: lanes2(df, af, bf, [](float x, float y) { return P::round(x * y); }); break;
+    case Op::kFDiv: lanes2(df, af, bf, [](float x, float y) { return P::round(x / y); }); break;
+    case Op::kFNeg: lanes1(df, af, [](float x) { return -x; }); break;
+    case Op::kFAbs: lanes1(df, af, [](float x) { return std::fabs(x); }); break;
+    case Op::kFSign: lanes1(df, af, [](float x) { return sem::f_sign(x); }); break;
+    case Op::kFFloor: lanes1(df, af, [](float x) { return std::floor(x); }); break;
+    case Op::kFCeil: lanes1(df, af, [](float x) { return std::ceil(x); }); break;
+    case Op::kFFract: lanes1(df, af, [](float x) { return sem::f_fract(x); }); break;
+    case Op::kFTrunc: lanes1(df, af, [](float x) { return std::trunc(x); }); break;
+    case Op::kFRound: lanes1(df, af, [](float x) { return sem::f_round(x); }); break;
+    case Op::kFRoundEven: lanes1(df, af, [](float x) { return sem::f_round_even(x); }); break;
+    case Op::kFMin: lanes2(df, af, bf, [](float x, float y) { return sem::f_min(x, y); }); break;
+    case Op::kFMax: lanes2(df, af, bf, [](float x, float y) { return sem::f_max(x, y); }); break;
+    case Op::kFSqrt: lanes1(df, af, [](float x) { return std::sqrt(x); }); break;
+    case Op::kFInvSqrt: lanes1(df, af, [](float x) { return sem::f_invsqrt(x); }); break;
+    case Op::kFExp: lanes1(df, af, [](float x) { return std::exp(x); }); break;
+    case Op::kFExp2: lanes1(df, af, [](float x) { return std::exp2(x); }); break;
+    case Op::kFLog: lanes1(df, af, [](float x) { return std::log(x); }); break;
+    case Op::kFLog2: lanes1(df, af, [](float x) { return std::log2(x); }); break;
+    case Op::kFPow: lanes2(df, af, bf, [](float x, float y) { return std::pow(x, y); }); break;
+    case Op::kFSin: lanes1(df, af, [](float x) { return std::sin(x); }); break;
+    case Op::kFCos: lanes1(df, af, [](float x) { return std::cos(x); }); break;
+    case Op::kFTan: lanes1(df, af, [](float x) { return std::tan(x); }); break;
+    case Op::kFAsin: lanes1(df, af, [](float x) { return std::asin(x); }); break;
+    case Op::kFAcos: lanes1(df, af, [](float x) { return std::acos(x); }); break;
+    case Op::kFAtan: lanes1(df, af, [](float x) { return std::atan(x); }); break;
+    case Op::kFAtan2: lanes2(df, af, bf, [](float y, float x) { return std::atan2(y, x); }); break;
+    case Op::kFSinh: lanes1(df, af, [](float x) { return std::sinh(x); }); break;
+    case Op::kFCosh: lanes1(df, af, [](float x) { return std::cosh(x); }); break;
+    case Op::kFTanh: lanes1(df, af, [](float x) { return std::tanh(x); }); break;
+    case Op::kFAsinh: lanes1(df, af, [](float x) { return std::asinh(x); }); break;
+    case Op::kFAcosh: lanes1(df, af, [](float x) { return std::acosh(x); }); break;
+    case Op::kFAtanh: lanes1(df, af, [](float x) { return std::atanh(x); }); break;
+    case Op::kFIsNan: lanes1t(du, af, [](float x) { return uint32_t(std::isnan(x)); }); break;
+    case Op::kFIsInf: lanes1t(du, af, [](float x) { return uint32_t(std::isinf(x)); }); break;
+    case Op::kFLt: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x < y); }); break;
+    case Op::kFLe: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x <= y); }); break;
+    case Op::kFGt: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x > y); }); break;
+    case Op::kFGe: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x >= y); }); break;
+    case Op::kFEq: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x == y); }); break;
+    case Op::kFNe: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x != y); }); break;
+    case Op::kIAdd: lanes2t(du, au, bu, sem::i_add); break;
+    case Op::kISub: lanes2t(du, au, bu, sem::i_sub); break;
+    case Op::kIMul: lanes2t(du, au, bu, sem::i_mul); break;
+    case Op::kINeg: lanes1t(du, au, [](uint32_t x) { return 0u - x; }); break;
+    case Op::kSDiv: lanes2t(di, ai, bi, sem::s_div); break;
+    case Op::kSMod: lanes2t(di, ai, bi, sem::s_mod); break;
+    case Op::kUDiv: lanes2t(du, au, bu, sem::u_div); break;
+    case Op::kUMod: lanes2t(du, au, bu, sem::u_mod); break;
+    case Op::kSMin: lanes2t(di, ai, bi, [](int32_t x, int32_t y) { return y < x ? y : x; }); break;
+    case Op::kSMax: lanes2t(di, ai, bi, [](int32_t x, int32_t y) { return x < y ? y : x; }); break;
+    case Op::kUMin: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return y < x ? y : x; }); break;
+    case Op::kUMax: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return x < y ? y : x; }); break;
+    case Op::kSAbs: lanes1t(di, ai, sem::s_abs); break;
+    case Op::kSSign: lanes1t(di, ai, sem::s_sign); break;
+    case Op::kShl: lanes2t(du, au, bu, sem::shl); break;
+    case Op::kSShr:
+      for (int l = 0; l < kLanes; ++l) di[l] = sem::s_shr(ai[l], bu[l]);
+      break;
+    case Op::kUShr: lanes2t(du, au, bu, sem::u_shr); break;
+    case Op::kBitAnd: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return x & y; }); break;
+    case Op::kBitOr: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return x | y; }); break;
+    case Op::kBitXor: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return x ^ y; }); break;
+    case Op::kBitNot: lanes1t(du, au, [](uint32_t x) { return ~x; }); break;
+    case Op::kSLt: lanes2t(du, ai, bi, [](int32_t x, int32_t y) { return uint32_t(x < y); }); break;
+    case Op::kSLe: lanes2t(du, ai, bi, [](int32_t x, int32_t y) { return uint32_t(x <= y); }); break;
+    case Op::kSGt: lanes2t(du, ai, bi, [](int32_t x, int32_t y) { return uint32_t(x > y); }); break;
+    case Op::kSGe: lanes2t(du, ai, bi, [](int32_t x, int32_t y) { return uint32_t(x >= y); }); break;
+    case Op::kULt: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x < y); }); break;
+    case Op::kULe: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x <= y); }); break;
+    case Op::kUGt: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x > y); }); break;
+    case Op::kUGe: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x >= y); }); break;
+    case Op::kIEq: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x == y); }); break;
+    case Op::kINe: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x != y); }); break;
+    case Op::kBAnd: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x && y); }); break;
+    case Op::kBOr: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x || y); }); break;
+    case Op::kBXor: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t((x != 0) != (y != 0)); }); break;
+    case Op::kBNot: lanes1t(du, au, [](uint32_t x) { return uint32_t(x == 0); }); break;
+    case Op::kBEq: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t((x != 0) == (y != 0)); }); break;
+    case Op::kF2S: lanes1t(di, af, sem::f2s); break;
+    case Op::kF2U: lanes1t(du, af, sem::f2u); break;
+    case Op::kS2F: lanes1t(df, ai, [](int32_t x) { return float(x); }); break;
+    case Op::kU2F: lanes1t(df, au, [](uint32_t x) { return float(x); }); break;
+    case Op::kB2F: lanes1t(df, au, [](uint32_t x) { return x ? 1.0f : 0.0f; }); break;
+    case Op::kB2N: lanes1t(du, au, [](uint32_t x) { return x ? 1u : 0u; }); break;
+    case Op::kF2B: lanes1t(du, af, [](float x) { return uint32_t(x != 0.0f); }); break;
+    case Op::kN2B: lanes1t(du, au, [](uint32_t x) { return uint32_t(x != 0); }); break;
+    case Op::kF2Half: lanes1t(du, af, sem::f2half); break;
+    case Op::kHalf2F: lanes1t(df, au, [](uint32_t x) { return sem::half2f(x & 0xffffu); }); break;
+    case Op::kDFdx:
+      for (int q = 0; q < kLanes; q += 4) {
+        float top = af[q + 1] - af[q], bottom = af[q + 3] - af[q + 2];
+        df[q] = df[q + 1] = top;
+        df[q + 2] = df[q + 3] = bottom;
+      }
+      break;
+    case Op::kDFdy:
+      for (int q = 0; q < kLanes; q += 4) {
+        float left = af[q + 2] - af[q], right = af[q + 3] - af[q + 1];
+        df[q] = df[q + 2] = left;
+        df[q + 1] = df[q + 3] = right;
+      }
+      break;
+    case Op::kLoadIdx: {
+      uint32_t len = uint32_t(i.imm2);
+      for (int l = 0; l < kLanes; ++l)
+        du[l] = uint32_t(ai[l]) < len ? file_[size_t(i.imm + ai[l]) * kLanes + l] : 0u;
+      break;
+    }
+    case Op::kStoreIdx:
+    case Op::kSample: break;  // handled above
+  }
+  if (masked) {
+    uint32_t* d = reg(i.dst);
+    for (int l = 0; l < kLanes; ++l)
+      if ((exec_ >> l) & 1) d[l] = du[l];
+  }
+}
+
+template <class P>
+void Executor<P>::sample(const ir::Inst& i) {
+  const ir::TexOp& t = m_.tex_ops[i.imm];
+  const uint32_t* unit = reg(t.sampler);
+  float* out[4];
+  for (int k = 0; k < 4; ++k) out[k] = freg(i.dst + Reg(k));
+  if (t.kind == ir::TexKind::kSize) {
+    const int32_t* lod = reinterpret_cast<const int32_t*>(reg(t.lod_or_bias));
+    for (int l = 0; l < kLanes; ++l) {
+      const Texture2D* tex = unit[l] < kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
+      int32_t w = tex ? std::max(1, tex->width >> std::clamp(lod[l], 0, 30)) : 0;
+      int32_t h = tex ? std::max(1, tex->height >> std::clamp(lod[l], 0, 30)) : 0;
+      reinterpret_cast<int32_t*>(out[0])[l] = w;
+      reinterpret_cast<int32_t*>(out[1])[l] = h;
+      reinterpret_cast<int32_t*>(out[2])[l] = 0;
+      reinterpret_cast<int32_t*>(out[3])[l] = 0;
+    }
+    return;
+  }
+  if (t.dim != ir::SamplerDim::k2D || t.shadow)
+    throw RuntimeError(std::string("unsupported: lookups on ") +
+                           (t.shadow ? "shadow samplers" : "samplers other than sampler2D") +
+                           " (texturing issue)",
+                       t.loc);
+  const float* s = freg(t.coord[0]);
+  const float* tc = freg(t.coord[1]);
+  SampleRequest req;
+  for (int l = 0; l < kLanes; ++l) {
+    int q = l & ~3;
+    const Texture2D* tex = unit[l] < kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
+    float rgba[4] = {0, 0, 0, 1};
+    if (tex && tex->width > 0 && t.kind == ir::TexKind::kFetch) {
+      const int32_t* x = reinterpret_cast<const int32_t*>(s);
+      const int32_t* y = reinterpret_cast<const int32_t*>(tc);
+      fetch_texel(*tex, x[l] + t.offset[0], y[l] + t.offset[1], rgba);
+    } else if (tex && tex->width > 0) {
+      req.s = s[l];
+      req.t = tc[l];
+      req.offset_x = t.offset[0];
+      req.offset_y = t.offset[1];
+      if (t.kind == ir::TexKind::kLod) {
+        req.lod = freg(t.lod_or_bias)[l];
+      } else if (t.kind == ir::TexKind::kGrad) {
+        req.lod = lod_from_gradients(*tex, freg(t.ddx[0])[l], freg(t.ddx[1])[l], freg(t.ddy[0])[l],
+                                     freg(t.ddy[1])[l]);
+      } else {  // implicit: fine differences within the quad, in texel units
+        int row = (l - q) >> 1, col = (l - q) & 1;
+        float dsdx = s[q + 2 * row + 1] - s[q + 2 * row], dtdx = tc[q + 2 * row + 1] - tc[q + 2 * row];
+        float dsdy = s[q + 2 + col] - s[q + col], dtdy = tc[q + 2 + col] - tc[q + col];
+        req.lod = lod_from_gradients(*tex, dsdx, dtdx, dsdy, dtdy);
+        if (t.kind == ir::TexKind::kBias) req.lod += freg(t.lod_or_bias)[l];
+      }
+      sample_2d(*tex, req, rgba);
+    }
+    for (int k = 0; k < 4; ++k) out[k][l] = rgba[k];
+  }
+}
+
+template class Executor<Fp32Policy>;
+
+}  // namespace fragcheck::interp

@@ -1,0 +1,64 @@
+// The quad-batched interpreter: runs a stage over 64 lanes at a time. Every op runs across all
+// lanes in a tight loop; only writes to variables and outputs, and discard, look at the
+// execution mask; loops run while any lane is active (the SwiftShader model).
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "interp/compiled_stage.h"
+#include "interp/renderer.h"
+#include "interp/texture.h"
+
+namespace fragcheck::interp {
+
+/// A runtime error in user code (budget exceeded): reported with the shader's location.
+struct RuntimeError : std::runtime_error {
+  RuntimeError(const std::string& msg, ir::SourceLoc l) : std::runtime_error(msg), loc(l) {}
+  ir::SourceLoc loc;
+};
+
+/// Per-thread state for one stage: the register file (reg x lane, SoA) and masks.
+template <class Policy>
+class Executor {
+ public:
+  Executor(const CompiledStage& stage, const Budget& budget);
+
+  uint32_t* reg(ir::Reg r) { return &file_[size_t(r) * kLanes]; }
+  float* freg(ir::Reg r) { return reinterpret_cast<float*>(reg(r)); }
+
+  /// Copy uniform values (one word per register) into the file, broadcast to all lanes.
+  void set_uniform_words(ir::Reg first, const std::vector<uint32_t>& words);
+  void set_textures(const std::array<const Texture2D*, kMaxTextureUnits>* t) { textures_ = t; }
+
+  /// Zero the variables and run the stage for the lanes in `active`. Returns the lanes that
+  /// were not discarded.
+  uint64_t run(uint64_t active);
+
+ private:
+  struct Breakable {
+    uint64_t break_mask = 0, continue_mask = 0;
+    bool is_loop = false;
+  };
+  void block(const ir::Block& b);
+  void stmt(const ir::Stmt& s);
+  void inst(const ir::Inst& i);
+  void sample(const ir::Inst& i);
+  uint64_t mask_of(ir::Reg cond) const;
+  void count(const ir::SourceLoc& loc);
+
+  const CompiledStage& stage_;
+  const ir::Module& m_;
+  Budget budget_;
+  std::vector<uint32_t> file_;
+  std::vector<uint32_t> scratch_;
+  const std::array<const Texture2D*, kMaxTextureUnits>* textures_ = nullptr;
+  uint64_t exec_ = 0, batch_ = 0, killed_ = 0;
+  std::vector<Breakable> breakables_;
+  std::vector<uint64_t> returns_;
+  uint64_t executed_ = 0;
+};
+
+}  // namespace fragcheck::interp

@@ -1,0 +1,463 @@
+// draw(): vertex stage -> primitive assembly -> near/w clipping -> GL rasterization on 8x8
+// tiles -> fragment stage -> depth test -> framebuffer. Tiles are owned by threads in fixed
+// bands and every thread walks the triangles in order, so the output does not depend on the
+// thread count.
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <thread>
+
+#include "interp/executor.h"
+#include "interp/policy.h"
+#include "interp/renderer.h"
+#include "ir/check.h"
+
+namespace fragcheck::interp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+struct StageIo {
+  // vertex outputs: gl_Position then every other output, flattened
+  uint32_t varying_floats = 0;
+  struct Map {
+    ir::Reg vs_first;
+    uint32_t count;
+    uint32_t offset;  // into the per-vertex varying array
+  };
+  std::vector<Map> vs_outputs;
+  ir::Reg position = ir::kNoReg;
+};
+
+struct Vertex {
+  float clip[4];
+  std::vector<float> varyings;
+};
+
+void bind_uniforms(Executor<Fp32Policy>& ex, const ir::Module& m, const UniformStore* store) {
+  if (!store) return;
+  for (const ir::InterfaceVar& u : m.uniforms) {
+    const std::vector<uint32_t>* v = store->values(u.name);
+    if (v && u.first != ir::kNoReg) ex.set_uniform_words(u.first, *v);
+  }
+}
+
+std::string vs_key(const std::string& name) {
+  if (name == "gl_FrontColor") return "gl_Color";
+  if (name == "gl_FrontSecondaryColor") return "gl_SecondaryColor";
+  return name;
+}
+
+Diagnostic runtime_diag(const ir::Module& m, const RuntimeError& e) {
+  Diagnostic d;
+  d.file = m.files.empty() ? "" : m.files[std::min<size_t>(e.loc.file, m.files.size() - 1)];
+  d.line = int(e.loc.line);
+  d.column = int(e.loc.column);
+  d.message = e.what();
+  return d;
+}
+
+// ---- vertex stage -------------------------------------------------------------------------
+
+bool run_vertices(const Program& prog, const DrawCall& call, const RenderState& state,
+                  const std::vector<uint32_t>& vertex_ids, StageIo& io, std::vector<Vertex>& out,
+                  DrawResult& result) {
+  const ir::Module& vs = prog.vertex();
+  Executor<Fp32Policy> ex(prog.compiled_vertex(), state.budget);
+  bind_uniforms(ex, vs, call.uniforms);
+  ex.set_textures(&call.textures);
+  for (const ir::InterfaceVar& o : vs.outputs) {
+    if (o.builtin == ir::Builtin::kPosition) {
+      io.position = o.first;
+      continue;
+    }
+    if (o.builtin != ir::Builtin::kNone) continue;
+    io.vs_outputs.push_back({o.first, o.type.slot_count(), io.varying_floats});
+    io.varying_floats += o.type.slot_count();
+  }
+  // attribute sources
+  struct AttrSrc {
+    const ir::InterfaceVar* in;
+    const VertexAttrib* data;
+  };
+  std::vector<AttrSrc> attrs;
+  for (const ir::InterfaceVar& in : vs.inputs) {
+    const VertexAttrib* a = nullptr;
+    for (const VertexAttrib& va : call.attribs)
+      if (va.name == in.name) a = &va;
+    attrs.push_back({&in, a});
+  }
+  out.resize(vertex_ids.size());
+  for (size_t base = 0; base < vertex_ids.size(); base += kLanes) {
+    size_t n = std::min<size_t>(kLanes, vertex_ids.size() - base);
+    for (const AttrSrc& as : attrs) {
+      const ir::InterfaceVar& in = *as.in;
+      if (in.first == ir::kNoReg) continue;
+      uint32_t slots = in.type.slot_count();
+      for (uint32_t k = 0; k < slots; ++k) {
+        uint32_t* r = ex.reg(in.first + k);
+        ir::ScalarType st = in.type.slot_scalar(k);
+        for (size_t l = 0; l < kLanes; ++l) {
+          float v;
+          uint32_t id = l < n ? vertex_ids[base + l] : 0;
+          if (in.builtin == ir::Builtin::kVertexId) {
+            r[l] = id;
+            continue;
+          }
+          if (in.builtin == ir::Builtin::kInstanceId) {
+            r[l] = 0;
+            continue;
+          }
+          int comps = as.data ? as.data->components : 0;
+          uint32_t row = k % 4, col_base = (k / 4) * 4;
+          (void)col_base;
+          uint32_t comp = in.type.is_matrix() ? k : row;
+          if (as.data && int(comp) < comps && size_t(id) * comps + comp < as.data->data.size())
+            v = as.data->data[size_t(id) * comps + comp];
+          else
+            v = (comp % 4 == 3 && !in.type.is_matrix()) ? 1.0f : 0.0f;
+          if (st == ir::ScalarType::kFloat) r[l] = std::bit_cast<uint32_t>(v);
+          else if (st == ir::ScalarType::kInt) r[l] = uint32_t(int32_t(v));
+          else if (st == ir::ScalarType::kUint) r[l] = uint32_t(v);
+          else r[l] = v != 0.0f;
+        }
+      }
+    }
+    uint64_t active = n == kLanes ? ~0ull : ((1ull << n) - 1);
+    try {
+      ex.run(active);
+    } catch (const RuntimeError& e) {
+      result.ok = false;
+      result.diagnostics.push_back(runtime_diag(vs, e));
+      return false;
+    }
+    for (size_t l = 0; l < n; ++l) {
+      Vertex& v = out[base + l];
+      for (int k = 0; k < 4; ++k) v.clip[k] = io.position != ir::kNoReg ? ex.freg(io.position + k)[l] : 0.0f;
+      v.varyings.resize(io.varying_floats);
+      for (const auto& m : io.vs_outputs)
+        for (uint32_t k = 0; k < m.count; ++k) v.varyings[m.offset + k] = std::bit_cast<float>(ex.reg(m.vs_first + k)[l]);
+    }
+  }
+  return true;
+}
+
+// ---- clipping and setup --------------------------------------------------------------------
+
+struct Tri {
+  // window-space vertices
+  int64_t x[3], y[3];  // 24.8 fixed point
+  float z[3], inv_w[3];
+  const float* var[3];
+  const float* flat;   // provoking vertex varyings
+  bool front;
+  int minx, miny, maxx, maxy;  // pixel bounds (inclusive)
+  double inv_area;
+  int64_t area2;
+};
+
+Vertex lerp_vertex(const Vertex& a, const Vertex& b, float t) {
+  Vertex v;
+  for (int k = 0; k < 4; ++k) v.clip[k] = a.clip[k] + (b.clip[k] - a.clip[k]) * t;
+  v.varyings.resize(a.varyings.size());
+  for (size_t k = 0; k < a.varyings.size(); ++k) v.varyings[k] = a.varyings[k] + (b.varyings[k] - a.varyings[k]) * t;
+  return v;
+}
+
+// Clip a polygon against one plane dist(v) >= 0.
+template <class D>
+std::vector<Vertex> clip_plane(const std::vector<Vertex>& poly, D dist) {
+  std::vector<Vertex> out;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vertex& a = poly[i];
+    const Vertex& b = poly[(i + 1) % poly.size()];
+    float da = dist(a), db = dist(b);
+    if (da >= 0) out.push_back(a);
+    if ((da >= 0) != (db >= 0)) out.push_back(lerp_vertex(a, b, da / (da - db)));
+  }
+  return out;
+}
+
+}  // namespace
+
+DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& state, Framebuffer& fb) {
+  DrawResult result;
+  auto t0 = Clock::now();
+  // Vertex ids in draw order.
+  std::vector<uint32_t> ids;
+  uint32_t count = call.count;
+  for (uint32_t k = 0; k < count; ++k) {
+    uint32_t i = call.first + k;
+    ids.push_back(call.indices.empty() ? i : (i < call.indices.size() ? call.indices[i] : 0));
+  }
+  // Run each distinct vertex once.
+  std::vector<uint32_t> unique = ids;
+  std::sort(unique.begin(), unique.end());
+  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+  StageIo io;
+  std::vector<Vertex> shaded;
+  if (!run_vertices(prog, call, state, unique, io, shaded, result)) return result;
+  auto vertex_of = [&](uint32_t id) -> const Vertex& {
+    return shaded[size_t(std::lower_bound(unique.begin(), unique.end(), id) - unique.begin())];
+  };
+  result.stats.vertex_ms = ms_since(t0);
+  auto t1 = Clock::now();
+
+  // Primitive assembly: (a, b, c) with c as GL's provoking (last) vertex.
+  std::vector<std::array<uint32_t, 3>> tris;
+  if (call.topology == Topology::kTriangles) {
+    for (uint32_t k = 0; k + 2 < count; k += 3) tris.push_back({ids[k], ids[k + 1], ids[k + 2]});
+  } else if (call.topology == Topology::kTriangleStrip) {
+    for (uint32_t k = 0; k + 2 < count; ++k)
+      tris.push_back(k % 2 == 0 ? std::array<uint32_t, 3>{ids[k], ids[k + 1], ids[k + 2]}
+                                : std::array<uint32_t, 3>{ids[k + 1], ids[k], ids[k + 2]});
+  } else {
+    for (uint32_t k = 1; k + 1 < count; ++k) tris.push_back({ids[0], ids[k], ids[k + 1]});
+  }
+
+  int vx = state.viewport_x, vy = state.viewport_y;
+  int vw = state.viewport_w < 0 ? fb.width : state.viewport_w;
+  int vh = state.viewport_h < 0 ? fb.height : state.viewport_h;
+  std::vector<Vertex> clipped_store;
+  clipped_store.reserve(tris.size() * 6);
+  std::vector<Tri> setup;
+  for (const auto& t : tris) {
+    std::vector<Vertex> poly{vertex_of(t[0]), vertex_of(t[1]), vertex_of(t[2])};
+    const float* flat_src = nullptr;
+    bool need_clip = false;
+    for (const Vertex& v : poly) need_clip = need_clip || v.clip[2] < -v.clip[3] || v.clip[3] <= 0;
+    if (need_clip) {
+      poly = clip_plane(poly, [](const Vertex& v) { return v.clip[2] + v.clip[3]; });
+      poly = clip_plane(poly, [](const Vertex& v) { return v.clip[3] - 1e-6f; });
+    }
+    if (poly.size() < 3) continue;
+    size_t base = clipped_store.size();
+    for (Vertex& v : poly) clipped_store.push_back(std::move(v));
+    flat_src = vertex_of(t[2]).varyings.data();
+    for (size_t k = 1; k + 1 < poly.size(); ++k) {
+      const Vertex* vs[3] = {&clipped_store[base], &clipped_store[base + k], &clipped_store[base + k + 1]};
+      Tri tri;
+      for (int i = 0; i < 3; ++i) {
+        float w = vs[i]->clip[3];
+        float xn = vs[i]->clip[0] / w, yn = vs[i]->clip[1] / w, zn = vs[i]->clip[2] / w;
+        double xw = (double(xn) + 1.0) * 0.5 * vw + vx;
+        double yw = (double(yn) + 1.0) * 0.5 * vh + vy;
+        double lim = 1 << 22;  // keep fixed point in range (guard band)
+        tri.x[i] = int64_t(std::llround(std::clamp(xw, -lim, lim) * 256.0));
+        tri.y[i] = int64_t(std::llround(std::clamp(yw, -lim, lim) * 256.0));
+        tri.z[i] = zn * 0.5f + 0.5f;
+        tri.inv_w[i] = 1.0f / w;
+        tri.var[i] = vs[i]->varyings.data();
+      }
+      tri.flat = flat_src;
+      int64_t area2 = (tri.x[1] - tri.x[0]) * (tri.y[2] - tri.y[0]) - (tri.x[2] - tri.x[0]) * (tri.y[1] - tri.y[0]);
+      if (area2 == 0) continue;
+      bool ccw = area2 > 0;
+      tri.front = ccw == state.front_ccw;
+      if (state.cull == RenderState::Cull::kBack && !tri.front) continue;
+      if (state.cull == RenderState::Cull::kFront && tri.front) continue;
+      if (!ccw) {  // make counter-clockwise so inside means all edge functions >= 0
+        std::swap(tri.x[1], tri.x[2]);
+        std::swap(tri.y[1], tri.y[2]);
+        std::swap(tri.z[1], tri.z[2]);
+        std::swap(tri.inv_w[1], tri.inv_w[2]);
+        std::swap(tri.var[1], tri.var[2]);
+        area2 = -area2;
+      }
+      tri.area2 = area2;
+      tri.inv_area = 1.0 / double(area2);
+      int64_t mnx = std::min({tri.x[0], tri.x[1], tri.x[2]}), mxx = std::max({tri.x[0], tri.x[1], tri.x[2]});
+      int64_t mny = std::min({tri.y[0], tri.y[1], tri.y[2]}), mxy = std::max({tri.y[0], tri.y[1], tri.y[2]});
+      tri.minx = int(std::max<int64_t>({int64_t(vx), 0, (mnx >> 8) - 1}));
+      tri.miny = int(std::max<int64_t>({int64_t(vy), 0, (mny >> 8) - 1}));
+      tri.maxx = int(std::min<int64_t>({int64_t(vx + vw - 1), int64_t(fb.width - 1), (mxx >> 8) + 1}));
+      tri.maxy = int(std::min<int64_t>({int64_t(vy + vh - 1), int64_t(fb.height - 1), (mxy >> 8) + 1}));
+      if (tri.minx > tri.maxx || tri.miny > tri.maxy) continue;
+      setup.push_back(tri);
+    }
+  }
+  result.stats.triangles = setup.size();
+
+  // Fragment stage interface.
+  const ir::Module& fs = prog.fragment();
+  struct InMap {
+    const ir::InterfaceVar* in;
+    int offset;  // into vertex varyings, -1 when the vertex shader does not write it
+  };
+  std::vector<InMap> inputs;
+  for (const ir::InterfaceVar& in : fs.inputs) {
+    int off = -1;
+    if (in.builtin == ir::Builtin::kNone) {
+      for (size_t k = 0; k < io.vs_outputs.size(); ++k) {
+        const ir::InterfaceVar* match = nullptr;
+        for (const ir::InterfaceVar& o : prog.vertex().outputs)
+          if (o.first == io.vs_outputs[k].vs_first) match = &o;
+        if (match && vs_key(match->name) == in.name) off = int(io.vs_outputs[k].offset);
+      }
+    }
+    inputs.push_back({&in, off});
+  }
+  int buffers = int(fb.color.size());
+
+  int threads = state.threads <= 0 ? int(std::max(1u, std::thread::hardware_concurrency())) : state.threads;
+  int tiles_y = (fb.height + 7) / 8;
+  threads = std::max(1, std::min(threads, tiles_y));
+  std::mutex err_mutex;
+  std::vector<std::pair<uint64_t, Diagnostic>> errors;
+  std::vector<RenderStats> per_thread(static_cast<size_t>(threads));
+
+  auto worker = [&](int tid) {
+    Executor<Fp32Policy> ex(prog.compiled_fragment(), state.budget);
+    bind_uniforms(ex, fs, call.uniforms);
+    ex.set_textures(&call.textures);
+    int ty0 = tiles_y * tid / threads, ty1 = tiles_y * (tid + 1) / threads;
+    for (size_t ti = 0; ti < setup.size(); ++ti) {
+      const Tri& tri = setup[ti];
+      int tminy = std::max(ty0, tri.miny / 8), tmaxy = std::min(ty1 - 1, tri.maxy / 8);
+      for (int ty = tminy; ty <= tmaxy; ++ty)
+        for (int tx = tri.minx / 8; tx <= tri.maxx / 8; ++tx) {
+          uint64_t cover = 0, quads = 0;
+          float b[3][kLanes];
+          for (int l = 0; l < kLanes; ++l) {
+            int q = l >> 2, sub = l & 3;
+            int px = tx * 8 + (q % 4) * 2 + (sub & 1), py = ty * 8 + (q / 4) * 2 + (sub >> 1);
+            int64_t sx = int64_t(px) * 256 + 128, sy = int64_t(py) * 256 + 128;
+            bool inside = px >= tri.minx && px <= tri.maxx && py >= tri.miny && py <= tri.maxy;
+            for (int e = 0; e < 3; ++e) {
+              int i0 = (e + 1) % 3, i1 = (e + 2) % 3;  // edge opposite vertex e
+              int64_t dx = tri.x[i1] - tri.x[i0], dy = tri.y[i1] - tri.y[i0];
+              int64_t ef = dx * (sy - tri.y[i0]) - dy * (sx - tri.x[i0]);
+              bool top_left = dy < 0 || (dy == 0 && dx < 0);
+              if (!(ef > 0 || (ef == 0 && top_left))) inside = false;
+              b[e][l] = float(double(ef) * tri.inv_area);
+            }
+            if (inside) {
+              float z = b[0][l] * tri.z[0] + b[1][l] * tri.z[1] + b[2][l] * tri.z[2];
+              if (z < 0.0f || z > 1.0f) inside = false;
+            }
+            if (inside) cover |= 1ull << l;
+          }
+          if (!cover) continue;
+          for (int q = 0; q < 16; ++q)
+            if ((cover >> (4 * q)) & 0xf) quads |= 0xfull << (4 * q);
+          // Perspective-correct weights for every lane of a live quad (helpers included).
+          float pw[3][kLanes], fz[kLanes], fw[kLanes];
+          for (int l = 0; l < kLanes; ++l) {
+            float s0 = b[0][l] * tri.inv_w[0], s1 = b[1][l] * tri.inv_w[1], s2 = b[2][l] * tri.inv_w[2];
+            float sum = s0 + s1 + s2;
+            pw[0][l] = s0 / sum;
+            pw[1][l] = s1 / sum;
+            pw[2][l] = s2 / sum;
+            fz[l] = b[0][l] * tri.z[0] + b[1][l] * tri.z[1] + b[2][l] * tri.z[2];
+            fw[l] = sum;
+          }
+          for (const InMap& im : inputs) {
+            const ir::InterfaceVar& in = *im.in;
+            if (in.first == ir::kNoReg || !in.used) continue;
+            if (in.builtin == ir::Builtin::kFragCoord) {
+              for (int l = 0; l < kLanes; ++l) {
+                int q = l >> 2, sub = l & 3;
+                ex.freg(in.first)[l] = float(tx * 8 + (q % 4) * 2 + (sub & 1)) + 0.5f;
+                ex.freg(in.first + 1)[l] = float(ty * 8 + (q / 4) * 2 + (sub >> 1)) + 0.5f;
+                ex.freg(in.first + 2)[l] = fz[l];
+                ex.freg(in.first + 3)[l] = fw[l];
+              }
+            } else if (in.builtin == ir::Builtin::kFrontFacing) {
+              std::fill_n(ex.reg(in.first), kLanes, tri.front ? 1u : 0u);
+            } else if (in.builtin == ir::Builtin::kPointCoord) {
+              std::fill_n(ex.reg(in.first), 2 * kLanes, 0u);
+            } else if (im.offset >= 0) {
+              for (uint32_t k = 0; k < in.type.slot_count(); ++k) {
+                uint32_t* r = ex.reg(in.first + k);
+                ir::ScalarType st = in.type.slot_scalar(k);
+                bool flat = in.interpolation == ir::Interpolation::kFlat || st != ir::ScalarType::kFloat;
+                for (int l = 0; l < kLanes; ++l) {
+                  float v;
+                  if (flat) v = tri.flat[im.offset + k];
+                  else if (in.interpolation == ir::Interpolation::kNoPerspective)
+                    v = b[0][l] * tri.var[0][im.offset + k] + b[1][l] * tri.var[1][im.offset + k] + b[2][l] * tri.var[2][im.offset + k];
+                  else
+                    v = pw[0][l] * tri.var[0][im.offset + k] + pw[1][l] * tri.var[1][im.offset + k] + pw[2][l] * tri.var[2][im.offset + k];
+                  r[l] = st == ir::ScalarType::kFloat ? std::bit_cast<uint32_t>(v) : std::bit_cast<uint32_t>(v);
+                }
+              }
+            }
+          }
+          uint64_t live;
+          try {
+            live = ex.run(quads) & cover;
+          } catch (const RuntimeError& e) {
+            std::lock_guard<std::mutex> lock(err_mutex);
+            errors.push_back({(uint64_t(ti) << 32) | uint64_t(ty * 65536 + tx), runtime_diag(fs, e)});
+            return;
+          }
+          per_thread[size_t(tid)].batches++;
+          for (int l = 0; l < kLanes; ++l) {
+            if (!((live >> l) & 1)) continue;
+            int q = l >> 2, sub = l & 3;
+            int px = tx * 8 + (q % 4) * 2 + (sub & 1), py = ty * 8 + (q / 4) * 2 + (sub >> 1);
+            float z = fz[l];
+            for (const ir::InterfaceVar& o : fs.outputs)
+              if (o.builtin == ir::Builtin::kFragDepth && o.first != ir::kNoReg) z = std::clamp(ex.freg(o.first)[l], 0.0f, 1.0f);
+            float& depth = fb.depth[size_t(py) * fb.width + px];
+            if (state.depth_test) {
+              if (!(z < depth)) continue;
+              if (state.depth_write) depth = z;
+            }
+            per_thread[size_t(tid)].fragments++;
+            for (const ir::InterfaceVar& o : fs.outputs) {
+              if (o.first == ir::kNoReg || o.builtin == ir::Builtin::kFragDepth) continue;
+              int first_buffer = 0, n_buffers = 1;
+              uint32_t per = o.type.is_array() ? o.type.element->slot_count() : o.type.slot_count();
+              if (o.builtin == ir::Builtin::kFragColor) n_buffers = buffers;
+              else if (o.builtin == ir::Builtin::kFragData) n_buffers = int(o.type.array_size);
+              else {
+                first_buffer = std::max(0, o.location);
+                n_buffers = o.type.is_array() ? int(o.type.array_size) : 1;
+              }
+              for (int bi = 0; bi < n_buffers; ++bi) {
+                int target = first_buffer + bi;
+                if (target >= buffers) break;
+                uint32_t base = o.builtin == ir::Builtin::kFragColor ? 0 : uint32_t(bi) * per;
+                float* dst = fb.pixel(px, py, target);
+                for (uint32_t k = 0; k < per && k < 4; ++k) {
+                  uint32_t bits = ex.reg(o.first + base + k)[l];
+                  ir::ScalarType st = o.type.slot_scalar(base + k);
+                  dst[k] = st == ir::ScalarType::kFloat ? std::bit_cast<float>(bits)
+                           : st == ir::ScalarType::kInt ? float(int32_t(bits))
+                                                        : float(bits);
+                }
+              }
+            }
+          }
+        }
+    }
+  };
+  if (threads == 1) {
+    worker(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
+    for (auto& t : pool) t.join();
+  }
+  for (const RenderStats& s : per_thread) {
+    result.stats.fragments += s.fragments;
+    result.stats.batches += s.batches;
+  }
+  if (!errors.empty()) {
+    std::sort(errors.begin(), errors.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    result.ok = false;
+    result.diagnostics.push_back(errors.front().second);
+  }
+  result.stats.fragment_ms = ms_since(t1);
+  return result;
+}
+
+}  // namespace fragcheck::interp

@@ -1,0 +1,68 @@
+// Drawing: vertex stage (the interpreter with lanes = vertices), primitive assembly, near-plane
+// clipping, GL rasterization (top-left rule, 8 sub-pixel bits, perspective-correct varyings),
+// the fragment stage on 8x8 tiles of 2x2 quads, depth test, and framebuffer writes.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "interp/framebuffer.h"
+#include "interp/program.h"
+#include "interp/texture.h"
+#include "interp/uniforms.h"
+#include "ir/diagnostic.h"
+
+namespace fragcheck::interp {
+
+enum class Topology : uint8_t { kTriangles, kTriangleStrip, kTriangleFan };
+
+/// Per-vertex data of one attribute. Missing components take (0, 0, 0, 1) defaults, as GL does.
+struct VertexAttrib {
+  std::string name;        // matched against the vertex shader's inputs
+  int components = 4;      // 1..4 per vertex (matrix attributes: columns x rows)
+  std::vector<float> data; // vertex_count * components; integer inputs take the value converted
+};
+
+struct DrawCall {
+  Topology topology = Topology::kTriangles;
+  uint32_t first = 0;
+  uint32_t count = 0;                // vertices (or indices when `indices` is non-empty)
+  std::vector<uint32_t> indices;
+  std::vector<VertexAttrib> attribs;
+  const UniformStore* uniforms = nullptr;
+  std::array<const Texture2D*, kMaxTextureUnits> textures{};  // by texture unit
+};
+
+/// Limits that stop hostile shaders: both raise an error naming the loop or the line.
+struct Budget {
+  uint64_t max_loop_iterations = 1u << 20;     // per loop entry, per batch
+  uint64_t max_instructions = 1ull << 32;      // per batch of 64 lanes
+};
+
+struct RenderState {
+  int viewport_x = 0, viewport_y = 0, viewport_w = -1, viewport_h = -1;  // -1: whole framebuffer
+  bool depth_test = false;
+  bool depth_write = true;
+  enum class Cull : uint8_t { kNone, kBack, kFront } cull = Cull::kNone;
+  bool front_ccw = true;
+  int threads = 1;  // 0 = one per core; output is bit-identical for any count
+  Budget budget;
+};
+
+struct RenderStats {
+  double vertex_ms = 0, raster_ms = 0, fragment_ms = 0;
+  uint64_t triangles = 0, fragments = 0, batches = 0;
+};
+
+struct DrawResult {
+  bool ok = true;
+  Diagnostics diagnostics;  // runtime errors (budget exceeded, ...) and warnings
+  RenderStats stats;
+};
+
+DrawResult draw(const Program& program, const DrawCall& call, const RenderState& state,
+                Framebuffer& fb);
+
+}  // namespace fragcheck::interp

@@ -1,0 +1,100 @@
+#include "interp/texture_sample.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fragcheck::interp {
+
+namespace {
+
+int wrap_index(Wrap w, int i, int size) {
+  switch (w) {
+    case Wrap::kClampToEdge: return std::clamp(i, 0, size - 1);
+    case Wrap::kRepeat: {
+      int m = i % size;
+      return m < 0 ? m + size : m;
+    }
+    case Wrap::kMirroredRepeat: {  // ES 3.0 Table 3.22: (size-1) - mirror(fmod(i, 2 size) - size)
+      int two = 2 * size;
+      int m = i % two;
+      if (m < 0) m += two;
+      int a = m - size;
+      int mirrored = a >= 0 ? a : -(1 + a);
+      return size - 1 - mirrored;
+    }
+  }
+  return 0;
+}
+
+void texel(const Texture2D& tex, int x, int y, float* out) {
+  const float* p = tex.texel(x, y);
+  for (int k = 0; k < 4; ++k) out[k] = p[k];
+}
+
+void sample_nearest(const Texture2D& tex, const SampleRequest& r, float* out) {
+  float u = r.s * float(tex.width), v = r.t * float(tex.height);
+  int i = wrap_index(tex.sampler.wrap_s, int(std::floor(u)) + r.offset_x, tex.width);
+  int j = wrap_index(tex.sampler.wrap_t, int(std::floor(v)) + r.offset_y, tex.height);
+  texel(tex, i, j, out);
+}
+
+void sample_linear(const Texture2D& tex, const SampleRequest& r, float* out) {
+  float u = r.s * float(tex.width) - 0.5f, v = r.t * float(tex.height) - 0.5f;
+  float fu = std::floor(u), fv = std::floor(v);
+  float a = u - fu, b = v - fv;
+  int i0 = int(fu) + r.offset_x, j0 = int(fv) + r.offset_y;
+  int i1 = i0 + 1, j1 = j0 + 1;
+  i0 = wrap_index(tex.sampler.wrap_s, i0, tex.width);
+  i1 = wrap_index(tex.sampler.wrap_s, i1, tex.width);
+  j0 = wrap_index(tex.sampler.wrap_t, j0, tex.height);
+  j1 = wrap_index(tex.sampler.wrap_t, j1, tex.height);
+  const float* t00 = tex.texel(i0, j0);
+  const float* t10 = tex.texel(i1, j0);
+  const float* t01 = tex.texel(i0, j1);
+  const float* t11 = tex.texel(i1, j1);
+  for (int k = 0; k < 4; ++k)
+    out[k] = (1 - a) * (1 - b) * t00[k] + a * (1 - b) * t10[k] + (1 - a) * b * t01[k] + a * b * t11[k];
+}
+
+bool is_mipmapped(Filter f) { return f != Filter::kNearest && f != Filter::kLinear; }
+bool is_pot(int n) { return n > 0 && (n & (n - 1)) == 0; }
+
+}  // namespace
+
+float lod_from_gradients(const Texture2D& tex, float dsdx, float dtdx, float dsdy, float dtdy) {
+  float dudx = dsdx * float(tex.width), dvdx = dtdx * float(tex.height);
+  float dudy = dsdy * float(tex.width), dvdy = dtdy * float(tex.height);
+  float rho = std::max(std::sqrt(dudx * dudx + dvdx * dvdx), std::sqrt(dudy * dudy + dvdy * dvdy));
+  return std::log2(rho);
+}
+
+void sample_2d(const Texture2D& tex, const SampleRequest& req, float out[4]) {
+  const SamplerState& s = tex.sampler;
+  // ES 2.0 §3.8.2: an NPOT texture with a non-CLAMP_TO_EDGE wrap or a mipmapped min filter
+  // is incomplete and samples (0, 0, 0, 1).
+  if ((!is_pot(tex.width) || !is_pot(tex.height)) &&
+      (s.wrap_s != Wrap::kClampToEdge || s.wrap_t != Wrap::kClampToEdge || is_mipmapped(s.min_filter))) {
+    out[0] = out[1] = out[2] = 0;
+    out[3] = 1;
+    return;
+  }
+  float c = (s.mag_filter == Filter::kLinear &&
+             (s.min_filter == Filter::kNearestMipmapNearest || s.min_filter == Filter::kNearestMipmapLinear))
+                ? 0.5f
+                : 0.0f;
+  bool magnify = !(req.lod > c);  // NaN lod (zero derivatives give -inf, fine) magnifies
+  Filter f = magnify ? s.mag_filter : s.min_filter;
+  bool linear = f == Filter::kLinear || f == Filter::kLinearMipmapNearest || f == Filter::kLinearMipmapLinear;
+  if (linear) sample_linear(tex, req, out);
+  else sample_nearest(tex, req, out);
+}
+
+void fetch_texel(const Texture2D& tex, int x, int y, float out[4]) {
+  if (x < 0 || y < 0 || x >= tex.width || y >= tex.height) {
+    out[0] = out[1] = out[2] = out[3] = 0;
+    return;
+  }
+  texel(tex, x, y, out);
+}
+
+}  // namespace fragcheck::interp

@@ -1,0 +1,24 @@
+// 2D texture sampling per the ES 2.0 / 3.0 equations (SPEC-NOTES B): LOD from derivatives,
+// magnification/minification with the ES2 c = 0.5 threshold, NEAREST and LINEAR filters and
+// the three wrap modes. Mipmapped min filters sample level 0 until mip chains exist (texturing
+// issue): NEAREST_MIPMAP_* as NEAREST, LINEAR_MIPMAP_* as LINEAR.
+#pragma once
+
+#include "interp/texture.h"
+
+namespace fragcheck::interp {
+
+struct SampleRequest {
+  float s = 0, t = 0;
+  float lod = 0;
+  int offset_x = 0, offset_y = 0;
+};
+
+/// λ = log2(max(|d(u,v)/dx|, |d(u,v)/dy|)) with u = s * width, v = t * height (the exact
+/// formula, ES 2.0 eq. 3.12).
+float lod_from_gradients(const Texture2D& tex, float dsdx, float dtdx, float dsdy, float dtdy);
+void sample_2d(const Texture2D& tex, const SampleRequest& req, float out[4]);
+/// texelFetch: integer coordinates, out of range gives 0 (ES 3.0 §3.8.2 leaves it undefined).
+void fetch_texel(const Texture2D& tex, int x, int y, float out[4]);
+
+}  // namespace fragcheck::interp

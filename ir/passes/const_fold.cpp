@@ -1,0 +1,113 @@
+// Constant folding. Temporaries have exactly one definition, so a temporary whose operands are
+// all constants is itself a constant: its uses are rewritten to an interned constant register
+// (its definition is left for DCE). An `if` on a constant condition becomes the branch taken.
+// Variables are not folded: that needs data flow over masked writes.
+#include <unordered_map>
+
+#include "ir/builder.h"
+#include "ir/eval.h"
+#include "ir/passes/passes.h"
+
+namespace fragcheck::ir {
+
+namespace {
+
+class Folder {
+ public:
+  explicit Folder(Module& m) : m_(m), b_(m) {}
+
+  void run() {
+    block(m_.body);
+    for (TexOp& t : m_.tex_ops) {
+      rewrite(t.sampler);
+      for (Reg& r : t.coord) rewrite(r);
+      rewrite(t.lod_or_bias);
+      for (Reg& r : t.ddx) rewrite(r);
+      for (Reg& r : t.ddy) rewrite(r);
+    }
+  }
+
+ private:
+  void rewrite(Reg& r) {
+    if (r == kNoReg) return;
+    auto it = replace_.find(r);
+    if (it != replace_.end()) r = it->second;
+  }
+
+  bool is_const(Reg r) const { return r != kNoReg && m_.regs[r].cls == RegClass::kConstant; }
+
+  void inst(Inst& i) {
+    for (Reg& r : i.src) rewrite(r);
+    if (i.dst == kNoReg || m_.regs[i.dst].cls != RegClass::kTemp) return;
+    if (i.op == Op::kDFdx || i.op == Op::kDFdy) {
+      // The derivative of a value that is the same on every lane is exactly zero.
+      if (is_const(i.src[0])) replace_[i.dst] = b_.const_float(0.0f);
+      return;
+    }
+    if (!is_pure_scalar_op(i.op)) return;
+    int n = op_info(i.op).operand_count;
+    uint32_t args[3] = {0, 0, 0};
+    for (int k = 0; k < n; ++k) {
+      if (!is_const(i.src[k])) {
+        // select with a constant condition picks an operand even when that is not constant
+        if (i.op == Op::kSelect && k > 0 && is_const(i.src[0])) continue;
+        return;
+      }
+      args[k] = m_.regs[i.src[k]].const_bits;
+    }
+    if (i.op == Op::kSelect && (!is_const(i.src[1]) || !is_const(i.src[2]))) {
+      Reg chosen = args[0] ? i.src[1] : i.src[2];
+      if (m_.regs[chosen].type == m_.regs[i.dst].type) replace_[i.dst] = chosen;
+      return;
+    }
+    uint32_t out = 0;
+    ScalarType operand_type = n > 0 ? m_.regs[i.src[0]].type : ScalarType::kFloat;
+    if (!eval_scalar_op(i.op, operand_type, args, &out)) return;
+    replace_[i.dst] = b_.const_bits(m_.regs[i.dst].type, out);
+  }
+
+  void block(Block& blk) {
+    Block out;
+    out.reserve(blk.size());
+    for (Stmt& s : blk) {
+      if (auto* i = std::get_if<Inst>(&s.node)) {
+        inst(*i);
+        out.push_back(std::move(s));
+      } else if (auto* f = std::get_if<IfStmt>(&s.node)) {
+        rewrite(f->cond);
+        block(f->then_block);
+        block(f->else_block);
+        if (is_const(f->cond)) {
+          Block& taken = m_.regs[f->cond].const_bits ? f->then_block : f->else_block;
+          for (Stmt& t : taken) out.push_back(std::move(t));
+        } else {
+          out.push_back(std::move(s));
+        }
+      } else if (auto* l = std::get_if<LoopStmt>(&s.node)) {
+        block(l->body);
+        block(l->continuing);
+        out.push_back(std::move(s));
+      } else if (auto* sw = std::get_if<SwitchStmt>(&s.node)) {
+        rewrite(sw->selector);
+        for (SwitchCase& c : sw->cases) block(c.body);
+        out.push_back(std::move(s));
+      } else if (auto* sc = std::get_if<ScopeStmt>(&s.node)) {
+        block(sc->body);
+        out.push_back(std::move(s));
+      } else {
+        out.push_back(std::move(s));
+      }
+    }
+    blk = std::move(out);
+  }
+
+  Module& m_;
+  Builder b_;
+  std::unordered_map<Reg, Reg> replace_;
+};
+
+}  // namespace
+
+void fold_constants(Module& m) { Folder(m).run(); }
+
+}  // namespace fragcheck::ir

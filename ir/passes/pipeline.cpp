@@ -1,0 +1,15 @@
+// The order passes run in, with the validator around each.
+#include "ir/passes/passes.h"
+#include "ir/validate.h"
+
+namespace fragcheck::ir {
+
+void run_passes(Module& m) {
+  check_valid(m, "lowering");
+  fold_constants(m);
+  check_valid(m, "constant folding");
+  eliminate_dead_code(m);
+  check_valid(m, "dead code elimination");
+}
+
+}  // namespace fragcheck::ir
