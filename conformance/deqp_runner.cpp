@@ -14,13 +14,11 @@
 //
 // Names are "<file stem>.<group>...<case>[_vertex|_fragment]", i.e. dEQP's path below
 // "dEQP-GLESn.functional.shaders.", so they are unique across files and match dEQP logs.
-#include <algorithm>
 #include <array>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <exception>
-#include <sstream>
+#include <optional>
 
 #include "conformance/case_result.h"
 #include "conformance/deqp_expand.h"

@@ -29,6 +29,7 @@
 #include <exception>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "conformance/case_result.h"
 #include "conformance/piglit_parser.h"
@@ -219,6 +220,7 @@ class Runner {
   // Where draw rect's positions and texcoords go (A.3), decided once after the link.
   std::string position_attr_, texcoord_attr_;
   std::string position_problem_;  // non-empty: draw rect cannot be emulated (skip)
+  std::string position_note_;     // reported once, by the first draw rect
   size_t vbo_rows_ = 0;
   bool vbo_present_ = false;
 };
@@ -361,7 +363,7 @@ void Runner::plan_attributes() {
         if (v.builtin == ir::Builtin::kNone && v.name.rfind("gl_", 0) != 0) user.push_back(v.name);
       if (user.size() == 1) {
         position_attr_ = user[0];
-        notes_.push_back("draw rect positions go to '" + user[0] + "' (attribute location 0)");
+        position_note_ = "draw rect positions go to '" + user[0] + "' (attribute location 0)";
       } else if (user.size() > 1) {
         position_problem_ = "GLES draw rect with several attributes and no piglit_vertex "
                             "(their locations are implementation-chosen)";
@@ -438,15 +440,6 @@ LineResult Runner::draw(interp::Topology topo, uint32_t first, uint32_t count,
         for (int r = 0; r < rows; ++r) a.data.push_back(cur[static_cast<size_t>(r)]);
     attribs.push_back(std::move(a));
   }
-  for (int u = 0; u < kEmulatedTextureUnits; ++u) {
-    const auto* tex = textures_[u].get();
-    if (!tex) continue;
-    const auto f = tex->sampler.min_filter;
-    if (f != interp::Filter::kNearest && f != interp::Filter::kLinear &&
-        (tex->width > 1 || tex->height > 1))
-      return skip("texture unit " + std::to_string(u) +
-                  " has a mipmap min filter but one level: incomplete in GL, not emulated");
-  }
   set_builtin_matrices();
   interp::DrawCall call;
   call.topology = topo;
@@ -454,7 +447,19 @@ LineResult Runner::draw(interp::Topology topo, uint32_t first, uint32_t count,
   call.count = count;
   call.attribs = std::move(attribs);
   call.uniforms = &*uniforms_;
-  for (int u = 0; u < kEmulatedTextureUnits; ++u) call.textures[u] = textures_[u].get();
+  for (int u = 0; u < kEmulatedTextureUnits; ++u) {
+    const interp::Texture2D* tex = textures_[u].get();
+    // Every texture here has level 0 only, so a mipmap min filter makes it incomplete
+    // (unless it is 1x1), and an incomplete texture samples (0,0,0,1), which is what the
+    // renderer returns for an empty unit.
+    if (tex) {
+      const auto f = tex->sampler.min_filter;
+      if (f != interp::Filter::kNearest && f != interp::Filter::kLinear &&
+          (tex->width > 1 || tex->height > 1))
+        tex = nullptr;
+    }
+    call.textures[u] = tex;
+  }
   interp::RenderState state;
   // Without `depthbuffer` the FBO has no depth attachment, so the depth test does nothing.
   state.depth_test = depth_test_ && cfg_.depth_buffer;
@@ -467,6 +472,7 @@ LineResult Runner::draw(interp::Topology topo, uint32_t first, uint32_t count,
 LineResult Runner::draw_rect(const Command& c) {
   if (!program_in_use()) return fail(not_linked());
   if (!position_problem_.empty()) return skip(position_problem_);
+  if (!position_note_.empty()) notes_.push_back(std::exchange(position_note_, {}));
   const auto& f = c.f;
   float x = f[0], y = f[1], w = f[2], h = f[3];
   if (c.rect_mode == Command::RectMode::kOrtho) {

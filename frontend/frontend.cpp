@@ -65,6 +65,7 @@ void parse_info_log(const std::string& log, const std::string& name, const std::
     Diagnostic d;
     d.severity = sev;
     d.file = name;
+    if (rest.rfind("0:", 0) == 0) rest = name + rest.substr(1);  // string 0 is the file
     // "<name>:<line>: msg": the name may itself contain ':', so find ":<digits>: ".
     size_t pos = 0;
     bool located = false;
@@ -97,6 +98,54 @@ void parse_info_log(const std::string& log, const std::string& name, const std::
   }
 }
 
+/// GLSL ES 1.00 and 3.00 §3.4: "#extension directives must occur before any non-preprocessor
+/// tokens". glslang 12 does not enforce it, so fragcheck scans for it.
+bool check_extension_placement(const ShaderSource& src, Diagnostics& diags) {
+  const std::string& t = src.text;
+  bool seen_token = false, line_start = true;
+  int line = 1;
+  for (size_t i = 0; i < t.size(); ++i) {
+    char c = t[i];
+    if (c == '\n') {
+      ++line;
+      line_start = true;
+      continue;
+    }
+    if (c == '/' && i + 1 < t.size() && t[i + 1] == '/') {
+      while (i < t.size() && t[i] != '\n') ++i;
+      --i;
+      continue;
+    }
+    if (c == '/' && i + 1 < t.size() && t[i + 1] == '*') {
+      size_t end = t.find("*/", i + 2);
+      size_t stop = end == std::string::npos ? t.size() : end + 2;
+      line += int(std::count(t.begin() + long(i), t.begin() + long(stop), '\n'));
+      i = stop - 1;
+      continue;
+    }
+    if (isspace(static_cast<unsigned char>(c))) continue;
+    if (c == '#' && line_start) {
+      size_t eol = i;
+      while (eol < t.size() && !(t[eol] == '\n' && t[eol - 1] != '\\')) ++eol;
+      std::string directive = t.substr(i, eol - i);
+      size_t k = 1;
+      while (k < directive.size() && isspace(static_cast<unsigned char>(directive[k]))) ++k;
+      std::string word = directive.substr(k, directive.find_first_of(" \t\r\n", k) - k);
+      if (word == "extension" && seen_token) {
+        diags.push_back(Diagnostic{Severity::kError, src.name, line, int(i - t.rfind('\n', i)),
+                                   "'#extension' : must occur before any non-preprocessor tokens"});
+        return false;
+      }
+      line += int(std::count(t.begin() + long(i), t.begin() + long(eol), '\n'));
+      i = eol - 1;
+      continue;
+    }
+    line_start = false;
+    seen_token = true;
+  }
+  return true;
+}
+
 TBuiltInResource make_resources(const CompileOptions& opts) {
   TBuiltInResource r = *GetDefaultResources();
   r.maxDrawBuffers = opts.max_draw_buffers;
@@ -115,14 +164,18 @@ ParsedStage parse_stage(const ShaderSource& src, ir::Stage stage, const CompileO
                                                                             : EShLangFragment);
   const char* text = src.text.c_str();
   int length = int(src.text.size());
-  const char* name = src.name.c_str();
-  p.shader->setStringsWithLengthsAndNames(&text, &length, &name, 1);
+  // No string name is given to glslang: with one, __FILE__ would need
+  // GL_GOOGLE_cpp_style_line_directive, while GLSL ES defines it as the source string number.
+  // Diagnostics map string 0 back to the file name.
+  p.shader->setStringsWithLengths(&text, &length, 1);
   TBuiltInResource res = make_resources(opts);
   bool es_default = opts.default_version == 100 || opts.default_version == 300;
   EProfile profile = es_default ? EEsProfile : ENoProfile;
   bool force = opts.default_version == 300 && src.text.find("#version") == std::string::npos;
   p.ok = p.shader->parse(&res, opts.default_version, profile, force, false, EShMsgDefault);
   parse_info_log(p.shader->getInfoLog(), src.name, src.text, diags);
+  bool es_source = p.ok && p.shader->getIntermediate()->getProfile() == EEsProfile;
+  if (es_source && !check_extension_placement(src, diags)) p.ok = false;
   if (!p.ok && !has_errors(diags)) {
     Diagnostic d;
     d.file = src.name;
@@ -133,7 +186,8 @@ ParsedStage parse_stage(const ShaderSource& src, ir::Stage stage, const CompileO
 }
 
 bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSource& src,
-                 const CompileOptions& opts, ir::Module& m, Diagnostics& diags) {
+                 const CompileOptions& opts, ir::Module& m, Diagnostics& diags,
+                 bool* link_error = nullptr) {
   m = ir::Module{};
   m.stage = stage;
   m.version = inter.getVersion();
@@ -144,6 +198,7 @@ bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSou
   try {
     Lowerer lowerer(m, inter, src.name, opts.max_registers);
     ok = lowerer.run(diags);
+    if (!ok && link_error) *link_error = *link_error || lowerer.failed_at_link();
     if (ok && opts.optimize) ir::run_passes(m);
   } catch (const InternalError& e) {
     Diagnostic d;
@@ -165,6 +220,19 @@ std::string varying_key(const std::string& name, ir::Stage stage) {
     if (name == "gl_FrontSecondaryColor") return "gl_SecondaryColor";
   }
   return name;
+}
+
+/// GLSL ES requires a uniform shared by both stages to agree in precision, struct members
+/// included (glslang 12 checks only the top level).
+bool same_field_precisions(const ir::Type& a, const ir::Type& b) {
+  if (a.is_array()) return same_field_precisions(*a.element, *b.element);
+  if (!a.is_struct()) return true;
+  for (size_t k = 0; k < a.fields->size(); ++k) {
+    const ir::StructField& fa = (*a.fields)[k];
+    const ir::StructField& fb = (*b.fields)[k];
+    if (fa.precision != fb.precision || !same_field_precisions(fa.type, fb.type)) return false;
+  }
+  return true;
 }
 
 void check_interface(const ir::Module& vs, const ir::Module& fs, const ShaderSource& fsrc,
@@ -196,10 +264,14 @@ void check_interface(const ir::Module& vs, const ir::Module& fs, const ShaderSou
       link_error("varying '" + in.name + "' has different interpolation qualifiers in the two stages");
   }
   for (const ir::InterfaceVar& u : fs.uniforms)
-    for (const ir::InterfaceVar& v : vs.uniforms)
-      if (u.name == v.name && u.type != v.type)
+    for (const ir::InterfaceVar& v : vs.uniforms) {
+      if (u.name != v.name) continue;
+      if (u.type != v.type)
         link_error("uniform '" + u.name + "' has type " + v.type.str() + " in the vertex shader and " +
                    u.type.str() + " in the fragment shader");
+      else if (vs.es && (u.precision != v.precision || !same_field_precisions(u.type, v.type)))
+        link_error("uniform '" + u.name + "' is declared with different precisions in the two stages");
+    }
 }
 
 }  // namespace
@@ -216,43 +288,75 @@ StageResult compile_stage(const ShaderSource& src, ir::Stage stage, const Compil
 
 BuildResult build_program(const ShaderSource& vertex, const ShaderSource& fragment,
                           const CompileOptions& opts) {
+  return build_program(std::vector<ShaderSource>{vertex}, std::vector<ShaderSource>{fragment}, opts);
+}
+
+BuildResult build_program(const std::vector<ShaderSource>& vertex,
+                          const std::vector<ShaderSource>& fragment, const CompileOptions& opts) {
   std::lock_guard<std::mutex> lock(glslang_mutex());
   ensure_initialized();
   BuildResult r;
-  ParsedStage vs = parse_stage(vertex, ir::Stage::kVertex, opts, r.diagnostics);
-  ParsedStage fs = parse_stage(fragment, ir::Stage::kFragment, opts, r.diagnostics);
-  if (!vs.ok || !fs.ok) {
+  if (vertex.empty() || fragment.empty()) {
+    r.status = BuildResult::Status::kLinkError;
+    r.diagnostics.push_back(Diagnostic{Severity::kError, "", 0, 0,
+                                       "a program needs a vertex and a fragment shader"});
+    return r;
+  }
+  std::vector<ParsedStage> stages;
+  bool parsed = true;
+  for (const ShaderSource& s : vertex) {
+    stages.push_back(parse_stage(s, ir::Stage::kVertex, opts, r.diagnostics));
+    parsed = parsed && stages.back().ok;
+  }
+  for (const ShaderSource& s : fragment) {
+    stages.push_back(parse_stage(s, ir::Stage::kFragment, opts, r.diagnostics));
+    parsed = parsed && stages.back().ok;
+  }
+  if (!parsed) {
     r.status = BuildResult::Status::kCompileError;
     return r;
   }
-  {
-    glslang::TProgram program;
-    program.addShader(vs.shader.get());
-    program.addShader(fs.shader.get());
-    bool linked = program.link(EShMsgDefault);
-    Diagnostics link_diags;
-    parse_info_log(program.getInfoLog(), fragment.name, fragment.text, link_diags);
-    if (!linked) {
-      if (!has_errors(link_diags)) {
-        Diagnostic d;
-        d.file = fragment.name;
-        d.message = "link failed";
-        link_diags.push_back(d);
-      }
-      r.diagnostics.insert(r.diagnostics.end(), link_diags.begin(), link_diags.end());
-      r.status = BuildResult::Status::kLinkError;
-      return r;
-    }
+  const ShaderSource& vmain = vertex.front();
+  const ShaderSource& fmain = fragment.front();
+  // The program owns the merged trees when a stage has several units: keep it alive while
+  // lowering.
+  glslang::TProgram program;
+  for (ParsedStage& p : stages) program.addShader(p.shader.get());
+  bool linked = program.link(EShMsgDefault);
+  Diagnostics link_diags;
+  parse_info_log(program.getInfoLog(), fmain.name, fmain.text, link_diags);
+  // glslang reports a called function without a body even when the call sits in code that
+  // constant folding removes (if (false) f();). fragcheck lowers first and reports the call
+  // only if it survives; the program is linked again without that check's verdict.
+  bool only_missing_bodies = !linked;
+  for (const Diagnostic& d : link_diags)
+    if (d.severity == Severity::kError && d.message.find("No function definition (body) found") == std::string::npos)
+      only_missing_bodies = false;
+  if (only_missing_bodies && program.getIntermediate(EShLangVertex) && program.getIntermediate(EShLangFragment))
+    linked = true;
+  if (!linked) {
+    if (!has_errors(link_diags))
+      link_diags.push_back(Diagnostic{Severity::kError, fmain.name, 0, 0, "link failed"});
+    r.diagnostics.insert(r.diagnostics.end(), link_diags.begin(), link_diags.end());
+    r.status = BuildResult::Status::kLinkError;
+    return r;
   }
-  bool ok = lower_stage(*vs.shader->getIntermediate(), ir::Stage::kVertex, vertex, opts, r.vertex, r.diagnostics);
-  ok = lower_stage(*fs.shader->getIntermediate(), ir::Stage::kFragment, fragment, opts, r.fragment,
-                   r.diagnostics) && ok;
+  glslang::TIntermediate* vi = program.getIntermediate(EShLangVertex);
+  glslang::TIntermediate* fi = program.getIntermediate(EShLangFragment);
+  if (!vi || !fi) {
+    r.status = BuildResult::Status::kLinkError;
+    r.diagnostics.push_back(Diagnostic{Severity::kError, fmain.name, 0, 0, "link produced no stage tree"});
+    return r;
+  }
+  bool link_error = false;
+  bool ok = lower_stage(*vi, ir::Stage::kVertex, vmain, opts, r.vertex, r.diagnostics, &link_error);
+  ok = lower_stage(*fi, ir::Stage::kFragment, fmain, opts, r.fragment, r.diagnostics, &link_error) && ok;
   if (!ok) {
-    r.status = BuildResult::Status::kCompileError;
+    r.status = link_error ? BuildResult::Status::kLinkError : BuildResult::Status::kCompileError;
     return r;
   }
   size_t before = r.diagnostics.size();
-  check_interface(r.vertex, r.fragment, fragment, r.diagnostics);
+  check_interface(r.vertex, r.fragment, fmain, r.diagnostics);
   if (has_errors(Diagnostics(r.diagnostics.begin() + long(before), r.diagnostics.end())))
     r.status = BuildResult::Status::kLinkError;
   return r;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "ir/diagnostic.h"
 #include "ir/module.h"
@@ -45,5 +46,9 @@ StageResult compile_stage(const ShaderSource& src, ir::Stage stage, const Compil
 /// Compile both stages and link them: interface matching, then lowering to IR.
 BuildResult build_program(const ShaderSource& vertex, const ShaderSource& fragment,
                           const CompileOptions& opts);
+/// Desktop GLSL allows several compilation units per stage (one defines main, others define
+/// functions it calls); they are linked into one module per stage.
+BuildResult build_program(const std::vector<ShaderSource>& vertex,
+                          const std::vector<ShaderSource>& fragment, const CompileOptions& opts);
 
 }  // namespace fragcheck::frontend

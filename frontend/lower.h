@@ -23,9 +23,10 @@ namespace fragcheck::frontend {
 
 /// Thrown inside lowering for input the frontend cannot handle; becomes a diagnostic.
 struct LowerError : std::runtime_error {
-  LowerError(const std::string& msg, const glslang::TSourceLoc& l)
-      : std::runtime_error(msg), loc(l) {}
+  LowerError(const std::string& msg, const glslang::TSourceLoc& l, bool link = false)
+      : std::runtime_error(msg), loc(l), link_error(link) {}
   glslang::TSourceLoc loc;
+  bool link_error;  // a program-level error (a called function with no body)
 };
 
 /// A flattened r-value: slot_count(type) registers.
@@ -42,6 +43,8 @@ struct Slot {
   uint32_t range_len = 0;
   ir::Reg index = ir::kNoReg;
   ir::Reg valid = ir::kNoReg;      // bool: inner indices in range (kNoReg = always)
+  /// Dynamic index over registers that are not one range (v.zyx[i]): element k is choices[k].
+  std::vector<ir::Reg> choices;
   bool dynamic() const { return index != ir::kNoReg; }
 };
 
@@ -66,6 +69,8 @@ class Lowerer {
 
   /// Lower the whole stage. Errors are appended to `diags`; returns false on any error.
   bool run(Diagnostics& diags);
+  /// After a failed run(): the error belongs to linking, not compiling.
+  bool failed_at_link() const { return failed_at_link_; }
 
   // ---- lower_decls.cpp
   ir::Type convert_type(const glslang::TType& t, const glslang::TSourceLoc& loc);
@@ -151,6 +156,7 @@ class Lowerer {
   std::map<std::string, glslang::TIntermAggregate*> functions_;
   std::vector<std::string> call_stack_;
   int loop_depth_ = 0;
+  bool failed_at_link_ = false;
 
  public:
   // control-flow helpers used by lower_control.cpp

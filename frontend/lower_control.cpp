@@ -84,6 +84,7 @@ bool Lowerer::run(Diagnostics& diags) {
     frames_.clear();
     return true;
   } catch (const LowerError& e) {
+    failed_at_link_ = e.link_error;
     report(e.what(), e.loc);
   } catch (const InternalError& e) {
     report(e.what(), glslang::TSourceLoc{});
@@ -118,6 +119,12 @@ void Lowerer::statement(TIntermNode* n) {
 }
 
 void Lowerer::if_statement(glslang::TIntermSelection* n) {
+  // A branch that glslang folded to a constant condition is never lowered, so code that can
+  // never run (calls to functions without bodies, say) is left out, as compilers do.
+  if (auto* c = n->getCondition()->getAsConstantUnion()) {
+    statement(c->getConstArray()[0].getBConst() ? n->getTrueBlock() : n->getFalseBlock());
+    return;
+  }
   Value cond = rvalue(n->getCondition());
   set_loc(n->getLoc());
   ir::IfStmt s;
@@ -235,7 +242,8 @@ Value Lowerer::call(glslang::TIntermAggregate* n) {
   std::string name = n->getName().c_str();
   auto it = functions_.find(name);
   std::string plain = name.substr(0, name.find('('));
-  if (it == functions_.end()) fail("function " + plain + " is called but never defined", loc);
+  if (it == functions_.end())
+    throw LowerError("function " + plain + " is called but has no definition", loc, true);
   for (const std::string& s : call_stack_)
     if (s == name) fail("recursive call of " + plain, loc);
   if (call_stack_.size() > 64) fail("function calls nested too deeply", loc);

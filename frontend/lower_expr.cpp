@@ -3,6 +3,8 @@
 // operands broadcast, as GLSL's operator rules say.
 #include <glslang/MachineIndependent/localintermediate.h>
 
+#include <algorithm>
+
 #include "frontend/lower.h"
 #include "ir/check.h"
 
@@ -146,8 +148,16 @@ LValue Lowerer::lvalue(TIntermTyped* n) {
       Reg scaled = stride == 1 ? index
                                : emit(Op::kIMul, ScalarType::kInt, ir::Precision::kHigh, index,
                                       builder_.const_int(int32_t(stride)));
+      if (all_static && !contiguous_regs) {  // a swizzle: pick among its registers
+        for (uint32_t c = 0; c < stride; ++c) {
+          Slot s;
+          s.index = index;
+          for (uint32_t k = 0; k < count; ++k) s.choices.push_back(base.slots[k * stride + c].reg);
+          out.slots.push_back(s);
+        }
+        return out;
+      }
       if (all_static) {
-        if (!contiguous_regs) unsupported("dynamic index into a swizzled l-value", bn->getLoc());
         for (uint32_t c = 0; c < stride; ++c) {
           Slot s;
           s.range_first = base.slots[0].reg;
@@ -189,6 +199,15 @@ Value Lowerer::load(const LValue& lv) {
       v.regs.push_back(s.reg);
       continue;
     }
+    if (!s.choices.empty()) {
+      Reg r = s.choices[0];
+      for (size_t k = 1; k < s.choices.size(); ++k) {
+        Reg is_k = emit(Op::kIEq, ScalarType::kBool, ir::Precision::kNone, s.index, builder_.const_int(int32_t(k)));
+        r = emit(Op::kSelect, m_.regs[r].type, lv.precision, is_k, s.choices[k], r);
+      }
+      v.regs.push_back(r);
+      continue;
+    }
     Reg r = builder_.load_indexed(s.range_first, s.range_len, s.index, lv.precision);
     if (s.valid != ir::kNoReg)
       r = emit(Op::kSelect, m_.regs[r].type, lv.precision, s.valid, r, zero_of(builder_, m_.regs[r].type));
@@ -206,7 +225,10 @@ void Lowerer::store(const LValue& lv, const Value& value) {
   bool overlap = false;
   for (Reg r : v.regs) {
     for (const Slot& s : lv.slots) {
-      if (!s.dynamic() ? s.reg == r : (r >= s.range_first && r < s.range_first + s.range_len)) {
+      bool hit = !s.dynamic() ? s.reg == r
+                 : !s.choices.empty() ? std::find(s.choices.begin(), s.choices.end(), r) != s.choices.end()
+                                      : (r >= s.range_first && r < s.range_first + s.range_len);
+      if (hit) {
         overlap = true;
         break;
       }
@@ -223,6 +245,11 @@ void Lowerer::store(const LValue& lv, const Value& value) {
       if (c == ir::RegClass::kConstant || c == ir::RegClass::kUniform)
         fail("assignment to a read-only variable", glslang::TSourceLoc{});
       builder_.move(s.reg, src);
+    } else if (!s.choices.empty()) {
+      for (size_t c = 0; c < s.choices.size(); ++c) {
+        Reg is_c = emit(Op::kIEq, ScalarType::kBool, ir::Precision::kNone, s.index, builder_.const_int(int32_t(c)));
+        builder_.move(s.choices[c], emit(Op::kSelect, m_.regs[src].type, lv.precision, is_c, src, s.choices[c]));
+      }
     } else {
       builder_.store_indexed(s.range_first, s.range_len, s.index, src, s.valid);
     }
@@ -709,6 +736,10 @@ Value Lowerer::construct(glslang::TIntermAggregate* n) {
 
 Value Lowerer::selection_value(glslang::TIntermSelection* n) {
   const glslang::TSourceLoc& loc = n->getLoc();
+  if (auto* c = n->getCondition()->getAsConstantUnion()) {
+    TIntermTyped* taken = (c->getConstArray()[0].getBConst() ? n->getTrueBlock() : n->getFalseBlock())->getAsTyped();
+    if (taken) return rvalue(taken);
+  }
   Value cond = rvalue(n->getCondition());
   set_loc(loc);
   TIntermTyped* t = n->getTrueBlock()->getAsTyped();
