@@ -52,7 +52,9 @@ void parse_uniform(const char* rest, Command* c) {
     return;
   }
   const std::string& t = u.type;
-  auto digit = [&](size_t i) { return i < t.size() && t[i] >= '2' && t[i] <= '4' ? t[i] - '0' : 0; };
+  auto digit = [&](size_t i) {
+    return i < t.size() && t[i] >= '2' && t[i] <= '4' ? t[i] - '0' : 0;
+  };
   auto unsupported = [&](const char* what) {
     c->kind = Command::Kind::kUnsupported;
     c->message = std::string("uniform type ") + t + " (" + what + ")";
@@ -120,22 +122,75 @@ void parse_uniform(const char* rest, Command* c) {
 /// checked after the implemented ones; where the implemented check is an exact sscanf
 /// pattern, a line that fails it falls through to here exactly as in piglit_display.
 const char* const kUnsupportedPrefixes[] = {
-    "active shader program ", "atomic counter", "clip plane ", "color ", "compute ",
-    "draw rect ortho patch ", "draw rect patch ", "draw instanced rect ", "draw arrays instanced ",
-    "draw elements ", "fb ", "blit ", "frustum", "hint", "image texture ", "memory barrier ",
-    "blend barrier", "fbfetch barrier", "viewport indexed ", "probe depth ", "probe stencil",
-    "probe atomic counter", "probe ssbo ", "relative probe rect rgba int ",
-    "relative probe rect rgba uint ", "probe rect rgba int ", "probe rect rgba uint ",
-    "polygon mode ", "shade model flat", "ssbo ", "xfb ", "probe xfb ", "resident ",
-    "texture integer ", "texture miptree ", "texture quads ", "texture junk ", "texture storage ",
-    "texture rgbw 1D", "texture rgbw 3D", "texture rgbw 2DArray", "texture rgbw 1DArray",
-    "texture shadow", "texcoord ", "subuniform ", "parameter ", "patch parameter ",
-    "program binary save restore", "provoking vertex ", "ubo array index ",
-    "block array index ", "block binding ", "block offset ", "block matrix stride",
-    "block row major", "active uniform ", "verify program_query",
-    "verify program_interface_query ", "verify query_object", "vertex attrib ", "newlist ",
-    "endlist", "calllist", "deletelist", "viewport swizzle ", "light ", "blend ",
-    "begin query", "end query",
+    "active shader program ",
+    "atomic counter",
+    "clip plane ",
+    "color ",
+    "compute ",
+    "draw rect ortho patch ",
+    "draw rect patch ",
+    "draw instanced rect ",
+    "draw arrays instanced ",
+    "draw elements ",
+    "fb ",
+    "blit ",
+    "frustum",
+    "hint",
+    "image texture ",
+    "memory barrier ",
+    "blend barrier",
+    "fbfetch barrier",
+    "viewport indexed ",
+    "probe depth ",
+    "probe stencil",
+    "probe atomic counter",
+    "probe ssbo ",
+    "relative probe rect rgba int ",
+    "relative probe rect rgba uint ",
+    "probe rect rgba int ",
+    "probe rect rgba uint ",
+    "polygon mode ",
+    "shade model flat",
+    "ssbo ",
+    "xfb ",
+    "probe xfb ",
+    "resident ",
+    "texture integer ",
+    "texture miptree ",
+    "texture quads ",
+    "texture junk ",
+    "texture storage ",
+    "texture rgbw 1D",
+    "texture rgbw 3D",
+    "texture rgbw 2DArray",
+    "texture rgbw 1DArray",
+    "texture shadow",
+    "texcoord ",
+    "subuniform ",
+    "parameter ",
+    "patch parameter ",
+    "program binary save restore",
+    "provoking vertex ",
+    "ubo array index ",
+    "block array index ",
+    "block binding ",
+    "block offset ",
+    "block matrix stride",
+    "block row major",
+    "active uniform ",
+    "verify program_query",
+    "verify program_interface_query ",
+    "verify query_object",
+    "vertex attrib ",
+    "newlist ",
+    "endlist",
+    "calllist",
+    "deletelist",
+    "viewport swizzle ",
+    "light ",
+    "blend ",
+    "begin query",
+    "end query",
 };
 
 void set_probe(Command* c, ProbeCommand::Region region, bool relative, bool rgba,
@@ -165,27 +220,48 @@ void probe_from_floats(Command* c, const char* rest, ProbeCommand::Region region
 
 const char* command_kind_name(Command::Kind k) {
   switch (k) {
-    case Command::Kind::kClearColor: return "clear color";
-    case Command::Kind::kClearDepth: return "clear depth";
-    case Command::Kind::kClear: return "clear";
-    case Command::Kind::kDrawRect: return "draw rect";
-    case Command::Kind::kDrawArrays: return "draw arrays";
-    case Command::Kind::kOrtho: return "ortho";
-    case Command::Kind::kUniform: return "uniform";
-    case Command::Kind::kTextureRgbw: return "texture rgbw";
-    case Command::Kind::kTextureCheckerboard: return "texture checkerboard";
-    case Command::Kind::kTexParameter: return "texparameter";
-    case Command::Kind::kProbe: return "probe";
-    case Command::Kind::kTolerance: return "tolerance";
-    case Command::Kind::kLinkError: return "link error";
-    case Command::Kind::kLinkSuccess: return "link success";
-    case Command::Kind::kEnable: return "enable";
-    case Command::Kind::kDisable: return "disable";
-    case Command::Kind::kDepthFunc: return "depthfunc";
-    case Command::Kind::kNoop: return "noop";
-    case Command::Kind::kUnsupported: return "unsupported";
-    case Command::Kind::kUnknown: return "unknown";
-    case Command::Kind::kMalformed: return "malformed";
+    case Command::Kind::kClearColor:
+      return "clear color";
+    case Command::Kind::kClearDepth:
+      return "clear depth";
+    case Command::Kind::kClear:
+      return "clear";
+    case Command::Kind::kDrawRect:
+      return "draw rect";
+    case Command::Kind::kDrawArrays:
+      return "draw arrays";
+    case Command::Kind::kOrtho:
+      return "ortho";
+    case Command::Kind::kUniform:
+      return "uniform";
+    case Command::Kind::kTextureRgbw:
+      return "texture rgbw";
+    case Command::Kind::kTextureCheckerboard:
+      return "texture checkerboard";
+    case Command::Kind::kTexParameter:
+      return "texparameter";
+    case Command::Kind::kProbe:
+      return "probe";
+    case Command::Kind::kTolerance:
+      return "tolerance";
+    case Command::Kind::kLinkError:
+      return "link error";
+    case Command::Kind::kLinkSuccess:
+      return "link success";
+    case Command::Kind::kEnable:
+      return "enable";
+    case Command::Kind::kDisable:
+      return "disable";
+    case Command::Kind::kDepthFunc:
+      return "depthfunc";
+    case Command::Kind::kNoop:
+      return "noop";
+    case Command::Kind::kUnsupported:
+      return "unsupported";
+    case Command::Kind::kUnknown:
+      return "unknown";
+    case Command::Kind::kMalformed:
+      return "malformed";
   }
   return "?";
 }
@@ -260,12 +336,11 @@ Command parse_command(std::string_view line_in, int line_no) {
     probe_from_floats(&c, rest, R::kPixel, false, 2);
   } else if (n.clear(), scan(text, "relative probe rgb ( %f , %f ) ( %f , %f , %f )", &n) == 5) {
     set_probe(&c, R::kPixel, true, false, n, 2);
-  } else if (n.clear(), scan(text, "probe rect rgba ( %d , %d , %d , %d ) ( %f , %f , %f , %f )",
-                             &n) == 8) {
-    set_probe(&c, R::kRect, false, true, n, 4);
   } else if (n.clear(),
-             scan(text, "relative probe rect rgb ( %f , %f , %f , %f ) ( %f , %f , %f )", &n) ==
-                 7) {
+             scan(text, "probe rect rgba ( %d , %d , %d , %d ) ( %f , %f , %f , %f )", &n) == 8) {
+    set_probe(&c, R::kRect, false, true, n, 4);
+  } else if (n.clear(), scan(text, "relative probe rect rgb ( %f , %f , %f , %f ) ( %f , %f , %f )",
+                             &n) == 7) {
     set_probe(&c, R::kRect, true, false, n, 4);
   } else if (n.clear(), scan(text,
                              "relative probe rect rgba ( %f , %f , %f , %f ) "

@@ -43,8 +43,8 @@ bool parse_compare(const char* s, Compare* out, const char** rest) {
     const char* text;
     Compare op;
   } kOps[] = {
-      {"<=", Compare::kLessEqual}, {"<", Compare::kLess},     {">=", Compare::kGreaterEqual},
-      {">", Compare::kGreater},    {"==", Compare::kEqual},   {"!=", Compare::kGreater},
+      {"<=", Compare::kLessEqual}, {"<", Compare::kLess},   {">=", Compare::kGreaterEqual},
+      {">", Compare::kGreater},    {"==", Compare::kEqual}, {"!=", Compare::kGreater},
   };
   for (const auto& op : kOps) {
     if (parse_str(s, op.text, rest)) {
@@ -69,9 +69,12 @@ bool parse_uint10(const char* s, unsigned* out, const char** rest) {
 
 /// The getint_limits table of process_requirement.
 const char* const kLimitNames[] = {
-    "GL_MAX_VERTEX_OUTPUT_COMPONENTS", "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS",
-    "GL_MAX_VERTEX_UNIFORM_COMPONENTS", "GL_MAX_VERTEX_ATTRIBS",
-    "GL_MAX_VARYING_COMPONENTS", "GL_NUM_PROGRAM_BINARY_FORMATS",
+    "GL_MAX_VERTEX_OUTPUT_COMPONENTS",
+    "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS",
+    "GL_MAX_VERTEX_UNIFORM_COMPONENTS",
+    "GL_MAX_VERTEX_ATTRIBS",
+    "GL_MAX_VARYING_COMPONENTS",
+    "GL_NUM_PROGRAM_BINARY_FORMATS",
     "GL_SUBGROUP_SIZE_KHR",
 };
 
@@ -186,8 +189,7 @@ std::optional<Requirement> parse_requirement(const std::string& line, int line_n
   // parse_required_config (the pass before the context exists) also reads these two.
   if (parse_str(s, "SIZE", &p)) {
     uint32_t wh[2] = {0, 0};
-    if (parse_uints(p, wh, 2) != 2 || wh[0] == 0 || wh[1] == 0 || wh[0] > 16384 ||
-        wh[1] > 16384)
+    if (parse_uints(p, wh, 2) != 2 || wh[0] == 0 || wh[1] == 0 || wh[0] > 16384 || wh[1] > 16384)
       return malformed("SIZE needs two positive integers");
     r.kind = Requirement::Kind::kSize;
     r.width = static_cast<int>(wh[0]);
@@ -211,9 +213,9 @@ struct GlTypeInfo {
   int bits;
 };
 const GlTypeInfo kGlTypes[] = {
-    {"byte", true, true, 8},    {"ubyte", true, false, 8}, {"short", true, true, 16},
-    {"ushort", true, false, 16}, {"int", true, true, 32},   {"uint", true, false, 32},
-    {"half", false, true, 16},  {"float", false, true, 32}, {"double", false, true, 64},
+    {"byte", true, true, 8},     {"ubyte", true, false, 8},  {"short", true, true, 16},
+    {"ushort", true, false, 16}, {"int", true, true, 32},    {"uint", true, false, 32},
+    {"half", false, true, 16},   {"float", false, true, 32}, {"double", false, true, 64},
 };
 
 /// GLSL attribute type -> components per vertex; sets *integer, *unsupported.
@@ -271,8 +273,8 @@ void parse_vertex_data(const std::vector<std::pair<int, std::string>>& lines, in
       }
     }
     if (parts.size() < 3 || parts.size() > 4) {
-      errors->push_back({lines[0].first,
-                         "column headers must be name/type/glsltype[/column], got: " + col});
+      errors->push_back(
+          {lines[0].first, "column headers must be name/type/glsltype[/column], got: " + col});
       return;
     }
     c.name = parts[0];
@@ -363,8 +365,8 @@ void parse_vertex_data(const std::vector<std::pair<int, std::string>>& lines, in
           v = strtof_hex(start, &p);
         }
         if (p == start || p == first) {
-          errors->push_back({lines[li].first,
-                             "[vertex data] row has too few values for column " + c.name});
+          errors->push_back(
+              {lines[li].first, "[vertex data] row has too few values for column " + c.name});
           return;
         }
         c.data.push_back(v);
@@ -517,24 +519,36 @@ int scan(std::string_view sv, std::string_view fmt, std::vector<double>* nums,
 
 const char* compare_name(Compare c) {
   switch (c) {
-    case Compare::kEqual: return "==";
-    case Compare::kNotEqual: return "!=";
-    case Compare::kLess: return "<";
-    case Compare::kLessEqual: return "<=";
-    case Compare::kGreater: return ">";
-    case Compare::kGreaterEqual: return ">=";
+    case Compare::kEqual:
+      return "==";
+    case Compare::kNotEqual:
+      return "!=";
+    case Compare::kLess:
+      return "<";
+    case Compare::kLessEqual:
+      return "<=";
+    case Compare::kGreater:
+      return ">";
+    case Compare::kGreaterEqual:
+      return ">=";
   }
   return "?";
 }
 
 bool compare_values(double ref, double value, Compare c) {
   switch (c) {
-    case Compare::kEqual: return value == ref;
-    case Compare::kNotEqual: return value != ref;
-    case Compare::kLess: return value < ref;
-    case Compare::kLessEqual: return value <= ref;
-    case Compare::kGreater: return value > ref;
-    case Compare::kGreaterEqual: return value >= ref;
+    case Compare::kEqual:
+      return value == ref;
+    case Compare::kNotEqual:
+      return value != ref;
+    case Compare::kLess:
+      return value < ref;
+    case Compare::kLessEqual:
+      return value <= ref;
+    case Compare::kGreater:
+      return value > ref;
+    case Compare::kGreaterEqual:
+      return value >= ref;
   }
   return false;
 }
@@ -570,7 +584,13 @@ ShaderTest parse_shader_test(std::string_view text, const std::string& path) {
   t.path = path;
 
   enum class State {
-    kNone, kRequire, kShader, kPassthrough, kIgnored, kUnsupportedText, kVertexData,
+    kNone,
+    kRequire,
+    kShader,
+    kPassthrough,
+    kIgnored,
+    kUnsupportedText,
+    kVertexData,
   };
   static const struct {
     const char* header;
@@ -588,8 +608,7 @@ ShaderTest parse_shader_test(std::string_view text, const std::string& path) {
       {"[tessellation control shader spirv]", State::kIgnored, ShaderStage::kVertex},
       {"[tessellation control shader specializations]", State::kIgnored, ShaderStage::kVertex},
       {"[tessellation evaluation shader spirv]", State::kIgnored, ShaderStage::kVertex},
-      {"[tessellation evaluation shader specializations]", State::kIgnored,
-       ShaderStage::kVertex},
+      {"[tessellation evaluation shader specializations]", State::kIgnored, ShaderStage::kVertex},
       {"[geometry shader spirv]", State::kIgnored, ShaderStage::kVertex},
       {"[geometry shader specializations]", State::kIgnored, ShaderStage::kVertex},
       {"[fragment shader spirv]", State::kIgnored, ShaderStage::kVertex},

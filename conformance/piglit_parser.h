@@ -56,19 +56,19 @@ bool compare_values(double ref, double value, Compare c);
 /// them.
 struct Requirement {
   enum class Kind : uint8_t {
-    kGlVersion,        // GL [CORE] [COMPAT] [ES] <op> M.m      -> version = M*10+m
-    kGlslVersion,      // GLSL [ES] <op> M.mm                  -> version = M*100+mm
-    kExtension,        // GL_foo, or !GL_foo (negated)
-    kLimit,            // GL_MAX_FRAGMENT_UNIFORM_COMPONENTS <op> N and the other getint_limits
-    kIntQuery,         // INT GL_ENUM <op> N
-    kSize,             // SIZE w h
-    kDepthBuffer,      // depthbuffer
-    kSso,              // SSO ENABLED
-    kSeparableProgram, // SEPARABLE PROGRAM ENABLED
-    kSpirv,            // SPIRV YES|ONLY
+    kGlVersion,         // GL [CORE] [COMPAT] [ES] <op> M.m      -> version = M*10+m
+    kGlslVersion,       // GLSL [ES] <op> M.mm                  -> version = M*100+mm
+    kExtension,         // GL_foo, or !GL_foo (negated)
+    kLimit,             // GL_MAX_FRAGMENT_UNIFORM_COMPONENTS <op> N and the other getint_limits
+    kIntQuery,          // INT GL_ENUM <op> N
+    kSize,              // SIZE w h
+    kDepthBuffer,       // depthbuffer
+    kSso,               // SSO ENABLED
+    kSeparableProgram,  // SEPARABLE PROGRAM ENABLED
+    kSpirv,             // SPIRV YES|ONLY
     kIgnoreMissingUniforms,
-    kRlimit,           // rlimit N (address-space limit; irrelevant here)
-    kMalformed,        // a line shader_runner rejects (FAIL when reached); `message` says why
+    kRlimit,     // rlimit N (address-space limit; irrelevant here)
+    kMalformed,  // a line shader_runner rejects (FAIL when reached); `message` says why
   };
   Kind kind = Kind::kMalformed;
   int line = 0;
@@ -80,7 +80,7 @@ struct Requirement {
   bool negated = false;  // !GL_foo
   int64_t value = 0;     // limit / INT comparison value; rlimit
   int width = 0, height = 0;
-  std::string message;   // kMalformed
+  std::string message;  // kMalformed
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -119,13 +119,13 @@ std::string inject_version(const std::string& text, int glsl_version, bool es);
 /// `name/GLTYPE/count`.
 struct VertexColumn {
   std::string name;
-  int array_index = -1;    // name[index]; -1 when absent
-  std::string gl_type;     // byte ubyte short ushort int uint half float double
-  std::string glsl_type;   // float vec3 ivec2 mat4 ... or the legacy count ("2")
-  int components = 0;      // numbers per vertex in this column
-  bool integer = false;    // integer GLSL type (glVertexAttribIPointer)
-  int matrix_column = -1;  // /matrixcolumn suffix; -1 when absent
-  std::vector<float> data; // rows * components, integers converted to float
+  int array_index = -1;     // name[index]; -1 when absent
+  std::string gl_type;      // byte ubyte short ushort int uint half float double
+  std::string glsl_type;    // float vec3 ivec2 mat4 ... or the legacy count ("2")
+  int components = 0;       // numbers per vertex in this column
+  bool integer = false;     // integer GLSL type (glVertexAttribIPointer)
+  int matrix_column = -1;   // /matrixcolumn suffix; -1 when absent
+  std::vector<float> data;  // rows * components, integers converted to float
 };
 
 struct VertexData {
@@ -146,8 +146,8 @@ struct UniformCommand {
   std::string type;  // as written ("vec4", "mat2x3", "int", ...)
   std::string name;  // as written ("x", "arr[2]", "s.f")
   Base base = Base::kFloat;
-  int columns = 1;   // matrices: column count; otherwise 1
-  int rows = 1;      // vector size / matrix rows; 1 for scalars
+  int columns = 1;  // matrices: column count; otherwise 1
+  int rows = 1;     // vector size / matrix rows; 1 for scalars
   /// columns*rows numbers, column-major for matrices. Floats are binary32 values, ints int32,
   /// uints uint32, all held exactly in a double.
   std::vector<double> values;
@@ -170,27 +170,27 @@ struct ProbeCommand {
 
 struct Command {
   enum class Kind : uint8_t {
-    kClearColor,     // f[0..3]
-    kClearDepth,     // f[0]
+    kClearColor,  // f[0..3]
+    kClearDepth,  // f[0]
     kClear,
-    kDrawRect,       // rect_mode, f[0..3] (+ f[4..7] texcoords for kTex)
-    kDrawArrays,     // word = mode ("GL_TRIANGLE_FAN"), ints[0] = first, ints[1] = count
-    kOrtho,          // has_args: f[0..3] = l r b t; otherwise ortho(0, W, 0, H)
-    kUniform,        // uniform
-    kTextureRgbw,    // ints: unit, w, h; word = internal format ("" = GL_RGBA)
+    kDrawRect,             // rect_mode, f[0..3] (+ f[4..7] texcoords for kTex)
+    kDrawArrays,           // word = mode ("GL_TRIANGLE_FAN"), ints[0] = first, ints[1] = count
+    kOrtho,                // has_args: f[0..3] = l r b t; otherwise ortho(0, W, 0, H)
+    kUniform,              // uniform
+    kTextureRgbw,          // ints: unit, w, h; word = internal format ("" = GL_RGBA)
     kTextureCheckerboard,  // ints: unit, level, w, h; color1, color2
-    kTexParameter,   // word = target, word2 = param, word3 = value (first word only)
-    kProbe,          // probe
-    kTolerance,      // f[0..float_count-1]
+    kTexParameter,         // word = target, word2 = param, word3 = value (first word only)
+    kProbe,                // probe
+    kTolerance,            // f[0..float_count-1]
     kLinkError,
     kLinkSuccess,
-    kEnable,         // word = capability
+    kEnable,  // word = capability
     kDisable,
-    kDepthFunc,      // word = function
-    kNoop,           // a command with no effect here (`shade model smooth`, the default)
-    kUnsupported,    // a shader_runner command this runner does not implement -> SKIP
-    kUnknown,        // not a shader_runner command -> FAIL, as shader_runner does
-    kMalformed,      // a command shader_runner would reject -> FAIL
+    kDepthFunc,    // word = function
+    kNoop,         // a command with no effect here (`shade model smooth`, the default)
+    kUnsupported,  // a shader_runner command this runner does not implement -> SKIP
+    kUnknown,      // not a shader_runner command -> FAIL, as shader_runner does
+    kMalformed,    // a command shader_runner would reject -> FAIL
   };
   enum class RectMode : uint8_t { kNdc, kOrtho, kTex };
 

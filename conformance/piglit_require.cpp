@@ -8,8 +8,7 @@ namespace fragcheck::conformance::piglit {
 namespace {
 
 std::string gl_version_name(bool es, int v) {
-  return std::string(es ? "GL ES " : "GL ") + std::to_string(v / 10) + "." +
-         std::to_string(v % 10);
+  return std::string(es ? "GL ES " : "GL ") + std::to_string(v / 10) + "." + std::to_string(v % 10);
 }
 
 std::string glsl_version_name(bool es, int v) {
@@ -148,8 +147,7 @@ RequireResult check_requirements(const ShaderTest& test, TestConfig* config) {
       case Kind::kLimit:
       case Kind::kIntQuery: {
         const int64_t* v = caps.integer(r.name);
-        if (!v)
-          return finish(Status::kSkip, r.line, "INT query of " + r.name + " is not emulated");
+        if (!v) return finish(Status::kSkip, r.line, "INT query of " + r.name + " is not emulated");
         if (!compare_values(static_cast<double>(r.value), static_cast<double>(*v), r.op))
           return finish(Status::kSkip, r.line,
                         "requires " + r.name + " " + compare_name(r.op) + " " +

@@ -7,11 +7,11 @@
 // - FAIL -> kFail, SKIP -> kSkip. As in shader_runner, a failing line does not stop the
 //   script and the last non-PASS line decides (A.8); a SKIP, and the errors shader_runner
 //   reports with piglit_report_result (unknown command, missing uniform, ...), stop at once.
-// - Features shader_runner has but this runner does not (a known command, section or GL
-//   state it does not emulate) skip with the feature as the reason, so that a skip never
-//   hides a wrong result. Not-a-piglit-command still fails, as upstream.
+// - Features shader_runner has but this runner does not emulate (a known command, section
+//   or GL state) skip with the feature as the reason: a skip is better than a verdict that
+//   may be wrong. A line that is not a piglit command at all still fails, as upstream.
 //
-// Approximations, all recorded as notes in the result:
+// Approximations (the first two are also noted in the result):
 // - The desktop checkerboard texture uses CLAMP_TO_BORDER with a red border upstream;
 //   interp::Texture2D has no border mode, so CLAMP_TO_EDGE stands in (they differ only for
 //   coordinates outside [0,1), e.g. s == 1.0 exactly with NEAREST).
@@ -22,7 +22,6 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -34,6 +33,7 @@
 #include "conformance/case_result.h"
 #include "conformance/piglit_parser.h"
 #include "conformance/piglit_require.h"
+#include "conformance/piglit_util.h"
 #include "frontend/frontend.h"
 #include "interp/framebuffer.h"
 #include "interp/program.h"
@@ -52,73 +52,6 @@ using namespace piglit;
 static_assert(kEmulatedTextureUnits <= interp::kMaxTextureUnits,
               "the emulated GL reports more texture units than the renderer has");
 
-using Mat4 = std::array<float, 16>;  // column-major, as GL stores matrices
-
-Mat4 identity4() {
-  Mat4 m{};
-  m[0] = m[5] = m[10] = m[15] = 1.0f;
-  return m;
-}
-
-/// Mesa's _math_matrix_ortho, in float as Mesa computes it.
-Mat4 ortho_matrix(float l, float r, float b, float t, float n, float f) {
-  Mat4 m{};
-  m[0] = 2.0f / (r - l);
-  m[5] = 2.0f / (t - b);
-  m[10] = -2.0f / (f - n);
-  m[12] = -(r + l) / (r - l);
-  m[13] = -(t + b) / (t - b);
-  m[14] = -(f + n) / (f - n);
-  m[15] = 1.0f;
-  return m;
-}
-
-Mat4 multiply(const Mat4& a, const Mat4& b) {
-  Mat4 m{};
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) {
-      float s = 0;
-      for (int k = 0; k < 4; ++k) s += a[k * 4 + r] * b[c * 4 + k];
-      m[c * 4 + r] = s;
-    }
-  return m;
-}
-
-Mat4 transpose(const Mat4& a) {
-  Mat4 m{};
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) m[r * 4 + c] = a[c * 4 + r];
-  return m;
-}
-
-/// Gauss-Jordan in double; a singular matrix gives zeros (GL leaves inverses undefined).
-Mat4 inverse(const Mat4& a) {
-  double m[4][8];
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) {
-      m[r][c] = a[c * 4 + r];
-      m[r][c + 4] = r == c ? 1.0 : 0.0;
-    }
-  for (int col = 0; col < 4; ++col) {
-    int piv = col;
-    for (int r = col + 1; r < 4; ++r)
-      if (std::fabs(m[r][col]) > std::fabs(m[piv][col])) piv = r;
-    if (m[piv][col] == 0.0) return Mat4{};
-    std::swap(m[piv], m[col]);
-    const double d = m[col][col];
-    for (double& x : m[col]) x /= d;
-    for (int r = 0; r < 4; ++r) {
-      if (r == col) continue;
-      const double f = m[r][col];
-      for (int c = 0; c < 8; ++c) m[r][c] -= f * m[col][c];
-    }
-  }
-  Mat4 out{};
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) out[c * 4 + r] = static_cast<float>(m[r][c + 4]);
-  return out;
-}
-
 std::string fmt_float(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -132,19 +65,6 @@ std::string fmt_tuple(const T* v, int n) {
   return s + ")";
 }
 
-/// C's (GLubyte) cast of a float as x86 code performs it: truncate to int32, keep the low
-/// byte. shader_runner relies on this for expected values (A.7); in range it is truncation.
-uint8_t c_ubyte_cast(double v) {
-  if (!(v > -2147483648.0 && v < 2147483648.0)) return 0;
-  return static_cast<uint8_t>(static_cast<uint32_t>(static_cast<int32_t>(v)));
-}
-
-/// C's (int) cast of a float as x86 performs it (out of range gives INT_MIN), without UB.
-int c_int_cast(float v) {
-  if (!(v > -2147483648.0f && v < 2147483648.0f)) return INT32_MIN;
-  return static_cast<int>(v);
-}
-
 enum class LineStatus : uint8_t { kPass, kFail, kWarn, kSkip };
 
 /// The result of one [test] line. `fatal` marks shader_runner's piglit_report_result calls,
@@ -156,7 +76,9 @@ struct LineResult {
 };
 
 LineResult pass() { return {}; }
-LineResult fail(std::string m, bool fatal = false) { return {LineStatus::kFail, std::move(m), fatal}; }
+LineResult fail(std::string m, bool fatal = false) {
+  return {LineStatus::kFail, std::move(m), fatal};
+}
 LineResult skip(std::string m) { return {LineStatus::kSkip, std::move(m), true}; }
 
 /// The default ("current") value of a vertex input without an array: GL's initial current
@@ -164,7 +86,6 @@ LineResult skip(std::string m) { return {LineStatus::kSkip, std::move(m), true};
 std::array<float, 4> current_attribute(const std::string& name) {
   if (name == "gl_Color") return {1, 1, 1, 1};
   if (name == "gl_Normal") return {0, 0, 1, 1};
-  if (name == "gl_FogCoord") return {0, 0, 0, 1};
   return {0, 0, 0, 1};
 }
 
@@ -250,7 +171,8 @@ std::string fixed_function_vertex_shader(const std::string& fs) {
     }
     pos = eol + 1;
   }
-  std::string s = version + "void main()\n{\n  gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;\n";
+  std::string s =
+      version + "void main()\n{\n  gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;\n";
   if (fs.find("gl_Color") != std::string::npos) s += "  gl_FrontColor = gl_Color;\n";
   if (fs.find("gl_SecondaryColor") != std::string::npos)
     s += "  gl_FrontSecondaryColor = gl_SecondaryColor;\n";
@@ -260,25 +182,13 @@ std::string fixed_function_vertex_shader(const std::string& fs) {
 }
 
 LineResult Runner::build() {
-  const ShaderSection* vs = nullptr;
-  const ShaderSection* fs = nullptr;
-  int nvs = 0, nfs = 0;
-  for (const auto& s : t_.shaders) {
-    if (s.stage == ShaderStage::kVertex) {
-      vs = &s;
-      ++nvs;
-    } else {
-      fs = &s;
-      ++nfs;
-    }
-  }
-  if (nvs == 0 && nfs == 0) return pass();  // no program at all (link_and_use_shaders)
+  std::vector<const ShaderSection*> vss, fss;
+  for (const auto& s : t_.shaders) (s.stage == ShaderStage::kVertex ? vss : fss).push_back(&s);
+  if (vss.empty() && fss.empty()) return pass();  // no program at all (link_and_use_shaders)
   // compile_glsl checks this before compiling anything.
   if (cfg_.glsl_version == 0) return fail("GLSL version requirement missing", true);
-  if (nvs > 1 || nfs > 1)
-    return skip("several shaders per stage (" + std::to_string(nvs) + " vertex, " +
-                std::to_string(nfs) + " fragment): frontend::build_program links one of each");
-  if (nfs == 0) return skip("no [fragment shader]: fixed-function fragment processing is not emulated");
+  if (fss.empty())
+    return skip("no [fragment shader]: fixed-function fragment processing is not emulated");
 
   frontend::CompileOptions options;
   // Only used when a "#version " substring sits in a comment while the directive is absent.
@@ -290,39 +200,59 @@ LineResult Runner::build() {
     int first_line = 0;  // file line of the section text's first line; 0 = generated text
     bool injected = false;
   };
+  int unit = 0;
   auto make_src = [&](const ShaderSection& s, const char* what) {
     Src src;
     src.source.text = inject_version(s.text, cfg_.glsl_version, cfg_.glsl_es);
     src.injected = src.source.text.size() != s.text.size();
-    src.source.name = t_.path + " " + what;
+    // Each unit gets its own name so diagnostics map back to its section's lines.
+    src.source.name = t_.path + " " + what + (unit++ ? " #" + std::to_string(unit) : "");
     src.first_line = s.passthrough ? 0 : s.line + 1;
     return src;
   };
-  Src fsrc = make_src(*fs, "[fragment shader]");
-  Src vsrc;
-  if (vs) {
-    vsrc = make_src(*vs, vs->passthrough ? "[vertex shader passthrough]" : "[vertex shader]");
-  } else if (cfg_.es) {
-    // GLES has no fixed-function vertex stage: the program does not link.
-    link_ok_ = false;
-    link_log_ = "no vertex shader (GLES programs need one)";
-    return pass();
-  } else {
-    vsrc.source.text = fixed_function_vertex_shader(fs->text);
-    if (vsrc.source.text.find("#version") == std::string::npos)
-      vsrc.source.text = inject_version(vsrc.source.text, cfg_.glsl_version, cfg_.glsl_es);
-    vsrc.source.name = t_.path + " (fixed-function vertex stage)";
-    notes_.push_back("no [vertex shader]: fixed-function vertex processing emulated by a generated shader");
+  std::vector<Src> vsrcs, fsrcs;
+  for (const ShaderSection* f : fss) fsrcs.push_back(make_src(*f, "[fragment shader]"));
+  for (const ShaderSection* v : vss)
+    vsrcs.push_back(make_src(*v, v->passthrough ? "[vertex shader passthrough]" : "[vertex shader]"));
+  if (vss.empty()) {
+    if (cfg_.es) {
+      // GLES has no fixed-function vertex stage: the program does not link.
+      link_ok_ = false;
+      link_log_ = "no vertex shader (GLES programs need one)";
+      return pass();
+    }
+    std::string all_fs;
+    for (const ShaderSection* f : fss) all_fs += f->text + "\n";
+    Src gen;
+    gen.source.text = fixed_function_vertex_shader(all_fs);
+    if (gen.source.text.find("#version") == std::string::npos)
+      gen.source.text = inject_version(gen.source.text, cfg_.glsl_version, cfg_.glsl_es);
+    gen.source.name = t_.path + " (fixed-function vertex stage)";
+    vsrcs.push_back(gen);
+    notes_.push_back(
+        "no [vertex shader]: fixed-function vertex processing emulated by a generated shader");
   }
+  // The unit that defines main() goes first: the frontend names the stage after it.
+  auto main_first = [](std::vector<Src>& v) {
+    std::stable_partition(v.begin(), v.end(), [](const Src& s) {
+      return s.source.text.find("main") != std::string::npos;
+    });
+  };
+  main_first(vsrcs);
+  main_first(fsrcs);
+  std::vector<frontend::ShaderSource> vlist, flist;
+  for (const Src& s : vsrcs) vlist.push_back(s.source);
+  for (const Src& s : fsrcs) flist.push_back(s.source);
 
-  frontend::BuildResult br = frontend::build_program(vsrc.source, fsrc.source, options);
+  frontend::BuildResult br = frontend::build_program(vlist, flist, options);
   // Point diagnostics at lines of the .shader_test file.
   for (auto& d : br.diagnostics) {
-    for (const Src* s : {&vsrc, &fsrc}) {
-      if (d.file != s->source.name || s->first_line == 0 || d.line <= 0) continue;
-      d.line = s->first_line + d.line - 1 - (s->injected ? 1 : 0);
-      d.file = t_.path;
-    }
+    for (const std::vector<Src>* list : {&vsrcs, &fsrcs})
+      for (const Src& s : *list) {
+        if (d.file != s.source.name || s.first_line == 0 || d.line <= 0) continue;
+        d.line = s.first_line + d.line - 1 - (s.injected ? 1 : 0);
+        d.file = t_.path;
+      }
   }
   const std::string log = format_diagnostics(br.diagnostics);
   switch (br.status) {
@@ -365,8 +295,9 @@ void Runner::plan_attributes() {
         position_attr_ = user[0];
         position_note_ = "draw rect positions go to '" + user[0] + "' (attribute location 0)";
       } else if (user.size() > 1) {
-        position_problem_ = "GLES draw rect with several attributes and no piglit_vertex "
-                            "(their locations are implementation-chosen)";
+        position_problem_ =
+            "GLES draw rect with several attributes and no piglit_vertex "
+            "(their locations are implementation-chosen)";
       }
     }
   } else {
@@ -510,9 +441,18 @@ LineResult Runner::draw_rect(const Command& c) {
 
 LineResult Runner::draw_arrays(const Command& c) {
   static const char* const kUnsupportedModes[] = {
-      "GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_QUADS", "GL_QUAD_STRIP",
-      "GL_POLYGON", "GL_LINES_ADJACENCY", "GL_LINE_STRIP_ADJACENCY", "GL_TRIANGLES_ADJACENCY",
-      "GL_TRIANGLE_STRIP_ADJACENCY", "GL_PATCHES",
+      "GL_POINTS",
+      "GL_LINES",
+      "GL_LINE_STRIP",
+      "GL_LINE_LOOP",
+      "GL_QUADS",
+      "GL_QUAD_STRIP",
+      "GL_POLYGON",
+      "GL_LINES_ADJACENCY",
+      "GL_LINE_STRIP_ADJACENCY",
+      "GL_TRIANGLES_ADJACENCY",
+      "GL_TRIANGLE_STRIP_ADJACENCY",
+      "GL_PATCHES",
   };
   interp::Topology topo;
   if (c.word == "GL_TRIANGLES") {
@@ -523,7 +463,8 @@ LineResult Runner::draw_arrays(const Command& c) {
     topo = interp::Topology::kTriangleFan;
   } else {
     for (const char* m : kUnsupportedModes)
-      if (c.word == m) return skip("primitive mode " + c.word + " is not supported by the renderer");
+      if (c.word == m)
+        return skip("primitive mode " + c.word + " is not supported by the renderer");
     return fail("unknown drawing mode " + c.word, true);
   }
   if (!program_in_use()) return fail(not_linked());
@@ -549,8 +490,9 @@ LineResult Runner::draw_arrays(const Command& c) {
 LineResult Runner::set_uniform(const Command& c) {
   const UniformCommand& u = c.uniform;
   // glGetUniformLocation fails without a linked program, and for gl_* names.
-  const ir::Type* leaf = link_ok_ && u.name.rfind("gl_", 0) != 0 ? uniforms_->leaf_type(u.name)
-                                                                 : nullptr;
+  const ir::Type* leaf =
+      link_ok_ && u.name.rfind("gl_", 0) != 0 ? uniforms_->leaf_type(u.name) : nullptr;
+  if (leaf && leaf->is_struct()) leaf = nullptr;  // a struct has no location of its own
   if (!leaf) {
     // With ignore_missing_uniforms only program_must_be_in_use's verdict remains.
     if (cfg_.ignore_missing_uniforms) return link_ok_ ? pass() : fail(not_linked());
@@ -571,10 +513,18 @@ LineResult Runner::set_uniform(const Command& c) {
     const int n = leaf->is_scalar() ? 1 : leaf->rows;
     const bool shape = u.columns == 1 && u.rows == n;
     switch (leaf->scalar) {
-      case ir::ScalarType::kFloat: ok = shape && u.base == B::kFloat; break;
-      case ir::ScalarType::kInt: ok = shape && u.base == B::kInt; break;
-      case ir::ScalarType::kUint: ok = shape && u.base == B::kUint; break;
-      case ir::ScalarType::kBool: ok = shape; break;
+      case ir::ScalarType::kFloat:
+        ok = shape && u.base == B::kFloat;
+        break;
+      case ir::ScalarType::kInt:
+        ok = shape && u.base == B::kInt;
+        break;
+      case ir::ScalarType::kUint:
+        ok = shape && u.base == B::kUint;
+        break;
+      case ir::ScalarType::kBool:
+        ok = shape;
+        break;
     }
   }
   if (!ok) {
@@ -607,23 +557,9 @@ LineResult Runner::texture_rgbw(const Command& c) {
   } else {
     return skip("texture rgbw internal format " + f + " is not emulated");
   }
-  std::vector<uint8_t> bytes(static_cast<size_t>(w) * h * 4);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      // piglit_rgbw_image: red bottom-left, green bottom-right, blue top-left, white top-right.
-      const bool left = x < w / 2, bottom = y < h / 2;
-      float rgb[3] = {0, 0, 0};
-      if (left && bottom) rgb[0] = 1;
-      else if (bottom) rgb[1] = 1;
-      else if (left) rgb[2] = 1;
-      else rgb[0] = rgb[1] = rgb[2] = 1;
-      uint8_t* p = &bytes[(static_cast<size_t>(y) * w + x) * 4];
-      p[0] = rgb[0] ? 255 : 0;
-      p[1] = keep_g && rgb[1] ? 255 : 0;
-      p[2] = keep_b && rgb[2] ? 255 : 0;
-      p[3] = 255;
-    }
-  auto tex = std::make_unique<interp::Texture2D>(interp::Texture2D::from_unorm8(w, h, 4, bytes.data()));
+  const std::vector<uint8_t> bytes = rgbw_image(w, h, keep_g, keep_b);
+  auto tex =
+      std::make_unique<interp::Texture2D>(interp::Texture2D::from_unorm8(w, h, 4, bytes.data()));
   tex->sampler.min_filter = tex->sampler.mag_filter = interp::Filter::kNearest;
   tex->sampler.wrap_s = tex->sampler.wrap_t = interp::Wrap::kClampToEdge;
   textures_[unit] = std::move(tex);
@@ -636,7 +572,8 @@ LineResult Runner::texture_checkerboard(const Command& c) {
   if (unit < 0 || unit >= kEmulatedTextureUnits)
     return fail("invalid texture index " + std::to_string(unit), true);
   if (level != 0)
-    return skip("checkerboard texture level " + std::to_string(level) + " (only level 0 is emulated)");
+    return skip("checkerboard texture level " + std::to_string(level) +
+                " (only level 0 is emulated)");
   // Upstream divides by W/2 and H/2: a 1-texel side is a division by zero (a crash).
   if (w < 2 || h < 2 || w > interp::kMaxTextureSize || h > interp::kMaxTextureSize)
     return fail("invalid checkerboard size " + std::to_string(w) + "x" + std::to_string(h), true);
@@ -650,14 +587,9 @@ LineResult Runner::texture_checkerboard(const Command& c) {
     c1[k] = to_byte(c.color1[k]);
     c2[k] = to_byte(c.color2[k]);
   }
-  const int tw = w / 2, th = h / 2;
-  std::vector<uint8_t> bytes(static_cast<size_t>(w) * h * 4);
-  for (int i = 0; i < h; ++i)
-    for (int j = 0; j < w; ++j) {
-      const auto& col = ((i / th) + (j / tw)) % 2 == 0 ? c1 : c2;
-      std::copy(col.begin(), col.end(), &bytes[(static_cast<size_t>(i) * w + j) * 4]);
-    }
-  auto tex = std::make_unique<interp::Texture2D>(interp::Texture2D::from_unorm8(w, h, 4, bytes.data()));
+  const std::vector<uint8_t> bytes = checkerboard_image(w, h, c1, c2);
+  auto tex =
+      std::make_unique<interp::Texture2D>(interp::Texture2D::from_unorm8(w, h, 4, bytes.data()));
   tex->sampler.min_filter = tex->sampler.mag_filter = interp::Filter::kNearest;
   tex->sampler.wrap_s = tex->sampler.wrap_t = interp::Wrap::kClampToEdge;
   if (!cfg_.es)
@@ -690,8 +622,8 @@ LineResult Runner::tex_parameter(const Command& c) {
     if (tex && param == "wrap_t") tex->sampler.wrap_t = w;
     return pass();  // wrap_r has no effect on a 2D texture
   }
-  static const char* const kKnown[] = {"compare_func", "depth_mode", "swizzle_r", "lod_bias",
-                                       "max_level", "base_level", "border_color"};
+  static const char* const kKnown[] = {"compare_func", "depth_mode", "swizzle_r",   "lod_bias",
+                                       "max_level",    "base_level", "border_color"};
   for (const char* k : kKnown)
     if (param == k) return skip("texparameter " + param + " is not emulated");
   return fail("unknown texparameter " + param, true);
@@ -699,9 +631,8 @@ LineResult Runner::tex_parameter(const Command& c) {
 
 LineResult Runner::probe_pixel(int x, int y, const float* expected, int n) {
   if (x < 0 || y < 0 || x >= fb_.width || y >= fb_.height)
-    return fail("probe at (" + std::to_string(x) + "," + std::to_string(y) +
-                ") is outside the " + std::to_string(fb_.width) + "x" + std::to_string(fb_.height) +
-                " framebuffer");
+    return fail("probe at (" + std::to_string(x) + "," + std::to_string(y) + ") is outside the " +
+                std::to_string(fb_.width) + "x" + std::to_string(fb_.height) + " framebuffer");
   // Both the desktop float readback and the GLES byte readback give byte/255 (A.7).
   const auto px = fb_.rgba8(x, y);
   float obs[4];
@@ -738,8 +669,8 @@ LineResult Runner::probe_rect(int x, int y, int w, int h, const float* expected,
           const uint8_t* pb = px.data();
           return fail("probe at (" + std::to_string(x + i) + "," + std::to_string(y + j) +
                       ") expected " + fmt_tuple(expected, n) + " observed " + fmt_tuple(obs, n) +
-                      " [bytes: expected " + fmt_tuple(exp_b, n) + " observed " +
-                      fmt_tuple(pb, n) + " tolerance " + fmt_tuple(tol_b, n) + "]");
+                      " [bytes: expected " + fmt_tuple(exp_b, n) + " observed " + fmt_tuple(pb, n) +
+                      " tolerance " + fmt_tuple(tol_b, n) + "]");
         }
       }
     return pass();
@@ -809,10 +740,9 @@ LineResult Runner::execute(const Command& c) {
       return draw_arrays(c);
     case K::kOrtho:
       if (cfg_.es) return skip("ortho is a desktop-only helper (GLES builds skip it)");
-      projection_ = c.has_args
-                        ? ortho_matrix(c.f[0], c.f[1], c.f[2], c.f[3], -1, 1)
-                        : ortho_matrix(0, static_cast<float>(cfg_.width), 0,
-                                       static_cast<float>(cfg_.height), -1, 1);
+      projection_ = c.has_args ? ortho_matrix(c.f[0], c.f[1], c.f[2], c.f[3], -1, 1)
+                               : ortho_matrix(0, static_cast<float>(cfg_.width), 0,
+                                              static_cast<float>(cfg_.height), -1, 1);
       modelview_ = identity4();
       return pass();
     case K::kUniform:
@@ -863,9 +793,14 @@ void Runner::run(CaseResult* out) {
     for (const auto& n : notes_) reason += (reason.empty() ? "" : "\n") + ("note: " + n);
     out->reason = std::move(reason);
   };
+  // A float RGBA framebuffer of this size is already 256 MiB; larger windows are refused
+  // rather than risking the process.
+  if (int64_t{cfg_.width} * cfg_.height > int64_t{4096} * 4096)
+    return finish(Outcome::kSkip, "window size " + std::to_string(cfg_.width) + "x" +
+                                      std::to_string(cfg_.height) + " is larger than emulated");
   for (const auto& s : t_.unsupported_sections)
-    return finish(Outcome::kSkip, "line " + std::to_string(s.line) + ": section " + s.header +
-                                      " is not supported");
+    return finish(Outcome::kSkip,
+                  "line " + std::to_string(s.line) + ": section " + s.header + " is not supported");
   if (t_.vertex_data && !t_.vertex_data->unsupported.empty())
     return finish(Outcome::kSkip, "line " + std::to_string(t_.vertex_data->line) + ": " +
                                       t_.vertex_data->unsupported);
@@ -906,7 +841,8 @@ void Runner::run(CaseResult* out) {
   std::string reason = failures.front();
   if (failures.size() > 1) {
     reason += "\n" + std::to_string(failures.size()) + " non-passing lines:";
-    for (size_t i = 1; i < failures.size() && i < 20; ++i) reason += "\n  " + failures[i];
+    for (size_t i = 1; i < failures.size() && i < 20; ++i)
+      reason += "\n  " + failures[i].substr(0, failures[i].find('\n'));
   }
   if (full == LineStatus::kWarn) return finish(Outcome::kPass, "WARN: " + reason);
   finish(Outcome::kFail, reason);
@@ -935,15 +871,14 @@ CaseResult run_piglit_file(const std::string& path, const RunOptions& opts) {
     // shader_runner reads [require] line by line before the rest of the file is looked at,
     // so an unmet requirement wins over a structural error further down (except a missing
     // [require] section or an unreadable file, line 0, which fail first).
-    const bool req_first = req.status != RequireResult::Status::kOk &&
-                           (test.errors.empty() || (test.errors[0].line != 0 &&
-                                                    req.line < test.errors[0].line));
+    const bool req_first =
+        req.status != RequireResult::Status::kOk &&
+        (test.errors.empty() || (test.errors[0].line != 0 && req.line < test.errors[0].line));
     if (!test.errors.empty() && !req_first) {
       result.outcome = Outcome::kFail;
       result.reason = test.error_string(0);
     } else if (req.status != RequireResult::Status::kOk) {
-      result.outcome =
-          req.status == RequireResult::Status::kSkip ? Outcome::kSkip : Outcome::kFail;
+      result.outcome = req.status == RequireResult::Status::kSkip ? Outcome::kSkip : Outcome::kFail;
       result.reason = path + ":" + std::to_string(req.line) + ": " + req.reason;
     } else {
       Runner runner(test, config, opts);
@@ -959,8 +894,8 @@ CaseResult run_piglit_file(const std::string& path, const RunOptions& opts) {
     result.outcome = Outcome::kFail;
     result.reason = "unknown exception";
   }
-  result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                  .count();
+  result.ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

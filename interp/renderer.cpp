@@ -285,26 +285,76 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   }
   result.stats.triangles = setup.size();
 
-  // Fragment stage interface.
+  // Fragment stage interface, resolved once: where each input register's value comes from
+  // and where each output register goes.
   const ir::Module& fs = prog.fragment();
-  struct InMap {
-    const ir::InterfaceVar* in;
-    int offset;  // into vertex varyings, -1 when the vertex shader does not write it
+  struct VaryingSlot {
+    ir::Reg reg;
+    uint32_t offset;  // into the vertex varyings
+    enum Mode : uint8_t { kPerspective, kLinear, kFlat } mode;
   };
-  std::vector<InMap> inputs;
+  std::vector<VaryingSlot> varyings;
+  ir::Reg frag_coord = ir::kNoReg, front_facing = ir::kNoReg, point_coord = ir::kNoReg;
+  std::vector<ir::Reg> unwritten;  // inputs the vertex shader does not provide: zero
   for (const ir::InterfaceVar& in : fs.inputs) {
+    if (in.first == ir::kNoReg || !in.used) continue;
+    if (in.builtin == ir::Builtin::kFragCoord) frag_coord = in.first;
+    else if (in.builtin == ir::Builtin::kFrontFacing) front_facing = in.first;
+    else if (in.builtin == ir::Builtin::kPointCoord) point_coord = in.first;
+    if (in.builtin != ir::Builtin::kNone) continue;
     int off = -1;
-    if (in.builtin == ir::Builtin::kNone) {
-      for (size_t k = 0; k < io.vs_outputs.size(); ++k) {
-        const ir::InterfaceVar* match = nullptr;
-        for (const ir::InterfaceVar& o : prog.vertex().outputs)
-          if (o.first == io.vs_outputs[k].vs_first) match = &o;
-        if (match && vs_key(match->name) == in.name) off = int(io.vs_outputs[k].offset);
-      }
+    for (const auto& m : io.vs_outputs) {
+      const ir::InterfaceVar* match = nullptr;
+      for (const ir::InterfaceVar& o : prog.vertex().outputs)
+        if (o.first == m.vs_first) match = &o;
+      if (match && vs_key(match->name) == in.name) off = int(m.offset);
     }
-    inputs.push_back({&in, off});
+    for (uint32_t k = 0; k < in.type.slot_count(); ++k) {
+      if (off < 0) {
+        unwritten.push_back(in.first + k);
+        continue;
+      }
+      // Integer varyings are flat by rule (GLSL ES 3.00 §4.3.4); they travel as their bits.
+      bool is_float = in.type.slot_scalar(k) == ir::ScalarType::kFloat;
+      VaryingSlot::Mode mode = !is_float || in.interpolation == ir::Interpolation::kFlat ? VaryingSlot::kFlat
+                               : in.interpolation == ir::Interpolation::kNoPerspective ? VaryingSlot::kLinear
+                                                                                       : VaryingSlot::kPerspective;
+      varyings.push_back({in.first + k, uint32_t(off) + k, mode});
+    }
   }
   int buffers = int(fb.color.size());
+  struct OutputSlot {
+    int buffer;
+    ir::Reg reg[4];
+    ir::ScalarType type[4];
+    uint32_t count;
+  };
+  std::vector<OutputSlot> outputs;
+  ir::Reg frag_depth = ir::kNoReg;
+  for (const ir::InterfaceVar& o : fs.outputs) {
+    if (o.first == ir::kNoReg || !o.used) continue;  // never written: the buffer keeps its value
+    if (o.builtin == ir::Builtin::kFragDepth) {
+      frag_depth = o.first;
+      continue;
+    }
+    int first_buffer = 0, n_buffers = 1;
+    uint32_t per = o.type.is_array() ? o.type.element->slot_count() : o.type.slot_count();
+    if (o.builtin == ir::Builtin::kFragColor) n_buffers = buffers;  // ES 1.00 broadcast
+    else if (o.builtin == ir::Builtin::kFragData) n_buffers = int(o.type.array_size);
+    else {
+      first_buffer = std::max(0, o.location);
+      n_buffers = o.type.is_array() ? int(o.type.array_size) : 1;
+    }
+    for (int bi = 0; bi < n_buffers && first_buffer + bi < buffers; ++bi) {
+      uint32_t base = o.builtin == ir::Builtin::kFragColor ? 0 : uint32_t(bi) * per;
+      OutputSlot slot{first_buffer + bi, {}, {}, std::min<uint32_t>(per, 4)};
+      for (uint32_t k = 0; k < slot.count; ++k) {
+        slot.reg[k] = o.first + base + k;
+        slot.type[k] = o.type.slot_scalar(base + k);
+      }
+      outputs.push_back(slot);
+    }
+  }
 
   int threads = state.threads <= 0 ? int(std::max(1u, std::thread::hardware_concurrency())) : state.threads;
   int tiles_y = (fb.height + 7) / 8;
@@ -312,82 +362,92 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   std::mutex err_mutex;
   std::vector<std::pair<uint64_t, Diagnostic>> errors;
   std::vector<RenderStats> per_thread(static_cast<size_t>(threads));
+  // Pixel offset of each lane inside its 8x8 tile.
+  int lane_x[kLanes], lane_y[kLanes];
+  for (int l = 0; l < kLanes; ++l) {
+    int q = l >> 2, sub = l & 3;
+    lane_x[l] = (q % 4) * 2 + (sub & 1);
+    lane_y[l] = (q / 4) * 2 + (sub >> 1);
+  }
 
   auto worker = [&](int tid) {
     Executor<Fp32Policy> ex(prog.compiled_fragment(), state.budget);
     bind_uniforms(ex, fs, call.uniforms);
     ex.set_textures(&call.textures);
+    for (ir::Reg r : unwritten) std::fill_n(ex.reg(r), kLanes, 0u);
+    if (point_coord != ir::kNoReg) std::fill_n(ex.reg(point_coord), 2 * kLanes, 0u);
     int ty0 = tiles_y * tid / threads, ty1 = tiles_y * (tid + 1) / threads;
+    alignas(64) float b[3][kLanes], pw[3][kLanes], fz[kLanes], fw[kLanes];
     for (size_t ti = 0; ti < setup.size(); ++ti) {
       const Tri& tri = setup[ti];
+      // Edge e is opposite vertex e: E_e(p) = dx (p.y - y0) - dy (p.x - x0), inside when > 0
+      // or when 0 on a top or left edge.
+      int64_t edx[3], edy[3];
+      bool top_left[3];
+      for (int e = 0; e < 3; ++e) {
+        int i0 = (e + 1) % 3, i1 = (e + 2) % 3;
+        edx[e] = tri.x[i1] - tri.x[i0];
+        edy[e] = tri.y[i1] - tri.y[i0];
+        top_left[e] = edy[e] < 0 || (edy[e] == 0 && edx[e] < 0);
+      }
+      if (front_facing != ir::kNoReg) std::fill_n(ex.reg(front_facing), kLanes, tri.front ? 1u : 0u);
       int tminy = std::max(ty0, tri.miny / 8), tmaxy = std::min(ty1 - 1, tri.maxy / 8);
       for (int ty = tminy; ty <= tmaxy; ++ty)
         for (int tx = tri.minx / 8; tx <= tri.maxx / 8; ++tx) {
-          uint64_t cover = 0, quads = 0;
-          float b[3][kLanes];
+          uint64_t cover = 0;
+          int64_t ox = int64_t(tx) * 8 * 256 + 128, oy = int64_t(ty) * 8 * 256 + 128;
+          int64_t e0[3];
+          for (int e = 0; e < 3; ++e) {
+            int i0 = (e + 1) % 3;
+            e0[e] = edx[e] * (oy - tri.y[i0]) - edy[e] * (ox - tri.x[i0]);
+          }
           for (int l = 0; l < kLanes; ++l) {
-            int q = l >> 2, sub = l & 3;
-            int px = tx * 8 + (q % 4) * 2 + (sub & 1), py = ty * 8 + (q / 4) * 2 + (sub >> 1);
-            int64_t sx = int64_t(px) * 256 + 128, sy = int64_t(py) * 256 + 128;
+            int px = tx * 8 + lane_x[l], py = ty * 8 + lane_y[l];
             bool inside = px >= tri.minx && px <= tri.maxx && py >= tri.miny && py <= tri.maxy;
             for (int e = 0; e < 3; ++e) {
-              int i0 = (e + 1) % 3, i1 = (e + 2) % 3;  // edge opposite vertex e
-              int64_t dx = tri.x[i1] - tri.x[i0], dy = tri.y[i1] - tri.y[i0];
-              int64_t ef = dx * (sy - tri.y[i0]) - dy * (sx - tri.x[i0]);
-              bool top_left = dy < 0 || (dy == 0 && dx < 0);
-              if (!(ef > 0 || (ef == 0 && top_left))) inside = false;
+              int64_t ef = e0[e] + edx[e] * 256 * lane_y[l] - edy[e] * 256 * lane_x[l];
+              inside = inside && (ef > 0 || (ef == 0 && top_left[e]));
               b[e][l] = float(double(ef) * tri.inv_area);
             }
-            if (inside) {
-              float z = b[0][l] * tri.z[0] + b[1][l] * tri.z[1] + b[2][l] * tri.z[2];
-              if (z < 0.0f || z > 1.0f) inside = false;
-            }
-            if (inside) cover |= 1ull << l;
+            fz[l] = b[0][l] * tri.z[0] + b[1][l] * tri.z[1] + b[2][l] * tri.z[2];
+            inside = inside && fz[l] >= 0.0f && fz[l] <= 1.0f;  // depth clipping
+            cover |= uint64_t(inside) << l;
           }
           if (!cover) continue;
+          uint64_t quads = 0;
           for (int q = 0; q < 16; ++q)
             if ((cover >> (4 * q)) & 0xf) quads |= 0xfull << (4 * q);
           // Perspective-correct weights for every lane of a live quad (helpers included).
-          float pw[3][kLanes], fz[kLanes], fw[kLanes];
           for (int l = 0; l < kLanes; ++l) {
             float s0 = b[0][l] * tri.inv_w[0], s1 = b[1][l] * tri.inv_w[1], s2 = b[2][l] * tri.inv_w[2];
             float sum = s0 + s1 + s2;
-            pw[0][l] = s0 / sum;
-            pw[1][l] = s1 / sum;
-            pw[2][l] = s2 / sum;
-            fz[l] = b[0][l] * tri.z[0] + b[1][l] * tri.z[1] + b[2][l] * tri.z[2];
+            float inv = 1.0f / sum;
+            pw[0][l] = s0 * inv;
+            pw[1][l] = s1 * inv;
+            pw[2][l] = s2 * inv;
             fw[l] = sum;
           }
-          for (const InMap& im : inputs) {
-            const ir::InterfaceVar& in = *im.in;
-            if (in.first == ir::kNoReg || !in.used) continue;
-            if (in.builtin == ir::Builtin::kFragCoord) {
-              for (int l = 0; l < kLanes; ++l) {
-                int q = l >> 2, sub = l & 3;
-                ex.freg(in.first)[l] = float(tx * 8 + (q % 4) * 2 + (sub & 1)) + 0.5f;
-                ex.freg(in.first + 1)[l] = float(ty * 8 + (q / 4) * 2 + (sub >> 1)) + 0.5f;
-                ex.freg(in.first + 2)[l] = fz[l];
-                ex.freg(in.first + 3)[l] = fw[l];
-              }
-            } else if (in.builtin == ir::Builtin::kFrontFacing) {
-              std::fill_n(ex.reg(in.first), kLanes, tri.front ? 1u : 0u);
-            } else if (in.builtin == ir::Builtin::kPointCoord) {
-              std::fill_n(ex.reg(in.first), 2 * kLanes, 0u);
-            } else if (im.offset >= 0) {
-              for (uint32_t k = 0; k < in.type.slot_count(); ++k) {
-                uint32_t* r = ex.reg(in.first + k);
-                ir::ScalarType st = in.type.slot_scalar(k);
-                bool flat = in.interpolation == ir::Interpolation::kFlat || st != ir::ScalarType::kFloat;
-                for (int l = 0; l < kLanes; ++l) {
-                  float v;
-                  if (flat) v = tri.flat[im.offset + k];
-                  else if (in.interpolation == ir::Interpolation::kNoPerspective)
-                    v = b[0][l] * tri.var[0][im.offset + k] + b[1][l] * tri.var[1][im.offset + k] + b[2][l] * tri.var[2][im.offset + k];
-                  else
-                    v = pw[0][l] * tri.var[0][im.offset + k] + pw[1][l] * tri.var[1][im.offset + k] + pw[2][l] * tri.var[2][im.offset + k];
-                  r[l] = st == ir::ScalarType::kFloat ? std::bit_cast<uint32_t>(v) : std::bit_cast<uint32_t>(v);
-                }
-              }
+          if (frag_coord != ir::kNoReg) {
+            float* fx = ex.freg(frag_coord);
+            float* fy = ex.freg(frag_coord + 1);
+            for (int l = 0; l < kLanes; ++l) {
+              fx[l] = float(tx * 8 + lane_x[l]) + 0.5f;
+              fy[l] = float(ty * 8 + lane_y[l]) + 0.5f;
+            }
+            std::copy_n(fz, kLanes, ex.freg(frag_coord + 2));
+            std::copy_n(fw, kLanes, ex.freg(frag_coord + 3));
+          }
+          for (const VaryingSlot& v : varyings) {
+            float* r = ex.freg(v.reg);
+            float a0 = tri.var[0][v.offset], a1 = tri.var[1][v.offset], a2 = tri.var[2][v.offset];
+            switch (v.mode) {
+              case VaryingSlot::kPerspective:
+                for (int l = 0; l < kLanes; ++l) r[l] = pw[0][l] * a0 + pw[1][l] * a1 + pw[2][l] * a2;
+                break;
+              case VaryingSlot::kLinear:
+                for (int l = 0; l < kLanes; ++l) r[l] = b[0][l] * a0 + b[1][l] * a1 + b[2][l] * a2;
+                break;
+              case VaryingSlot::kFlat: std::fill_n(r, kLanes, tri.flat[v.offset]); break;
             }
           }
           uint64_t live;
@@ -401,39 +461,22 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
           per_thread[size_t(tid)].batches++;
           for (int l = 0; l < kLanes; ++l) {
             if (!((live >> l) & 1)) continue;
-            int q = l >> 2, sub = l & 3;
-            int px = tx * 8 + (q % 4) * 2 + (sub & 1), py = ty * 8 + (q / 4) * 2 + (sub >> 1);
+            int px = tx * 8 + lane_x[l], py = ty * 8 + lane_y[l];
             float z = fz[l];
-            for (const ir::InterfaceVar& o : fs.outputs)
-              if (o.builtin == ir::Builtin::kFragDepth && o.first != ir::kNoReg) z = std::clamp(ex.freg(o.first)[l], 0.0f, 1.0f);
+            if (frag_depth != ir::kNoReg) z = std::clamp(ex.freg(frag_depth)[l], 0.0f, 1.0f);
             float& depth = fb.depth[size_t(py) * fb.width + px];
             if (state.depth_test) {
               if (!(z < depth)) continue;
               if (state.depth_write) depth = z;
             }
             per_thread[size_t(tid)].fragments++;
-            for (const ir::InterfaceVar& o : fs.outputs) {
-              if (o.first == ir::kNoReg || o.builtin == ir::Builtin::kFragDepth) continue;
-              int first_buffer = 0, n_buffers = 1;
-              uint32_t per = o.type.is_array() ? o.type.element->slot_count() : o.type.slot_count();
-              if (o.builtin == ir::Builtin::kFragColor) n_buffers = buffers;
-              else if (o.builtin == ir::Builtin::kFragData) n_buffers = int(o.type.array_size);
-              else {
-                first_buffer = std::max(0, o.location);
-                n_buffers = o.type.is_array() ? int(o.type.array_size) : 1;
-              }
-              for (int bi = 0; bi < n_buffers; ++bi) {
-                int target = first_buffer + bi;
-                if (target >= buffers) break;
-                uint32_t base = o.builtin == ir::Builtin::kFragColor ? 0 : uint32_t(bi) * per;
-                float* dst = fb.pixel(px, py, target);
-                for (uint32_t k = 0; k < per && k < 4; ++k) {
-                  uint32_t bits = ex.reg(o.first + base + k)[l];
-                  ir::ScalarType st = o.type.slot_scalar(base + k);
-                  dst[k] = st == ir::ScalarType::kFloat ? std::bit_cast<float>(bits)
-                           : st == ir::ScalarType::kInt ? float(int32_t(bits))
-                                                        : float(bits);
-                }
+            for (const OutputSlot& o : outputs) {
+              float* dst = fb.pixel(px, py, o.buffer);
+              for (uint32_t k = 0; k < o.count; ++k) {
+                uint32_t bits = ex.reg(o.reg[k])[l];
+                dst[k] = o.type[k] == ir::ScalarType::kFloat ? std::bit_cast<float>(bits)
+                         : o.type[k] == ir::ScalarType::kInt ? float(int32_t(bits))
+                                                             : float(bits);
               }
             }
           }

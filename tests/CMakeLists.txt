@@ -1,8 +1,17 @@
 include(GoogleTest)
-file(GLOB_RECURSE FRAGCHECK_TEST_SOURCES CONFIGURE_DEPENDS */*_test.cpp)
+file(GLOB_RECURSE FRAGCHECK_TEST_SOURCES CONFIGURE_DEPENDS */*_test.cpp support/*.cpp)
 add_executable(fragcheck_tests ${FRAGCHECK_TEST_SOURCES})
 target_link_libraries(fragcheck_tests PRIVATE fragcheck_harness GTest::gtest_main GTest::gmock fragcheck_warnings)
 target_compile_definitions(fragcheck_tests PRIVATE
   FRAGCHECK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FRAGCHECK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 gtest_discover_tests(fragcheck_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The external suites (../shared/conformance), each against its list of expected failures.
+foreach(suite deqp_gles2 deqp_gles3 piglit)
+  add_test(NAME conformance_${suite}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run_suite.sh $<TARGET_FILE:fragcheck>
+            ${CMAKE_SOURCE_DIR}/../shared ${suite}
+            ${CMAKE_CURRENT_SOURCE_DIR}/conformance/expected/${suite}.txt)
+  set_tests_properties(conformance_${suite} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance TIMEOUT 1200)
+endforeach()

@@ -1,4 +1,6 @@
 // Tests for the piglit .shader_test parser and [require] evaluation (no engine involved).
+#include "conformance/piglit_parser.h"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -6,7 +8,6 @@
 #include <filesystem>
 #include <string>
 
-#include "conformance/piglit_parser.h"
 #include "conformance/piglit_require.h"
 
 namespace fragcheck::conformance::piglit {
@@ -182,9 +183,9 @@ TEST(PiglitParser, VertexDataErrors) {
     return parse_shader_test("[require]\nGLSL >= 1.10\n[vertex data]\n" + body, "v");
   };
   EXPECT_FALSE(parse("\npiglit_vertex/float/2\n1 1\n").errors.empty());  // header must be first
-  EXPECT_FALSE(parse("piglit_vertex/float/2\n1\n").errors.empty());     // short row
-  EXPECT_FALSE(parse("piglit_vertex/flot/2\n1 1\n").errors.empty());    // bad GL type
-  EXPECT_FALSE(parse("piglit_vertex/float/5\n1 1\n").errors.empty());   // bad count
+  EXPECT_FALSE(parse("piglit_vertex/float/2\n1\n").errors.empty());      // short row
+  EXPECT_FALSE(parse("piglit_vertex/flot/2\n1 1\n").errors.empty());     // bad GL type
+  EXPECT_FALSE(parse("piglit_vertex/float/5\n1 1\n").errors.empty());    // bad count
   EXPECT_FALSE(parse("piglit_vertex/float/mat4/0\n1 2 3 4\n").vertex_data->unsupported.empty());
   EXPECT_FALSE(parse("0/float/2\n1 1\n").vertex_data->unsupported.empty());
 }
@@ -440,9 +441,9 @@ TEST(PiglitRequire, Outcomes) {
   EXPECT_EQ(require("GL ES >= 3.0\nGLSL ES >= 3.00\n").status, S::kOk);
   EXPECT_EQ(require("GL ES >= 3.1\nGLSL ES >= 3.10\n").status, S::kSkip);
   EXPECT_EQ(require("GL ES >= 2.0\nGLSL >= 1.10\n").status, S::kSkip);  // ES flag differs
-  EXPECT_EQ(require("GLSL ES >= 1.00\n").status, S::kFail);  // GLSL ES without a GL line
-  EXPECT_EQ(require("GLSL <= 1.10\n").status, S::kFail);     // only >= is allowed
-  EXPECT_EQ(require("GLSL >= 1.10 # x\n").status, S::kFail); // trailing text
+  EXPECT_EQ(require("GLSL ES >= 1.00\n").status, S::kFail);             // GLSL ES without a GL line
+  EXPECT_EQ(require("GLSL <= 1.10\n").status, S::kFail);                // only >= is allowed
+  EXPECT_EQ(require("GLSL >= 1.10 # x\n").status, S::kFail);            // trailing text
   EXPECT_EQ(require("GL_ARB_texture_rectangle\n").status, S::kSkip);
   EXPECT_EQ(require("!GL_ARB_texture_rectangle\n").status, S::kOk);
   EXPECT_EQ(require("!GL_ARB_draw_buffers\n").status, S::kSkip);
@@ -478,7 +479,8 @@ TEST(PiglitCorpus, AllSharedFilesParse) {
     EXPECT_TRUE(t.has_require) << t.path;
     EXPECT_FALSE(t.shaders.empty()) << t.path;
     for (const auto& r : t.requirements)
-      EXPECT_NE(r.kind, Requirement::Kind::kMalformed) << t.path << ":" << r.line << ": " << r.message;
+      EXPECT_NE(r.kind, Requirement::Kind::kMalformed)
+          << t.path << ":" << r.line << ": " << r.message;
     for (const auto& c : t.commands)
       EXPECT_TRUE(c.kind != Kind::kUnknown && c.kind != Kind::kMalformed)
           << t.path << ":" << c.line << ": " << c.message;

@@ -1,13 +1,12 @@
 // End-to-end tests of the piglit runner on small inline .shader_test files (frontend and
 // renderer included).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 #include "conformance/case_result.h"
 
@@ -17,10 +16,10 @@ namespace {
 /// Writes `text` to a fresh file below a temporary ".../tests/" folder and runs it.
 CaseResult run_text(const std::string& text, const std::string& name = "t.shader_test") {
   static std::atomic<int> counter{0};
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("fragcheck_piglit_" + std::to_string(::getpid()) + "_" +
-                    std::to_string(counter++)) /
-                   "tests";
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("fragcheck_piglit_" + std::to_string(::getpid()) + "_" + std::to_string(counter++)) /
+      "tests";
   std::filesystem::create_directories(dir);
   const auto path = dir / name;
   std::ofstream(path) << text;
@@ -161,8 +160,9 @@ TEST(PiglitRunner, OrthoFeedsGlVertexInWindowPixels) {
 TEST(PiglitRunner, RectProbesCompareBytesOnDesktopOnly) {
   // 124/255 against an expected 0.5: |124 - 127| = 3 passes the desktop byte compare, but
   // |0.486 - 0.5| > 0.01 fails single-pixel probes and GLES rect probes.
-  const std::string set = "uniform vec4 color 0.48627451 0.48627451 0.48627451 1\n"
-                          "draw rect -1 -1 2 2\n";
+  const std::string set =
+      "uniform vec4 color 0.48627451 0.48627451 0.48627451 1\n"
+      "draw rect -1 -1 2 2\n";
   EXPECT_EQ(run_text(std::string(kDesktopColor) + set + "probe all rgb 0.5 0.5 0.5\n").outcome,
             Outcome::kPass);
   EXPECT_EQ(run_text(std::string(kDesktopColor) + set + "probe rgb 1 1 0.5 0.5 0.5\n").outcome,
@@ -223,14 +223,14 @@ TEST(PiglitRunner, CheckerboardUploadRoundsOnDesktopTruncatesOnGles) {
       "[test]\nuniform int tex 0\n"
       "texture checkerboard 0 0 (4, 4) (0.5, 0.5, 0.5, 1) (0, 0, 0, 1)\n"
       "draw rect -1 -1 2 2\ntolerance 0.001 0.001 0.001 0.001\n";
-  const CaseResult desk = run_text(
-      "[require]\nGLSL >= 1.10\n[vertex shader passthrough]\n[fragment shader]\n" + fs + cmds +
-      "probe rgb 1 1 0.501961 0.501961 0.501961\n");
+  const CaseResult desk =
+      run_text("[require]\nGLSL >= 1.10\n[vertex shader passthrough]\n[fragment shader]\n" + fs +
+               cmds + "probe rgb 1 1 0.501961 0.501961 0.501961\n");
   EXPECT_EQ(desk.outcome, Outcome::kPass) << desk.reason;
   const CaseResult es = run_text(
       "[require]\nGL ES >= 2.0\nGLSL ES >= 1.00\n[vertex shader passthrough]\n"
-      "[fragment shader]\nprecision mediump float;\n" + fs + cmds +
-      "probe rgb 1 1 0.498039 0.498039 0.498039\n");
+      "[fragment shader]\nprecision mediump float;\n" +
+      fs + cmds + "probe rgb 1 1 0.498039 0.498039 0.498039\n");
   EXPECT_EQ(es.outcome, Outcome::kPass) << es.reason;
 }
 

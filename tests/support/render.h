@@ -1,0 +1,43 @@
+// Test support: compile a shader pair and draw it, so tests state GLSL and check pixels.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "frontend/frontend.h"
+#include "interp/framebuffer.h"
+#include "interp/renderer.h"
+#include "interp/uniforms.h"
+
+namespace fragcheck::testing {
+
+/// A vertex shader that passes `position` (vec4) through and hands `texcoord` on as v_uv.
+extern const char* const kPassthroughVS;
+
+struct RenderOutput {
+  bool ok = false;
+  std::string log;  // diagnostics, when !ok
+  interp::Framebuffer fb;
+};
+
+struct DrawSpec {
+  int width = 8, height = 8;
+  /// Triangles in NDC (x, y, z, w per vertex); empty = full-screen quad (two triangles).
+  std::vector<float> positions;
+  /// Per-vertex texcoords (2 per vertex) for `texcoord`; empty = derived from the quad.
+  std::vector<float> texcoords;
+  std::function<void(interp::UniformStore&)> uniforms;
+  std::array<const interp::Texture2D*, interp::kMaxTextureUnits> textures{};
+  int threads = 1;
+  interp::RenderState state;
+  std::array<float, 4> clear{0, 0, 0, 0};
+};
+
+/// Build and draw. `fs` is a fragment shader; `vs` defaults to kPassthroughVS.
+RenderOutput render(const std::string& fs, const DrawSpec& spec = {}, const std::string& vs = kPassthroughVS);
+
+/// The pixel's float RGBA.
+std::array<float, 4> pixel(const RenderOutput& out, int x, int y, int buffer = 0);
+
+}  // namespace fragcheck::testing
