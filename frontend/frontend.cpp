@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "frontend/lower.h"
+#include "frontend/source_locate.h"
 #include "ir/check.h"
 #include "ir/passes/passes.h"
 
@@ -82,14 +83,39 @@ void parse_info_log(const std::string& log, const std::string& name, const std::
     }
     if (!located) d.message = rest;
     while (!d.message.empty() && d.message.back() == ' ') d.message.pop_back();
+    // glslang writes "'token' : reason", and its parser's reasons start with a space
+    // ("'' :  syntax error, ..."): keep one space, and drop an empty token.
+    if (d.message.rfind("'' : ", 0) == 0) {
+      d.message.erase(0, 5);
+      while (!d.message.empty() && d.message[0] == ' ') d.message.erase(0, 1);
+    } else if (size_t close = d.message[0] == '\'' ? d.message.find("' :  ", 1) : std::string::npos;
+               close != std::string::npos) {
+      size_t from = close + 4;
+      size_t to = d.message.find_first_not_of(' ', from);
+      d.message.erase(from, to == std::string::npos ? std::string::npos : to - from);
+    }
     // Recover a column from the quoted token.
     if (d.line > 0 && size_t(d.line) <= src_lines.size() && d.message.size() > 2 && d.message[0] == '\'') {
       size_t end = d.message.find('\'', 1);
       if (end != std::string::npos && end > 1) {
         std::string token = d.message.substr(1, end - 1);
-        size_t col = src_lines[d.line - 1].find(token);
+        size_t col = find_token(src_lines[d.line - 1], token);
         if (col != std::string::npos) d.column = int(col) + 1;
       }
+    }
+    // glslang reports #version problems ("version not supported", "#version: ...") with no
+    // line: point them at the directive.
+    if (!located && (d.message.rfind("#version", 0) == 0 || d.message.find("version not supported") != std::string::npos)) {
+      TextPos v = find_version_directive(source);
+      if (v.found() && d.message == "version not supported") {
+        const std::string& text = src_lines[size_t(v.line) - 1];
+        std::string directive = text.substr(size_t(v.column) - 1);
+        while (!directive.empty() && isspace(static_cast<unsigned char>(directive.back()))) directive.pop_back();
+        d.message = "'" + directive + "' : version not supported";
+      }
+      if (!v.found()) v = TextPos{1, 1};
+      d.line = v.line;
+      d.column = v.column;
     }
     if (d.line == 0 && d.message.rfind("Linking", 0) != 0 && d.message.find("#version") == std::string::npos) {
       // unlocated messages other than link/version headers keep the file only
@@ -196,7 +222,7 @@ bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSou
   glslang::SetThreadPoolAllocator(&scratch);
   bool ok = false;
   try {
-    Lowerer lowerer(m, inter, src.name, opts.max_registers);
+    Lowerer lowerer(m, inter, src.name, src.text, opts.max_registers, opts.max_statements);
     ok = lowerer.run(diags);
     if (!ok && link_error) *link_error = *link_error || lowerer.failed_at_link();
     if (ok && opts.optimize) ir::run_passes(m);

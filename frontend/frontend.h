@@ -23,8 +23,11 @@ struct CompileOptions {
   int max_draw_buffers = 4;
   /// Run DCE and constant folding after lowering (off only for IR debugging).
   bool optimize = true;
-  /// Hard limits against hostile input.
+  /// Hard limits against hostile input. Inlining every call can grow code exponentially
+  /// (f1 calls f0 twice, f2 calls f1 twice, ...): lowering stops with a "too large" error when
+  /// the stage needs more scalar registers, or more IR statements, than these.
   uint32_t max_registers = 1u << 20;
+  uint32_t max_statements = 1u << 20;
 };
 
 struct BuildResult {

@@ -64,8 +64,10 @@ struct VarInfo {
 
 class Lowerer {
  public:
+  /// `source` is the stage's (main) source text: it locates global declarations, which
+  /// glslang gives no line.
   Lowerer(ir::Module& module, glslang::TIntermediate& intermediate, const std::string& file_name,
-          uint32_t max_registers);
+          const std::string& source, uint32_t max_registers, uint32_t max_statements);
 
   /// Lower the whole stage. Errors are appended to `diags`; returns false on any error.
   bool run(Diagnostics& diags);
@@ -126,14 +128,16 @@ class Lowerer {
   ir::Reg emit(ir::Op op, ir::ScalarType t, ir::Precision p, ir::Reg a, ir::Reg c2 = ir::kNoReg,
                ir::Reg c3 = ir::kNoReg) {
     ir::Reg r = builder_.emit(op, t, p, a, c2, c3);
-    if (r >= max_registers_) check_limits(glslang::TSourceLoc{});
+    if (r >= max_registers_ || builder_.appended() > max_statements_) check_limits(glslang::TSourceLoc{});
     return r;
   }
   ir::Reg fconst(float v) { return builder_.const_float(v); }
   /// A register range that holds a copy of v: v's own registers when they already are one.
   ir::Reg contiguous(const Value& v);
-  /// Check the module's register count against the limit.
+  /// Check the module's register and statement counts against the limits.
   void check_limits(const glslang::TSourceLoc& loc);
+  /// The place of a global symbol's declaration (glslang's linker objects have no line).
+  glslang::TSourceLoc declaration_loc(const glslang::TIntermSymbol* s) const;
 
  private:
   struct Frame {
@@ -150,11 +154,14 @@ class Lowerer {
   glslang::TIntermediate& intermediate_;
   ir::Builder builder_;
   std::string file_name_;
+  const std::string& source_;
   uint32_t max_registers_;
+  uint32_t max_statements_;
   std::unordered_map<long long, VarInfo> globals_;
   std::vector<Frame> frames_;
   std::map<std::string, glslang::TIntermAggregate*> functions_;
   std::vector<std::string> call_stack_;
+  std::vector<int> call_lines_;  // line of each call_stack_ entry's call site (0 for main)
   int loop_depth_ = 0;
   bool failed_at_link_ = false;
 

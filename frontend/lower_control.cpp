@@ -13,9 +13,10 @@ using ir::Reg;
 using ir::ScalarType;
 
 Lowerer::Lowerer(ir::Module& module, glslang::TIntermediate& intermediate,
-                 const std::string& file_name, uint32_t max_registers)
+                 const std::string& file_name, const std::string& source, uint32_t max_registers,
+                 uint32_t max_statements)
     : m_(module), intermediate_(intermediate), builder_(module), file_name_(file_name),
-      max_registers_(max_registers) {}
+      source_(source), max_registers_(max_registers), max_statements_(max_statements) {}
 
 void Lowerer::set_loc(const glslang::TSourceLoc& loc) {
   if (loc.line <= 0) return;  // linker objects and some compound statements have no line
@@ -35,10 +36,27 @@ void Lowerer::fail(const std::string& what, const glslang::TSourceLoc& loc) {
 }
 
 void Lowerer::check_limits(const glslang::TSourceLoc& loc) {
-  if (m_.regs.size() > max_registers_)
-    fail("shader is too large: it needs more than " + std::to_string(max_registers_) +
-             " scalar registers after inlining",
-         loc);
+  bool regs = m_.regs.size() > max_registers_;
+  if (!regs && builder_.appended() <= max_statements_) return;
+  std::string what = regs ? std::to_string(max_registers_) + " scalar registers"
+                          : std::to_string(max_statements_) + " IR statements";
+  // Name the inlining chain: with exponential inlining the place the limit is hit says
+  // little, the outermost call says where the growth starts.
+  std::string chain;
+  if (call_stack_.size() > 1) {
+    auto plain = [&](size_t k) { return call_stack_[k].substr(0, call_stack_[k].find('(')); };
+    chain = " (inlining " + plain(0);
+    for (size_t k = 1; k < call_stack_.size(); ++k) {
+      if (call_stack_.size() > 7 && k == 4) {
+        chain += " -> ...";
+        k = call_stack_.size() - 3;
+      }
+      chain += " -> " + plain(k);
+      if (k == 1 && call_lines_[k] > 0) chain += " (line " + std::to_string(call_lines_[k]) + ")";
+    }
+    chain += ")";
+  }
+  fail("shader is too large: it needs more than " + what + " after inlining" + chain, loc);
 }
 
 bool Lowerer::run(Diagnostics& diags) {
@@ -72,6 +90,7 @@ bool Lowerer::run(Diagnostics& diags) {
     frames_.push_back(Frame{});
     frames_.back().function = "main";
     call_stack_.push_back("main(");
+    call_lines_.push_back(0);
     // Global initializers run first, in source order, as GlslangToSpv does.
     for (TIntermNode* c : seq->getSequence()) {
       glslang::TIntermAggregate* a = c->getAsAggregate();
@@ -95,6 +114,7 @@ bool Lowerer::run(Diagnostics& diags) {
 void Lowerer::statement(TIntermNode* n) {
   if (!n) return;
   set_loc(n->getLoc());
+  check_limits(n->getLoc());
   if (auto* a = n->getAsAggregate()) {
     if (a->getOp() == glslang::EOpSequence) {
       for (TIntermNode* c : a->getSequence()) statement(c);
@@ -247,6 +267,7 @@ Value Lowerer::call(glslang::TIntermAggregate* n) {
   for (const std::string& s : call_stack_)
     if (s == name) fail("recursive call of " + plain, loc);
   if (call_stack_.size() > 64) fail("function calls nested too deeply", loc);
+  check_limits(loc);
   glslang::TIntermAggregate* def = it->second;
   const auto& params = def->getSequence()[0]->getAsAggregate()->getSequence();
   const auto& args = n->getSequence();
@@ -295,6 +316,7 @@ Value Lowerer::call(glslang::TIntermAggregate* n) {
   VarInfo return_var = frame.return_var;
   frames_.push_back(std::move(frame));
   call_stack_.push_back(name);
+  call_lines_.push_back(loc.line);
   ir::ScopeStmt scope;
   scope.function = plain;
   scope.loc = builder_.loc();
@@ -305,6 +327,7 @@ Value Lowerer::call(glslang::TIntermAggregate* n) {
   loop_depth_ = saved_loops;
   builder_.pop_block();
   call_stack_.pop_back();
+  call_lines_.pop_back();
   frames_.pop_back();
   set_loc(loc);
   builder_.append(ir::Stmt{std::move(scope)});

@@ -6,6 +6,7 @@
 #include <bit>
 
 #include "frontend/lower.h"
+#include "frontend/source_locate.h"
 #include "ir/check.h"
 
 namespace fragcheck::frontend {
@@ -151,9 +152,20 @@ ir::Builtin builtin_of(const TType& t, const std::string& name) {
 
 }  // namespace
 
+glslang::TSourceLoc Lowerer::declaration_loc(const TIntermSymbol* s) const {
+  glslang::TSourceLoc loc = s->getLoc();
+  if (loc.line > 0) return loc;
+  TextPos p = find_declaration(source_, s->getName().c_str());
+  if (p.found()) {
+    loc.line = p.line;
+    loc.column = p.column;
+  }
+  return loc;
+}
+
 VarInfo& Lowerer::create_symbol(const TIntermSymbol* s) {
   const TType& t = s->getType();
-  const glslang::TSourceLoc& loc = s->getLoc();
+  const glslang::TSourceLoc loc = declaration_loc(s);
   std::string name = s->getName().c_str();
   VarInfo v;
   v.type = convert_type(t, loc);
@@ -232,6 +244,7 @@ VarInfo& Lowerer::create_symbol(const TIntermSymbol* s) {
   }
   if (v.cls != ir::RegClass::kConstant) {
     v.first = builder_.new_variable(name, v.type, v.precision, v.cls);
+    if (global) m_.vars.back().global = true;
     if (v.first == ir::kNoReg && v.type.slot_count() == 0) v.first = ir::kNoReg;
   }
   check_limits(loc);

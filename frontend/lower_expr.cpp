@@ -284,6 +284,7 @@ Value Lowerer::index_value(const Value& base, Reg index, const glslang::TSourceL
 
 Value Lowerer::rvalue(TIntermTyped* n) {
   set_loc(n->getLoc());
+  check_limits(n->getLoc());
   if (auto* s = n->getAsSymbolNode()) {
     if (s->getType().getQualifier().storage == glslang::EvqConst && !s->getConstArray().empty())
       return constant_value(s->getType(), s->getConstArray(), s->getLoc(), false);

@@ -1,17 +1,235 @@
+// Slot allocation: linear scan over the statement order. A temporary lives from its
+// definition to its last use; a use inside a loop that the definition is outside of keeps it
+// alive to the loop's end, since the loop reads it again on every iteration. Everything that
+// is not a temporary, and temporaries in dynamically indexed ranges, keep slots of their own in
+// register order (so ranges stay contiguous). Sample results need 4 consecutive slots and come
+// from a pool of 4-slot blocks.
 #include "interp/compiled_stage.h"
 
+#include <algorithm>
+
 namespace fragcheck::interp {
+
+namespace {
+
+using ir::Reg;
+
+struct Liveness {
+  const ir::Module& m;
+  std::vector<uint32_t> def, last;
+  std::vector<std::vector<uint32_t>> pending;  // per loop id: temps to extend to its end
+  std::vector<uint32_t> loop_end;
+  std::vector<std::pair<uint32_t, uint32_t>> active;  // (loop id, start position)
+  uint32_t pos = 0;
+
+  explicit Liveness(const ir::Module& mod)
+      : m(mod), def(mod.regs.size(), UINT32_MAX), last(mod.regs.size(), 0) {}
+
+  void use(Reg r) {
+    if (r == ir::kNoReg || m.regs[r].cls != ir::RegClass::kTemp) return;
+    last[r] = std::max(last[r], pos);
+    for (const auto& [id, start] : active)
+      if (def[r] == UINT32_MAX || def[r] < start) {  // defined before this loop began
+        pending[id].push_back(r);
+        break;  // the outermost such loop covers the inner ones
+      }
+  }
+  void define(Reg r) {
+    if (r == ir::kNoReg) return;
+    if (def[r] == UINT32_MAX) def[r] = pos;
+    last[r] = std::max(last[r], pos);
+  }
+
+  void block(const ir::Block& b) {
+    for (const ir::Stmt& s : b) {
+      ++pos;
+      if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
+        for (Reg r : i->src) use(r);
+        if (i->op == ir::Op::kSample) {
+          const ir::TexOp& t = m.tex_ops[i->imm];
+          use(t.sampler);
+          for (Reg r : t.coord) use(r);
+          use(t.lod_or_bias);
+          for (Reg r : t.ddx) use(r);
+          for (Reg r : t.ddy) use(r);
+          for (Reg k = 0; k < 4; ++k) define(i->dst + k);
+        } else {
+          define(i->dst);
+        }
+      } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
+        use(f->cond);
+        block(f->then_block);
+        block(f->else_block);
+      } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
+        uint32_t id = uint32_t(loop_end.size());
+        loop_end.push_back(0);
+        pending.emplace_back();
+        active.push_back({id, pos});
+        block(l->body);
+        block(l->continuing);
+        active.pop_back();
+        loop_end[id] = ++pos;
+      } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
+        use(sw->selector);
+        for (const ir::SwitchCase& c : sw->cases) block(c.body);
+      } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
+        block(sc->body);
+      }
+    }
+  }
+};
+
+struct Remapper {
+  const std::vector<uint32_t>& slot;
+  void reg(Reg& r) const {
+    if (r != ir::kNoReg) r = slot[r];
+  }
+  void block(ir::Block& b) const {
+    for (ir::Stmt& s : b) {
+      if (auto* i = std::get_if<ir::Inst>(&s.node)) {
+        reg(i->dst);
+        for (Reg& r : i->src) reg(r);
+        if (i->op == ir::Op::kLoadIdx || i->op == ir::Op::kStoreIdx) i->imm = int32_t(slot[i->imm]);
+      } else if (auto* f = std::get_if<ir::IfStmt>(&s.node)) {
+        reg(f->cond);
+        block(f->then_block);
+        block(f->else_block);
+      } else if (auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
+        block(l->body);
+        block(l->continuing);
+      } else if (auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
+        reg(sw->selector);
+        for (ir::SwitchCase& c : sw->cases) block(c.body);
+      } else if (auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
+        block(sc->body);
+      }
+    }
+  }
+};
+
+void mark_ranges(const ir::Block& b, std::vector<bool>& pinned, std::vector<bool>& sample_first) {
+  for (const ir::Stmt& s : b) {
+    if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
+      if (i->op == ir::Op::kLoadIdx || i->op == ir::Op::kStoreIdx)
+        for (int32_t k = 0; k < i->imm2; ++k) pinned[i->imm + k] = true;
+      if (i->op == ir::Op::kSample) sample_first[i->dst] = true;
+    } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
+      mark_ranges(f->then_block, pinned, sample_first);
+      mark_ranges(f->else_block, pinned, sample_first);
+    } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
+      mark_ranges(l->body, pinned, sample_first);
+      mark_ranges(l->continuing, pinned, sample_first);
+    } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
+      for (const ir::SwitchCase& c : sw->cases) mark_ranges(c.body, pinned, sample_first);
+    } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
+      mark_ranges(sc->body, pinned, sample_first);
+    }
+  }
+}
+
+}  // namespace
 
 CompiledStage compile_stage(const ir::Module& m) {
   CompiledStage c;
   c.module = &m;
-  c.reg_count = uint32_t(m.regs.size());
-  c.masked.resize(m.regs.size());
-  for (uint32_t r = 0; r < m.regs.size(); ++r) {
+  size_t n = m.regs.size();
+  std::vector<bool> pinned(n, false), sample_first(n, false);
+  mark_ranges(m.body, pinned, sample_first);
+  for (size_t r = 0; r < n; ++r)
+    if (m.regs[r].cls != ir::RegClass::kTemp) pinned[r] = true;
+  // A sample block is pinned as a whole when any of its registers is.
+  for (size_t r = 0; r < n; ++r)
+    if (sample_first[r] && (pinned[r] || pinned[r + 1] || pinned[r + 2] || pinned[r + 3]))
+      for (size_t k = 0; k < 4; ++k) pinned[r + k] = true;
+
+  Liveness live(m);
+  live.block(m.body);
+  for (size_t id = 0; id < live.pending.size(); ++id)
+    for (Reg r : live.pending[id]) live.last[r] = std::max(live.last[r], live.loop_end[id]);
+
+  c.slot_of.assign(n, 0);
+  uint32_t next = 0;
+  for (size_t r = 0; r < n; ++r)
+    if (pinned[r]) c.slot_of[r] = next++;
+
+  struct Interval {
+    uint32_t start, end;
+    Reg reg;
+    bool quad;  // a 4-register sample result
+  };
+  std::vector<Interval> intervals;
+  std::vector<bool> in_sample(n, false);
+  for (size_t r = 0; r < n; ++r) {
+    if (pinned[r] || in_sample[r]) continue;
+    if (sample_first[r]) {
+      uint32_t s = UINT32_MAX, e = 0;
+      for (size_t k = 0; k < 4; ++k) {
+        in_sample[r + k] = true;
+        s = std::min(s, live.def[r + k]);
+        e = std::max(e, live.last[r + k]);
+      }
+      intervals.push_back({s == UINT32_MAX ? 0 : s, e, Reg(r), true});
+      continue;
+    }
+    if (live.def[r] == UINT32_MAX) continue;  // never written: dead
+    intervals.push_back({live.def[r], live.last[r], Reg(r), false});
+  }
+  std::sort(intervals.begin(), intervals.end(),
+            [](const Interval& a, const Interval& b) { return a.start < b.start; });
+  std::vector<uint32_t> free1, free4;
+  std::vector<std::pair<uint32_t, const Interval*>> busy;  // (end, interval) with its slot below
+  std::vector<uint32_t> busy_slot;
+  for (const Interval& iv : intervals) {
+    for (size_t k = 0; k < busy.size();) {
+      if (busy[k].first < iv.start) {
+        (busy[k].second->quad ? free4 : free1).push_back(busy_slot[k]);
+        busy[k] = busy.back();
+        busy_slot[k] = busy_slot.back();
+        busy.pop_back();
+        busy_slot.pop_back();
+      } else {
+        ++k;
+      }
+    }
+    std::vector<uint32_t>& pool = iv.quad ? free4 : free1;
+    uint32_t slot;
+    if (!pool.empty()) {
+      slot = pool.back();
+      pool.pop_back();
+    } else {
+      slot = next;
+      next += iv.quad ? 4 : 1;
+    }
+    if (iv.quad)
+      for (Reg k = 0; k < 4; ++k) c.slot_of[iv.reg + k] = slot + k;
+    else
+      c.slot_of[iv.reg] = slot;
+    busy.push_back({iv.end, &iv});
+    busy_slot.push_back(slot);
+  }
+  c.slot_count = std::max(next, 1u);
+
+  c.masked.assign(c.slot_count, 0);
+  for (size_t r = 0; r < n; ++r) {
     ir::RegClass cls = m.regs[r].cls;
-    if (cls == ir::RegClass::kConstant) c.constant_regs.push_back(r);
-    if (cls == ir::RegClass::kVariable || cls == ir::RegClass::kOutput) c.variable_regs.push_back(r);
-    c.masked[r] = cls == ir::RegClass::kVariable || cls == ir::RegClass::kOutput;
+    if (!pinned[r]) continue;
+    uint32_t s = c.slot_of[r];
+    if (cls == ir::RegClass::kConstant) c.constants.push_back({s, m.regs[r].const_bits});
+    if (cls == ir::RegClass::kVariable || cls == ir::RegClass::kOutput) {
+      c.zeroed.push_back(s);
+      c.masked[s] = 1;
+    }
+  }
+  c.body = m.body;
+  Remapper{c.slot_of}.block(c.body);
+  c.tex_ops = m.tex_ops;
+  Remapper rm{c.slot_of};
+  for (ir::TexOp& t : c.tex_ops) {
+    rm.reg(t.sampler);
+    for (Reg& r : t.coord) rm.reg(r);
+    rm.reg(t.lod_or_bias);
+    for (Reg& r : t.ddx) rm.reg(r);
+    for (Reg& r : t.ddy) rm.reg(r);
   }
   return c;
 }

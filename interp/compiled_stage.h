@@ -1,6 +1,7 @@
-// A stage prepared for execution: the IR module plus what the executor needs per run,
-// computed once and shared read-only by all threads (register classes, the registers each
-// batch must initialize).
+// A stage prepared for execution, once per program and shared read-only by all threads: the
+// entry point with registers renumbered into a compact slot file (temporaries whose lifetimes
+// do not overlap share a slot, so the per-thread file stays in L1/L2), the constants to load,
+// and which slots the execution mask guards.
 #pragma once
 
 #include <cstdint>
@@ -14,10 +15,13 @@ constexpr int kLanes = 64;  // an 8x8 tile = 16 quads; lane 4q+i = quad q, i = x
 
 struct CompiledStage {
   const ir::Module* module = nullptr;
-  uint32_t reg_count = 0;
-  std::vector<uint32_t> constant_regs;  // registers to fill from RegInfo::const_bits
-  std::vector<uint32_t> variable_regs;  // registers zeroed at the start of each batch
-  std::vector<bool> masked;             // per register: writes look at the execution mask
+  ir::Block body;                   // module->body with registers replaced by slots
+  std::vector<ir::TexOp> tex_ops;   // likewise
+  std::vector<uint32_t> slot_of;    // module register -> slot
+  uint32_t slot_count = 0;
+  std::vector<std::pair<uint32_t, uint32_t>> constants;  // (slot, bits)
+  std::vector<uint32_t> zeroed;     // variable and output slots, zeroed per batch
+  std::vector<uint8_t> masked;      // per slot: writes look at the execution mask
 };
 
 CompiledStage compile_stage(const ir::Module& m);

@@ -19,9 +19,9 @@ namespace sem = ir::sem;
 template <class P>
 Executor<P>::Executor(const CompiledStage& stage, const Budget& budget)
     : stage_(stage), m_(*stage.module), budget_(budget) {
-  file_.assign(size_t(stage.reg_count) * kLanes, 0u);
+  file_.assign(size_t(stage.slot_count) * kLanes, 0u);
   scratch_.assign(kLanes * 4, 0u);
-  for (uint32_t r : stage.constant_regs) std::fill_n(reg(r), kLanes, m_.regs[r].const_bits);
+  for (const auto& [s, bits] : stage.constants) std::fill_n(slot(s), kLanes, bits);
 }
 
 template <class P>
@@ -31,13 +31,13 @@ void Executor<P>::set_uniform_words(Reg first, const std::vector<uint32_t>& word
 
 template <class P>
 uint64_t Executor<P>::run(uint64_t active) {
-  for (uint32_t r : stage_.variable_regs) std::memset(reg(r), 0, kLanes * sizeof(uint32_t));
+  for (uint32_t s : stage_.zeroed) std::memset(slot(s), 0, kLanes * sizeof(uint32_t));
   exec_ = batch_ = active;
   killed_ = 0;
   executed_ = 0;
   breakables_.clear();
   returns_.clear();
-  block(m_.body);
+  block(stage_.body);
   return active & ~killed_;
 }
 
@@ -50,8 +50,9 @@ uint64_t Executor<P>::mask_of(Reg cond) const {
 }
 
 template <class P>
-void Executor<P>::count(const ir::SourceLoc& loc) {
-  if (++executed_ > budget_.max_instructions)
+void Executor<P>::count(const ir::SourceLoc& loc, uint64_t n) {
+  executed_ += n;
+  if (executed_ > budget_.max_instructions)
     throw RuntimeError("instruction budget of " + std::to_string(budget_.max_instructions) +
                            " exceeded (endless loop?)",
                        loc);
@@ -59,6 +60,12 @@ void Executor<P>::count(const ir::SourceLoc& loc) {
 
 template <class P>
 void Executor<P>::block(const ir::Block& b) {
+  // The instruction budget is charged per block entered, not per instruction.
+  if (!b.empty()) {
+    ir::SourceLoc loc;
+    std::visit([&](const auto& n) { loc = n.loc; }, b.front().node);
+    count(loc, b.size());
+  }
   for (const ir::Stmt& s : b) {
     if (exec_ == 0) return;
     stmt(s);
@@ -86,7 +93,7 @@ void Executor<P>::stmt(const ir::Stmt& s) {
         throw RuntimeError("loop ran more than " + std::to_string(budget_.max_loop_iterations) +
                                " iterations (endless loop?)",
                            l->loc);
-      count(l->loc);
+      count(l->loc, 1);
       block(l->body);
       exec_ |= breakables_[me].continue_mask;
       breakables_[me].continue_mask = 0;
@@ -98,7 +105,7 @@ void Executor<P>::stmt(const ir::Stmt& s) {
     breakables_.pop_back();
   } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
     uint64_t saved = exec_;
-    const uint32_t* sel = reg(sw->selector);
+    const uint32_t* sel = slot(sw->selector);
     uint64_t any_label = 0;
     std::vector<uint64_t> matches(sw->cases.size(), 0);
     for (size_t c = 0; c < sw->cases.size(); ++c) {
@@ -178,11 +185,10 @@ inline void lanes2t(T* d, const U* a, const U* b, F f) {
 
 template <class P>
 void Executor<P>::inst(const ir::Inst& i) {
-  count(i.loc);
   if (i.op == Op::kStoreIdx) {
-    const uint32_t* v = reg(i.src[0]);
-    const int32_t* idx = reinterpret_cast<const int32_t*>(reg(i.src[1]));
-    const uint32_t* valid = i.src[2] != ir::kNoReg ? reg(i.src[2]) : nullptr;
+    const uint32_t* v = slot(i.src[0]);
+    const int32_t* idx = reinterpret_cast<const int32_t*>(slot(i.src[1]));
+    const uint32_t* valid = i.src[2] != ir::kNoReg ? slot(i.src[2]) : nullptr;
     uint32_t len = uint32_t(i.imm2);
     for (int l = 0; l < kLanes; ++l) {
       if (!((exec_ >> l) & 1) || uint32_t(idx[l]) >= len || (valid && !valid[l])) continue;
@@ -195,12 +201,12 @@ void Executor<P>::inst(const ir::Inst& i) {
     return;
   }
   bool masked = stage_.masked[i.dst] && (exec_ | ~batch_) != ~0ull;
-  uint32_t* du = masked ? scratch_.data() : reg(i.dst);
+  uint32_t* du = masked ? scratch_.data() : slot(i.dst);
   float* df = reinterpret_cast<float*>(du);
   int32_t* di = reinterpret_cast<int32_t*>(du);
-  const uint32_t* au = i.src[0] != ir::kNoReg ? reg(i.src[0]) : nullptr;
-  const uint32_t* bu = i.src[1] != ir::kNoReg ? reg(i.src[1]) : nullptr;
-  const uint32_t* cu = i.src[2] != ir::kNoReg ? reg(i.src[2]) : nullptr;
+  const uint32_t* au = i.src[0] != ir::kNoReg ? slot(i.src[0]) : nullptr;
+  const uint32_t* bu = i.src[1] != ir::kNoReg ? slot(i.src[1]) : nullptr;
+  const uint32_t* cu = i.src[2] != ir::kNoReg ? slot(i.src[2]) : nullptr;
   const float* af = reinterpret_cast<const float*>(au);
   const float* bf = reinterpret_cast<const float*>(bu);
   const int32_t* ai = reinterpret_cast<const int32_t*>(au);
@@ -327,7 +333,7 @@ void Executor<P>::inst(const ir::Inst& i) {
     case Op::kSample: break;  // handled above
   }
   if (masked) {
-    uint32_t* d = reg(i.dst);
+    uint32_t* d = slot(i.dst);
     for (int l = 0; l < kLanes; ++l)
       if ((exec_ >> l) & 1) d[l] = du[l];
   }
@@ -335,12 +341,12 @@ void Executor<P>::inst(const ir::Inst& i) {
 
 template <class P>
 void Executor<P>::sample(const ir::Inst& i) {
-  const ir::TexOp& t = m_.tex_ops[i.imm];
-  const uint32_t* unit = reg(t.sampler);
+  const ir::TexOp& t = stage_.tex_ops[i.imm];
+  const uint32_t* unit = slot(t.sampler);
   float* out[4];
-  for (int k = 0; k < 4; ++k) out[k] = freg(i.dst + Reg(k));
+  for (int k = 0; k < 4; ++k) out[k] = fslot(i.dst + Reg(k));
   if (t.kind == ir::TexKind::kSize) {
-    const int32_t* lod = reinterpret_cast<const int32_t*>(reg(t.lod_or_bias));
+    const int32_t* lod = reinterpret_cast<const int32_t*>(slot(t.lod_or_bias));
     for (int l = 0; l < kLanes; ++l) {
       const Texture2D* tex = unit[l] < kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
       int32_t w = tex ? std::max(1, tex->width >> std::clamp(lod[l], 0, 30)) : 0;
@@ -357,8 +363,8 @@ void Executor<P>::sample(const ir::Inst& i) {
                            (t.shadow ? "shadow samplers" : "samplers other than sampler2D") +
                            " (texturing issue)",
                        t.loc);
-  const float* s = freg(t.coord[0]);
-  const float* tc = freg(t.coord[1]);
+  const float* s = fslot(t.coord[0]);
+  const float* tc = fslot(t.coord[1]);
   SampleRequest req;
   for (int l = 0; l < kLanes; ++l) {
     int q = l & ~3;
@@ -374,16 +380,16 @@ void Executor<P>::sample(const ir::Inst& i) {
       req.offset_x = t.offset[0];
       req.offset_y = t.offset[1];
       if (t.kind == ir::TexKind::kLod) {
-        req.lod = freg(t.lod_or_bias)[l];
+        req.lod = fslot(t.lod_or_bias)[l];
       } else if (t.kind == ir::TexKind::kGrad) {
-        req.lod = lod_from_gradients(*tex, freg(t.ddx[0])[l], freg(t.ddx[1])[l], freg(t.ddy[0])[l],
-                                     freg(t.ddy[1])[l]);
+        req.lod = lod_from_gradients(*tex, fslot(t.ddx[0])[l], fslot(t.ddx[1])[l], fslot(t.ddy[0])[l],
+                                     fslot(t.ddy[1])[l]);
       } else {  // implicit: fine differences within the quad, in texel units
         int row = (l - q) >> 1, col = (l - q) & 1;
         float dsdx = s[q + 2 * row + 1] - s[q + 2 * row], dtdx = tc[q + 2 * row + 1] - tc[q + 2 * row];
         float dsdy = s[q + 2 + col] - s[q + col], dtdy = tc[q + 2 + col] - tc[q + col];
         req.lod = lod_from_gradients(*tex, dsdx, dtdx, dsdy, dtdy);
-        if (t.kind == ir::TexKind::kBias) req.lod += freg(t.lod_or_bias)[l];
+        if (t.kind == ir::TexKind::kBias) req.lod += fslot(t.lod_or_bias)[l];
       }
       sample_2d(*tex, req, rgba);
     }

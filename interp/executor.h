@@ -26,7 +26,8 @@ class Executor {
  public:
   Executor(const CompiledStage& stage, const Budget& budget);
 
-  uint32_t* reg(ir::Reg r) { return &file_[size_t(r) * kLanes]; }
+  /// Lanes of a module register (as the module's interface names it).
+  uint32_t* reg(ir::Reg r) { return slot(stage_.slot_of[r]); }
   float* freg(ir::Reg r) { return reinterpret_cast<float*>(reg(r)); }
 
   /// Copy uniform values (one word per register) into the file, broadcast to all lanes.
@@ -47,7 +48,9 @@ class Executor {
   void inst(const ir::Inst& i);
   void sample(const ir::Inst& i);
   uint64_t mask_of(ir::Reg cond) const;
-  void count(const ir::SourceLoc& loc);
+  uint32_t* slot(uint32_t s) { return &file_[size_t(s) * kLanes]; }
+  float* fslot(uint32_t s) { return reinterpret_cast<float*>(slot(s)); }
+  void count(const ir::SourceLoc& loc, uint64_t n);
 
   const CompiledStage& stage_;
   const ir::Module& m_;

@@ -112,7 +112,10 @@ Reg Builder::sample(uint32_t tex, ScalarType t, Precision p) {
   return first;
 }
 
-void Builder::append(Stmt s) { blocks_.back()->push_back(std::move(s)); }
+void Builder::append(Stmt s) {
+  ++appended_;
+  blocks_.back()->push_back(std::move(s));
+}
 
 void Builder::jump(JumpKind k) {
   JumpStmt j;

@@ -47,6 +47,10 @@ class Builder {
   void pop_block() { blocks_.pop_back(); }
   Block& current() { return *blocks_.back(); }
 
+  /// Statements appended since construction: lowering checks it against a size limit, since
+  /// inlining can multiply code without allocating registers (void f() { g(); g(); }).
+  size_t appended() const { return appended_; }
+
   void set_loc(SourceLoc loc) { loc_ = loc; }
   SourceLoc loc() const { return loc_; }
 
@@ -54,6 +58,7 @@ class Builder {
   Module& m_;
   std::vector<Block*> blocks_;
   SourceLoc loc_;
+  size_t appended_ = 0;
   std::unordered_map<uint64_t, Reg> constants_;
 };
 

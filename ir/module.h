@@ -103,6 +103,7 @@ struct Variable {
   Type type;
   Reg first = kNoReg;
   RegClass cls = RegClass::kVariable;
+  bool global = false;  // a global variable: lives across inlined function scopes
 };
 
 enum class Interpolation : uint8_t { kSmooth, kFlat, kNoPerspective };

@@ -11,6 +11,9 @@ void fold_constants(Module& m);
 /// Removes computations that cannot reach an output, empty control statements, and marks
 /// inputs, uniforms and outputs that are never read or written as unused (dce.cpp).
 void eliminate_dead_code(Module& m);
+/// Turns locals written once outside control flow into temporaries, propagating copies
+/// (promote.cpp).
+void promote_single_assignments(Module& m);
 /// The standard pipeline: validate, fold, DCE, validate.
 void run_passes(Module& m);
 

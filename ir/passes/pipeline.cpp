@@ -6,6 +6,8 @@ namespace fragcheck::ir {
 
 void run_passes(Module& m) {
   check_valid(m, "lowering");
+  promote_single_assignments(m);
+  check_valid(m, "promotion");
   fold_constants(m);
   check_valid(m, "constant folding");
   eliminate_dead_code(m);

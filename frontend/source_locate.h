@@ -1,0 +1,27 @@
+// Locating things in shader source text, for diagnostics that glslang leaves without a place:
+// glslang 12 reports no columns, puts no location on global declarations (linker objects),
+// and reports #version problems and some link errors with no line at all.
+#pragma once
+
+#include <string>
+
+namespace fragcheck::frontend {
+
+struct TextPos {
+  int line = 0;    // 1-based; 0 = not found
+  int column = 0;  // 1-based
+  bool found() const { return line > 0; }
+};
+
+/// 0-based column of `token` in `line`: as a whole word when the token is an identifier (so
+/// 'x' is not found inside "max"), else as a substring. std::string::npos when absent.
+size_t find_token(const std::string& line, const std::string& token);
+
+/// The first whole-word occurrence of identifier `name` outside comments and preprocessor
+/// lines. GLSL declares before use, so for a global this is its declaration.
+TextPos find_declaration(const std::string& source, const std::string& name);
+
+/// The `#version` directive's position (even after comments, where ES 3.00 forbids it).
+TextPos find_version_directive(const std::string& source);
+
+}  // namespace fragcheck::frontend

@@ -1,0 +1,147 @@
+// Promotion of single-assignment locals. A local variable written exactly once, by an
+// instruction outside every if, loop and switch, holds the same value in every lane that can
+// read it: lanes that skip the write (after an early return or discard) never read the local
+// again, or read a value GLSL leaves undefined. Such a variable needs no masked write, so it
+// becomes a temporary, and when its one write copies a temporary or constant, its reads use
+// that register directly (copy propagation) and the copy goes. Parameters, inlined-function
+// locals and `float n = normalize(v);` style declarations are the common case.
+#include <unordered_map>
+#include <vector>
+
+#include "ir/passes/passes.h"
+
+namespace fragcheck::ir {
+
+namespace {
+
+class Promoter {
+ public:
+  explicit Promoter(Module& m)
+      : m_(m), writes_(m.regs.size(), 0), nested_(m.regs.size(), false),
+        indexed_(m.regs.size(), false), def_(m.regs.size(), nullptr),
+        def_pos_(m.regs.size(), 0), first_read_(m.regs.size(), UINT32_MAX) {}
+
+  void run() {
+    scan(m_.body, 0);
+    std::unordered_map<Reg, Reg> replace;
+    for (Reg r = 0; r < m_.regs.size(); ++r) {
+      RegInfo& info = m_.regs[r];
+      if (info.cls != RegClass::kVariable || writes_[r] != 1 || nested_[r] || indexed_[r]) continue;
+      if (info.var >= 0 && m_.vars[info.var].global) continue;
+      Inst* def = def_[r];
+      // A read before the write sees the register's previous contents: keep it a variable
+      // (zeroed per batch) so results stay independent of how batches fall on threads.
+      if (!def || first_read_[r] <= def_pos_[r]) continue;
+      if (def->op == Op::kMov) {
+        RegClass src = m_.regs[def->src[0]].cls;
+        // The source must keep its value: temporaries, constants and uniforms do; inputs too.
+        if (src == RegClass::kTemp || src == RegClass::kConstant || src == RegClass::kUniform ||
+            src == RegClass::kInput) {
+          replace[r] = def->src[0];
+          continue;
+        }
+      }
+      info.cls = RegClass::kTemp;
+    }
+    if (replace.empty()) return;
+    rewrite(m_.body, replace);
+    for (TexOp& t : m_.tex_ops) {
+      rw(t.sampler, replace);
+      for (Reg& r : t.coord) rw(r, replace);
+      rw(t.lod_or_bias, replace);
+      for (Reg& r : t.ddx) rw(r, replace);
+      for (Reg& r : t.ddy) rw(r, replace);
+    }
+  }
+
+ private:
+  void note_write(Reg r, Inst* i, int depth) {
+    if (r == kNoReg) return;
+    ++writes_[r];
+    def_[r] = i;
+    def_pos_[r] = pos_;
+    if (depth > 0) nested_[r] = true;
+  }
+
+  void note_read(Reg r) {
+    if (r != kNoReg && first_read_[r] == UINT32_MAX) first_read_[r] = pos_;
+  }
+
+  void scan(Block& b, int depth) {
+    for (Stmt& s : b) {
+      ++pos_;
+      if (auto* i = std::get_if<Inst>(&s.node)) {
+        if (i->op == Op::kLoadIdx || i->op == Op::kStoreIdx)
+          for (int32_t k = 0; k < i->imm2; ++k) indexed_[i->imm + k] = true;
+        for (Reg r : i->src) note_read(r);
+        if (i->op == Op::kSample) {
+          const TexOp& t = m_.tex_ops[i->imm];
+          note_read(t.sampler);
+          for (Reg r : t.coord) note_read(r);
+          note_read(t.lod_or_bias);
+          for (Reg r : t.ddx) note_read(r);
+          for (Reg r : t.ddy) note_read(r);
+          for (Reg k = 0; k < 4; ++k) note_write(i->dst + k, nullptr, depth);
+        } else {
+          note_write(i->dst, i, depth);
+        }
+      } else if (auto* f = std::get_if<IfStmt>(&s.node)) {
+        note_read(f->cond);
+        scan(f->then_block, depth + 1);
+        scan(f->else_block, depth + 1);
+      } else if (auto* l = std::get_if<LoopStmt>(&s.node)) {
+        scan(l->body, depth + 1);
+        scan(l->continuing, depth + 1);
+      } else if (auto* sw = std::get_if<SwitchStmt>(&s.node)) {
+        note_read(sw->selector);
+        for (SwitchCase& c : sw->cases) scan(c.body, depth + 1);
+      } else if (auto* sc = std::get_if<ScopeStmt>(&s.node)) {
+        scan(sc->body, depth);
+      }
+    }
+  }
+
+  static void rw(Reg& r, const std::unordered_map<Reg, Reg>& rep) {
+    if (r == kNoReg) return;
+    auto it = rep.find(r);
+    if (it != rep.end()) r = it->second;
+  }
+
+  void rewrite(Block& b, const std::unordered_map<Reg, Reg>& rep) {
+    Block out;
+    out.reserve(b.size());
+    for (Stmt& s : b) {
+      if (auto* i = std::get_if<Inst>(&s.node)) {
+        if (i->op == Op::kMov && rep.count(i->dst)) continue;  // the propagated copy
+        for (Reg& r : i->src) rw(r, rep);
+      } else if (auto* f = std::get_if<IfStmt>(&s.node)) {
+        rw(f->cond, rep);
+        rewrite(f->then_block, rep);
+        rewrite(f->else_block, rep);
+      } else if (auto* l = std::get_if<LoopStmt>(&s.node)) {
+        rewrite(l->body, rep);
+        rewrite(l->continuing, rep);
+      } else if (auto* sw = std::get_if<SwitchStmt>(&s.node)) {
+        rw(sw->selector, rep);
+        for (SwitchCase& c : sw->cases) rewrite(c.body, rep);
+      } else if (auto* sc = std::get_if<ScopeStmt>(&s.node)) {
+        rewrite(sc->body, rep);
+      }
+      out.push_back(std::move(s));
+    }
+    b = std::move(out);
+  }
+
+  Module& m_;
+  std::vector<int> writes_;
+  std::vector<bool> nested_, indexed_;
+  std::vector<Inst*> def_;
+  std::vector<uint32_t> def_pos_, first_read_;
+  uint32_t pos_ = 0;
+};
+
+}  // namespace
+
+void promote_single_assignments(Module& m) { Promoter(m).run(); }
+
+}  // namespace fragcheck::ir
