@@ -7,6 +7,7 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -40,15 +41,63 @@ std::vector<std::string> split_lines(const std::string& s) {
   return out;
 }
 
+/// glslang 12's link messages call the vertex stage "unknown stage" when they are about
+/// uniforms; fragcheck links exactly a vertex and a fragment stage.
+void fix_stage_names(std::string& m) {
+  for (const char* bad : {"unknown stage and fragment stages", "unknown stage stage:"}) {
+    size_t at = m.find(bad);
+    if (at == std::string::npos) continue;
+    std::string good = std::string(bad) == "unknown stage stage:" ? "vertex stage:" : "vertex and fragment stages";
+    m.replace(at, std::strlen(bad), good);
+  }
+}
+
+/// The GLSL name in a cross-stage link message's detail for the fragment stage:
+/// `fragment stage: " mediump vec3 offset"` (the last word) or `fragment stage: scale ""`.
+std::string fragment_detail_name(const std::string& message) {
+  size_t at = message.find("fragment stage: ");
+  if (at == std::string::npos) return "";
+  std::string d = message.substr(at + 16);
+  auto ident = [](char c) { return isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  std::string word, last;
+  bool quoted = !d.empty() && d[0] == '"';
+  size_t stop = quoted ? d.find('"', 1) : d.find_first_of(" \";");
+  if (stop == std::string::npos) stop = d.size();
+  for (size_t k = quoted ? 1 : 0; k <= stop; ++k) {
+    if (k < stop && ident(d[k])) {
+      word += d[k];
+    } else if (!word.empty()) {
+      last = word;
+      word.clear();
+    }
+  }
+  return last;
+}
+
 /// Parses glslang's "ERROR: name:line: 'token' : reason" lines. glslang 12 reports no column;
-/// the column is recovered by finding the quoted token on the reported source line.
+/// the column is recovered by finding the quoted token on the reported source line. Indented
+/// lines after a link error are its details ("    vertex stage: ..."): they join its message.
 void parse_info_log(const std::string& log, const std::string& name, const std::string& source,
                     Diagnostics& out) {
   std::vector<std::string> src_lines = split_lines(source);
+  size_t first_new = out.size();
+  size_t awaiting_details = out.size();  // diagnostics from here on end in ':' and want details
   for (const std::string& raw : split_lines(log)) {
     Severity sev;
     std::string rest;
     auto starts = [&](const char* p) { return raw.rfind(p, 0) == 0; };
+    if (!raw.empty() && (raw[0] == ' ' || raw[0] == '\t') && out.size() > first_new) {
+      std::string detail = raw.substr(raw.find_first_not_of(" \t"));
+      while (!detail.empty() && isspace(static_cast<unsigned char>(detail.back()))) detail.pop_back();
+      if (detail.empty()) continue;
+      fix_stage_names(detail);
+      for (size_t k = std::min(awaiting_details, out.size() - 1); k < out.size(); ++k) {
+        std::string& m = out[k].message;
+        m += m.back() == ':' ? " " : "; ";
+        m += detail;
+      }
+      continue;
+    }
     if (starts("ERROR: ")) {
       sev = Severity::kError;
       rest = raw.substr(7);
@@ -83,25 +132,32 @@ void parse_info_log(const std::string& log, const std::string& name, const std::
     }
     if (!located) d.message = rest;
     while (!d.message.empty() && d.message.back() == ' ') d.message.pop_back();
+    fix_stage_names(d.message);
     // glslang writes "'token' : reason", and its parser's reasons start with a space
     // ("'' :  syntax error, ..."): keep one space, and drop an empty token.
     if (d.message.rfind("'' : ", 0) == 0) {
       d.message.erase(0, 5);
       while (!d.message.empty() && d.message[0] == ' ') d.message.erase(0, 1);
-    } else if (size_t close = d.message[0] == '\'' ? d.message.find("' :  ", 1) : std::string::npos;
+    } else if (size_t close = !d.message.empty() && d.message[0] == '\'' ? d.message.find("' :  ", 1) : std::string::npos;
                close != std::string::npos) {
       size_t from = close + 4;
       size_t to = d.message.find_first_not_of(' ', from);
       d.message.erase(from, to == std::string::npos ? std::string::npos : to - from);
     }
-    // Recover a column from the quoted token.
-    if (d.line > 0 && size_t(d.line) <= src_lines.size() && d.message.size() > 2 && d.message[0] == '\'') {
-      size_t end = d.message.find('\'', 1);
-      if (end != std::string::npos && end > 1) {
-        std::string token = d.message.substr(1, end - 1);
-        size_t col = find_token(src_lines[d.line - 1], token);
-        if (col != std::string::npos) d.column = int(col) + 1;
+    // Recover a column from the quoted token, or else from a name in double quotes
+    // ("'assign' : l-value required "tint" ...": 'assign' is no source text).
+    if (d.line > 0 && size_t(d.line) <= src_lines.size()) {
+      const std::string& text = src_lines[size_t(d.line) - 1];
+      size_t col = std::string::npos;
+      if (d.message.size() > 2 && d.message[0] == '\'') {
+        size_t end = d.message.find('\'', 1);
+        if (end != std::string::npos && end > 1) col = find_token(text, d.message.substr(1, end - 1));
       }
+      size_t q1 = d.message.find('"');
+      size_t q2 = q1 == std::string::npos ? q1 : d.message.find('"', q1 + 1);
+      if (col == std::string::npos && q2 != std::string::npos && q2 > q1 + 1)
+        col = find_token(text, d.message.substr(q1 + 1, q2 - q1 - 1));
+      if (col != std::string::npos) d.column = int(col) + 1;
     }
     // glslang reports #version problems ("version not supported", "#version: ...") with no
     // line: point them at the directive.
@@ -117,10 +173,21 @@ void parse_info_log(const std::string& log, const std::string& name, const std::
       d.line = v.line;
       d.column = v.column;
     }
-    if (d.line == 0 && d.message.rfind("Linking", 0) != 0 && d.message.find("#version") == std::string::npos) {
-      // unlocated messages other than link/version headers keep the file only
-    }
+    if (d.message.empty() || d.message.back() != ':') awaiting_details = out.size() + 1;
+    else if (awaiting_details > out.size()) awaiting_details = out.size();
     out.push_back(d);
+  }
+  // Cross-stage link errors ("Types must match: ... fragment stage: " vec3 v_normal"") name
+  // the variable only in their details: point them at its declaration in the fragment shader.
+  for (size_t k = first_new; k < out.size(); ++k) {
+    Diagnostic& d = out[k];
+    if (d.line > 0 || d.message.rfind("Linking", 0) != 0) continue;
+    std::string var = fragment_detail_name(d.message);
+    if (var.empty()) continue;
+    TextPos p = find_declaration(source, var);
+    if (!p.found()) continue;
+    d.line = p.line;
+    d.column = p.column;
   }
 }
 
@@ -263,10 +330,15 @@ bool same_field_precisions(const ir::Type& a, const ir::Type& b) {
 
 void check_interface(const ir::Module& vs, const ir::Module& fs, const ShaderSource& fsrc,
                      Diagnostics& diags) {
-  auto link_error = [&](const std::string& msg) {
+  // Point each error at the fragment shader's declaration of the name (or its #version).
+  auto link_error = [&](const std::string& msg, const std::string& name = "") {
     Diagnostic d;
     d.file = fsrc.name;
     d.message = msg;
+    TextPos p = name.empty() ? find_version_directive(fsrc.text) : find_declaration(fsrc.text, name);
+    if (!p.found() && name.empty()) p = TextPos{1, 1};
+    d.line = p.line;
+    d.column = p.column;
     diags.push_back(d);
   };
   if (vs.es != fs.es || (vs.es && vs.version != fs.version))
@@ -280,24 +352,65 @@ void check_interface(const ir::Module& vs, const ir::Module& fs, const ShaderSou
     if (!out) {
       if (is_builtin_name(in.name)) continue;  // desktop gl_Color etc. default when unwritten
       if (in.static_use)
-        link_error("varying '" + in.name + "' is used by the fragment shader but not declared by the vertex shader");
+        link_error("varying '" + in.name + "' is used by the fragment shader but not declared by the vertex shader",
+                   in.name);
       continue;
     }
     if (out->type != in.type)
       link_error("varying '" + in.name + "' has type " + out->type.str() + " in the vertex shader and " +
-                 in.type.str() + " in the fragment shader");
+                 in.type.str() + " in the fragment shader",
+                 in.name);
     if (vs.es && vs.version >= 300 && out->interpolation != in.interpolation)
-      link_error("varying '" + in.name + "' has different interpolation qualifiers in the two stages");
+      link_error("varying '" + in.name + "' has different interpolation qualifiers in the two stages", in.name);
   }
   for (const ir::InterfaceVar& u : fs.uniforms)
     for (const ir::InterfaceVar& v : vs.uniforms) {
       if (u.name != v.name) continue;
       if (u.type != v.type)
         link_error("uniform '" + u.name + "' has type " + v.type.str() + " in the vertex shader and " +
-                   u.type.str() + " in the fragment shader");
+                   u.type.str() + " in the fragment shader",
+                   u.name);
       else if (vs.es && (u.precision != v.precision || !same_field_precisions(u.type, v.type)))
-        link_error("uniform '" + u.name + "' is declared with different precisions in the two stages");
+        link_error("uniform '" + u.name + "' is declared with different precisions in the two stages", u.name);
     }
+}
+
+/// glslang reports "when more than one fragment shader output, all must have location
+/// qualifiers" with no place: point it at the first output declared without a location.
+void locate_output_location_error(Diagnostic& d, const std::vector<ParsedStage>& stages,
+                                  const std::vector<const ShaderSource*>& sources) {
+  if (d.line > 0 || d.message.find("all must have location qualifiers") == std::string::npos) return;
+  for (size_t k = 0; k < stages.size(); ++k) {
+    TextPos best;
+    std::string best_file, best_name;
+    glslang::TIntermediate* inter = stages[k].shader->getIntermediate();
+    if (!inter || inter->getStage() != EShLangFragment || !inter->getTreeRoot()) continue;
+    glslang::TIntermAggregate* root = inter->getTreeRoot()->getAsAggregate();
+    if (!root) continue;
+    for (TIntermNode* c : root->getSequence()) {
+      glslang::TIntermAggregate* objects = c->getAsAggregate();
+      if (!objects || objects->getOp() != glslang::EOpLinkerObjects) continue;
+      for (TIntermNode* o : objects->getSequence()) {
+        glslang::TIntermSymbol* s = o->getAsSymbolNode();
+        if (!s || s->getQualifier().storage != glslang::EvqVaryingOut || s->getQualifier().hasLocation() ||
+            s->getQualifier().builtIn != glslang::EbvNone)
+          continue;
+        // linker objects come in symbol-table (name) order: take the first in the source
+        TextPos p = find_declaration(sources[k]->text, s->getName().c_str());
+        if (!p.found() || (best.found() && std::pair(best.line, best.column) < std::pair(p.line, p.column)))
+          continue;
+        best = p;
+        best_file = sources[k]->name;
+        best_name = s->getName().c_str();
+      }
+    }
+    if (!best.found()) continue;
+    d.file = best_file;
+    d.line = best.line;
+    d.column = best.column;
+    d.message += " ('" + best_name + "' has none)";
+    return;
+  }
 }
 
 }  // namespace
@@ -351,14 +464,29 @@ BuildResult build_program(const std::vector<ShaderSource>& vertex,
   bool linked = program.link(EShMsgDefault);
   Diagnostics link_diags;
   parse_info_log(program.getInfoLog(), fmain.name, fmain.text, link_diags);
+  {
+    std::vector<const ShaderSource*> sources;
+    for (const ShaderSource& s : vertex) sources.push_back(&s);
+    for (const ShaderSource& s : fragment) sources.push_back(&s);
+    for (Diagnostic& d : link_diags) locate_output_location_error(d, stages, sources);
+  }
   // glslang reports a called function without a body even when the call sits in code that
   // constant folding removes (if (false) f();). fragcheck lowers first and reports the call
   // only if it survives; the program is linked again without that check's verdict.
-  bool only_missing_bodies = !linked;
-  for (const Diagnostic& d : link_diags)
-    if (d.severity == Severity::kError && d.message.find("No function definition (body) found") == std::string::npos)
-      only_missing_bodies = false;
-  if (only_missing_bodies && program.getIntermediate(EShLangVertex) && program.getIntermediate(EShLangFragment))
+  // Recursion is lowered first too, for the place of the recursive call (glslang gives none),
+  // but its verdict stands: GLSL ES forbids even static recursion in code that never runs.
+  bool only_deferred = !linked;
+  Diagnostics recursion;
+  for (const Diagnostic& d : link_diags) {
+    if (d.severity != Severity::kError || d.message.find("No function definition (body) found") != std::string::npos)
+      continue;
+    if (d.message.find("Recursion detected") != std::string::npos) {
+      recursion.push_back(d);
+      continue;
+    }
+    only_deferred = false;
+  }
+  if (only_deferred && program.getIntermediate(EShLangVertex) && program.getIntermediate(EShLangFragment))
     linked = true;
   if (!linked) {
     if (!has_errors(link_diags))
@@ -378,7 +506,22 @@ BuildResult build_program(const std::vector<ShaderSource>& vertex,
   bool ok = lower_stage(*vi, ir::Stage::kVertex, vmain, opts, r.vertex, r.diagnostics, &link_error);
   ok = lower_stage(*fi, ir::Stage::kFragment, fmain, opts, r.fragment, r.diagnostics, &link_error) && ok;
   if (!ok) {
-    r.status = link_error ? BuildResult::Status::kLinkError : BuildResult::Status::kCompileError;
+    r.status = link_error || !recursion.empty() ? BuildResult::Status::kLinkError : BuildResult::Status::kCompileError;
+    return r;
+  }
+  if (!recursion.empty()) {  // only in code lowering left out
+    for (Diagnostic& d : recursion) {
+      size_t at = d.message.find("Recursion detected: ");
+      std::string fn = at == std::string::npos ? "" : d.message.substr(at + 20);
+      fn = fn.substr(0, fn.find('('));
+      TextPos p = fn.empty() ? TextPos{} : find_declaration(fmain.text, fn);
+      if (d.line == 0 && p.found()) {
+        d.line = p.line;
+        d.column = p.column;
+      }
+    }
+    r.diagnostics.insert(r.diagnostics.end(), recursion.begin(), recursion.end());
+    r.status = BuildResult::Status::kLinkError;
     return r;
   }
   size_t before = r.diagnostics.size();

@@ -91,6 +91,23 @@ TextPos find_declaration(const std::string& source, const std::string& name) {
   return out;
 }
 
+TextPos find_name_before(const std::string& source, const std::string& name, int line, int column) {
+  TextPos out;
+  if (!is_identifier(name) || line <= 0) return out;
+  walk_code(source, true, [&](size_t i, int l, int col, bool) {
+    if (l > line || (l == line && column > 0 && col > column)) return false;
+    if (source.compare(i, name.size(), name) != 0) return true;
+    bool left = i == 0 || !is_ident_char(source[i - 1]);
+    bool right = i + name.size() >= source.size() || !is_ident_char(source[i + name.size()]);
+    if (left && right) {
+      out.line = l;
+      out.column = col;
+    }
+    return true;
+  });
+  return out;
+}
+
 TextPos find_version_directive(const std::string& source) {
   TextPos out;
   walk_code(source, false, [&](size_t i, int line, int col, bool line_start) {

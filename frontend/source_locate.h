@@ -21,6 +21,11 @@ size_t find_token(const std::string& line, const std::string& token);
 /// lines. GLSL declares before use, so for a global this is its declaration.
 TextPos find_declaration(const std::string& source, const std::string& name);
 
+/// The last whole-word occurrence of `name` at or before (line, column): where a call's name
+/// is when glslang places the call at its closing parenthesis, or a local's declaration when
+/// given the place of its first use.
+TextPos find_name_before(const std::string& source, const std::string& name, int line, int column);
+
 /// The `#version` directive's position (even after comments, where ES 3.00 forbids it).
 TextPos find_version_directive(const std::string& source);
 

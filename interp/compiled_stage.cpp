@@ -107,22 +107,42 @@ struct Remapper {
   }
 };
 
-void mark_ranges(const ir::Block& b, std::vector<bool>& pinned, std::vector<bool>& sample_first) {
+struct Marks {
+  std::vector<bool> pinned, sample_first, referenced;
+};
+
+void mark(const ir::Module& m, const ir::Block& b, Marks& k) {
+  auto ref = [&](Reg r) {
+    if (r != ir::kNoReg) k.referenced[r] = true;
+  };
   for (const ir::Stmt& s : b) {
     if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
+      ref(i->dst);
+      for (Reg r : i->src) ref(r);
       if (i->op == ir::Op::kLoadIdx || i->op == ir::Op::kStoreIdx)
-        for (int32_t k = 0; k < i->imm2; ++k) pinned[i->imm + k] = true;
-      if (i->op == ir::Op::kSample) sample_first[i->dst] = true;
+        for (int32_t n = 0; n < i->imm2; ++n) k.pinned[i->imm + n] = k.referenced[i->imm + n] = true;
+      if (i->op == ir::Op::kSample) {
+        k.sample_first[i->dst] = true;
+        for (Reg n = 0; n < 4; ++n) ref(i->dst + n);
+        const ir::TexOp& t = m.tex_ops[i->imm];
+        ref(t.sampler);
+        for (Reg r : t.coord) ref(r);
+        ref(t.lod_or_bias);
+        for (Reg r : t.ddx) ref(r);
+        for (Reg r : t.ddy) ref(r);
+      }
     } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
-      mark_ranges(f->then_block, pinned, sample_first);
-      mark_ranges(f->else_block, pinned, sample_first);
+      ref(f->cond);
+      mark(m, f->then_block, k);
+      mark(m, f->else_block, k);
     } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-      mark_ranges(l->body, pinned, sample_first);
-      mark_ranges(l->continuing, pinned, sample_first);
+      mark(m, l->body, k);
+      mark(m, l->continuing, k);
     } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-      for (const ir::SwitchCase& c : sw->cases) mark_ranges(c.body, pinned, sample_first);
+      ref(sw->selector);
+      for (const ir::SwitchCase& c : sw->cases) mark(m, c.body, k);
     } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-      mark_ranges(sc->body, pinned, sample_first);
+      mark(m, sc->body, k);
     }
   }
 }
@@ -133,10 +153,17 @@ CompiledStage compile_stage(const ir::Module& m) {
   CompiledStage c;
   c.module = &m;
   size_t n = m.regs.size();
-  std::vector<bool> pinned(n, false), sample_first(n, false);
-  mark_ranges(m.body, pinned, sample_first);
+  Marks marks{std::vector<bool>(n, false), std::vector<bool>(n, false), std::vector<bool>(n, false)};
+  mark(m, m.body, marks);
+  // Interface registers are read or written by the renderer even when the body does not.
+  for (const auto* list : {&m.inputs, &m.outputs, &m.uniforms})
+    for (const ir::InterfaceVar& v : *list)
+      for (uint32_t k = 0; v.first != ir::kNoReg && k < v.type.slot_count(); ++k) marks.referenced[v.first + k] = true;
+  std::vector<bool>& pinned = marks.pinned;
+  std::vector<bool>& sample_first = marks.sample_first;
+  // Registers nothing refers to any more (copies propagated away, dead code) get no slot.
   for (size_t r = 0; r < n; ++r)
-    if (m.regs[r].cls != ir::RegClass::kTemp) pinned[r] = true;
+    if (m.regs[r].cls != ir::RegClass::kTemp && marks.referenced[r]) pinned[r] = true;
   // A sample block is pinned as a whole when any of its registers is.
   for (size_t r = 0; r < n; ++r)
     if (sample_first[r] && (pinned[r] || pinned[r + 1] || pinned[r + 2] || pinned[r + 3]))
@@ -160,7 +187,7 @@ CompiledStage compile_stage(const ir::Module& m) {
   std::vector<Interval> intervals;
   std::vector<bool> in_sample(n, false);
   for (size_t r = 0; r < n; ++r) {
-    if (pinned[r] || in_sample[r]) continue;
+    if (pinned[r] || in_sample[r] || (!marks.referenced[r] && !sample_first[r])) continue;
     if (sample_first[r]) {
       uint32_t s = UINT32_MAX, e = 0;
       for (size_t k = 0; k < 4; ++k) {

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "interp/executor.h"
+#include "interp/kernel_clones.h"
 #include "interp/policy.h"
 #include "interp/texture_sample.h"
 #include "ir/check.h"
@@ -164,27 +165,32 @@ void Executor<P>::stmt(const ir::Stmt& s) {
 
 namespace {
 
+// Destinations never alias sources: slot allocation gives a result a slot no live operand
+// holds, and masked writes go through scratch. __restrict lets the loops vectorize.
 template <class F>
-inline void lanes1(float* d, const float* a, F f) {
+[[gnu::always_inline]] inline void lanes1(float* __restrict d, const float* __restrict a, F f) {
   for (int l = 0; l < kLanes; ++l) d[l] = f(a[l]);
 }
 template <class F>
-inline void lanes2(float* d, const float* a, const float* b, F f) {
+[[gnu::always_inline]] inline void lanes2(float* __restrict d, const float* __restrict a,
+                                          const float* __restrict b, F f) {
   for (int l = 0; l < kLanes; ++l) d[l] = f(a[l], b[l]);
 }
 template <class T, class U, class F>
-inline void lanes1t(T* d, const U* a, F f) {
+[[gnu::always_inline]] inline void lanes1t(T* __restrict d, const U* __restrict a, F f) {
   for (int l = 0; l < kLanes; ++l) d[l] = f(a[l]);
 }
 template <class T, class U, class F>
-inline void lanes2t(T* d, const U* a, const U* b, F f) {
+[[gnu::always_inline]] inline void lanes2t(T* __restrict d, const U* __restrict a,
+                                           const U* __restrict b, F f) {
   for (int l = 0; l < kLanes; ++l) d[l] = f(a[l], b[l]);
 }
 
 }  // namespace
 
+// The op kernels (interp/kernel_clones.h).
 template <class P>
-void Executor<P>::inst(const ir::Inst& i) {
+FRAGCHECK_KERNEL_CLONES void Executor<P>::inst(const ir::Inst& i) {
   if (i.op == Op::kStoreIdx) {
     const uint32_t* v = slot(i.src[0]);
     const int32_t* idx = reinterpret_cast<const int32_t*>(slot(i.src[1]));
@@ -214,7 +220,7 @@ void Executor<P>::inst(const ir::Inst& i) {
 
   switch (i.op) {
     case Op::kMov:
-    case Op::kBitcast: std::memcpy(du, au, kLanes * sizeof(uint32_t)); break;
+    case Op::kBitcast: std::memmove(du, au, kLanes * sizeof(uint32_t)); break;
     case Op::kSelect:
       for (int l = 0; l < kLanes; ++l) du[l] = au[l] ? bu[l] : cu[l];
       break;

@@ -7,10 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <mutex>
 #include <thread>
 
 #include "interp/executor.h"
+#include "interp/kernel_clones.h"
 #include "interp/policy.h"
 #include "interp/renderer.h"
 #include "ir/check.h"
@@ -180,9 +182,85 @@ std::vector<Vertex> clip_plane(const std::vector<Vertex>& poly, D dist) {
     const Vertex& b = poly[(i + 1) % poly.size()];
     float da = dist(a), db = dist(b);
     if (da >= 0) out.push_back(a);
-    if ((da >= 0) != (db >= 0)) out.push_back(lerp_vertex(a, b, da / (da - db)));
+    // interpolate from the inside vertex: exact when the outside one is huge
+    if ((da >= 0) != (db >= 0))
+      out.push_back(da >= 0 ? lerp_vertex(a, b, da / (da - db)) : lerp_vertex(b, a, db / (db - da)));
   }
   return out;
+}
+
+/// Per-triangle edge-function steps from a tile's first pixel centre to each lane, in
+/// lane order. They are exact integers held in double.
+struct EdgeSteps {
+  int64_t edx[3], edy[3];
+  bool top_left[3];
+  alignas(64) double step[3][kLanes];
+};
+
+void edge_steps(const Tri& tri, const int* lane_x, const int* lane_y, EdgeSteps* es) {
+  // Edge e is opposite vertex e: E_e(p) = dx (p.y - y0) - dy (p.x - x0), inside when > 0,
+  // or when 0 on a top or left edge.
+  for (int e = 0; e < 3; ++e) {
+    int i0 = (e + 1) % 3, i1 = (e + 2) % 3;
+    es->edx[e] = tri.x[i1] - tri.x[i0];
+    es->edy[e] = tri.y[i1] - tri.y[i0];
+    // Left edges, and horizontal edges with the triangle above them: D3D's top-left rule read
+    // in GL window coordinates with row 0 first, which is what llvmpipe does (bottom_edge_rule).
+    es->top_left[e] = es->edy[e] < 0 || (es->edy[e] == 0 && es->edx[e] > 0);
+    for (int l = 0; l < kLanes; ++l)
+      es->step[e][l] = double(es->edx[e] * 256 * lane_y[l] - es->edy[e] * 256 * lane_x[l]);
+  }
+}
+
+/// Coverage of one 8x8 tile by `tri` (GL top-left rule at pixel centres, depth clipping) and
+/// the screen-space barycentrics and window z of all 64 lanes. Edge functions are exact
+/// integers in 24.8 fixed point, summed in double, which holds them exactly, so the loop
+/// vectorizes without changing a bit.
+FRAGCHECK_KERNEL_CLONES uint64_t cover_tile(const Tri& tri, const EdgeSteps& es, int tx, int ty,
+                                            const int* lane_x, const int* lane_y,
+                                            float (*b)[kLanes], float* fz) {
+  double base[3];
+  int64_t ox = int64_t(tx) * 8 * 256 + 128, oy = int64_t(ty) * 8 * 256 + 128;
+  for (int e = 0; e < 3; ++e) {
+    int i0 = (e + 1) % 3;
+    base[e] = double(es.edx[e] * (oy - tri.y[i0]) - es.edy[e] * (ox - tri.x[i0]));
+  }
+  int x0 = tx * 8, y0 = ty * 8;
+  uint8_t inside[kLanes];
+  for (int l = 0; l < kLanes; ++l) {
+    int px = x0 + lane_x[l], py = y0 + lane_y[l];
+    bool in = px >= tri.minx && px <= tri.maxx && py >= tri.miny && py <= tri.maxy;
+    for (int e = 0; e < 3; ++e) {
+      double ef = base[e] + es.step[e][l];
+      in = in && (ef > 0.0 || (ef == 0.0 && es.top_left[e]));
+      b[e][l] = float(ef * tri.inv_area);
+    }
+    fz[l] = b[0][l] * tri.z[0] + b[1][l] * tri.z[1] + b[2][l] * tri.z[2];
+    inside[l] = in && fz[l] >= 0.0f && fz[l] <= 1.0f;  // depth clipping
+  }
+  uint64_t cover = 0;
+  for (int l = 0; l < kLanes; ++l) cover |= uint64_t(inside[l]) << l;
+  return cover;
+}
+
+/// Interpolates one varying for all lanes: perspective-correct or linear weights.
+FRAGCHECK_KERNEL_CLONES void interpolate(const float (*w)[kLanes], float a0, float a1, float a2,
+                                         float* out) {
+  for (int l = 0; l < kLanes; ++l) out[l] = w[0][l] * a0 + w[1][l] * a1 + w[2][l] * a2;
+}
+
+/// Perspective-correct weights of every lane (helpers included) and 1/w for gl_FragCoord.w.
+FRAGCHECK_KERNEL_CLONES void perspective_weights(const Tri& tri, const float (*b)[kLanes],
+                                                 float (*pw)[kLanes], float* fw) {
+  for (int l = 0; l < kLanes; ++l) {
+    float s0 = b[0][l] * tri.inv_w[0], s1 = b[1][l] * tri.inv_w[1], s2 = b[2][l] * tri.inv_w[2];
+    float sum = s0 + s1 + s2;
+    float inv = 1.0f / sum;
+    pw[0][l] = s0 * inv;
+    pw[1][l] = s1 * inv;
+    pw[2][l] = s2 * inv;
+    fw[l] = sum;
+  }
 }
 
 }  // namespace
@@ -225,6 +303,10 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   int vx = state.viewport_x, vy = state.viewport_y;
   int vw = state.viewport_w < 0 ? fb.width : state.viewport_w;
   int vh = state.viewport_h < 0 ? fb.height : state.viewport_h;
+  // Guard band: clip x and y at 2^16 pixels around the viewport centre, so window coordinates
+  // stay where 24.8 edge functions are exact in double and the clamp below never bends an edge
+  // (clamping a far vertex would distort coverage and varyings).
+  const float guard_x = float(65536.0 * 2.0 / std::max(vw, 1)), guard_y = float(65536.0 * 2.0 / std::max(vh, 1));
   std::vector<Vertex> clipped_store;
   clipped_store.reserve(tris.size() * 6);
   std::vector<Tri> setup;
@@ -232,10 +314,16 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     std::vector<Vertex> poly{vertex_of(t[0]), vertex_of(t[1]), vertex_of(t[2])};
     const float* flat_src = nullptr;
     bool need_clip = false;
-    for (const Vertex& v : poly) need_clip = need_clip || v.clip[2] < -v.clip[3] || v.clip[3] <= 0;
+    for (const Vertex& v : poly)
+      need_clip = need_clip || v.clip[2] < -v.clip[3] || v.clip[3] <= 0 || std::fabs(v.clip[0]) > guard_x * v.clip[3] ||
+                  std::fabs(v.clip[1]) > guard_y * v.clip[3];
     if (need_clip) {
       poly = clip_plane(poly, [](const Vertex& v) { return v.clip[2] + v.clip[3]; });
       poly = clip_plane(poly, [](const Vertex& v) { return v.clip[3] - 1e-6f; });
+      poly = clip_plane(poly, [guard_x](const Vertex& v) { return guard_x * v.clip[3] - v.clip[0]; });
+      poly = clip_plane(poly, [guard_x](const Vertex& v) { return guard_x * v.clip[3] + v.clip[0]; });
+      poly = clip_plane(poly, [guard_y](const Vertex& v) { return guard_y * v.clip[3] - v.clip[1]; });
+      poly = clip_plane(poly, [guard_y](const Vertex& v) { return guard_y * v.clip[3] + v.clip[1]; });
     }
     if (poly.size() < 3) continue;
     size_t base = clipped_store.size();
@@ -244,11 +332,13 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     for (size_t k = 1; k + 1 < poly.size(); ++k) {
       const Vertex* vs[3] = {&clipped_store[base], &clipped_store[base + k], &clipped_store[base + k + 1]};
       Tri tri;
+      bool finite = true;
       for (int i = 0; i < 3; ++i) {
         float w = vs[i]->clip[3];
         float xn = vs[i]->clip[0] / w, yn = vs[i]->clip[1] / w, zn = vs[i]->clip[2] / w;
         double xw = (double(xn) + 1.0) * 0.5 * vw + vx;
         double yw = (double(yn) + 1.0) * 0.5 * vh + vy;
+        finite = finite && std::isfinite(xw) && std::isfinite(yw);  // NaN/inf positions draw nothing
         double lim = 1 << 22;  // keep fixed point in range (guard band)
         tri.x[i] = int64_t(std::llround(std::clamp(xw, -lim, lim) * 256.0));
         tri.y[i] = int64_t(std::llround(std::clamp(yw, -lim, lim) * 256.0));
@@ -257,6 +347,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
         tri.var[i] = vs[i]->varyings.data();
       }
       tri.flat = flat_src;
+      if (!finite) continue;
       int64_t area2 = (tri.x[1] - tri.x[0]) * (tri.y[2] - tri.y[0]) - (tri.x[2] - tri.x[0]) * (tri.y[1] - tri.y[0]);
       if (area2 == 0) continue;
       bool ccw = area2 > 0;
@@ -378,55 +469,21 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     if (point_coord != ir::kNoReg) std::fill_n(ex.reg(point_coord), 2 * kLanes, 0u);
     int ty0 = tiles_y * tid / threads, ty1 = tiles_y * (tid + 1) / threads;
     alignas(64) float b[3][kLanes], pw[3][kLanes], fz[kLanes], fw[kLanes];
+    auto steps_store = std::make_unique<EdgeSteps>();
+    EdgeSteps& steps = *steps_store;
     for (size_t ti = 0; ti < setup.size(); ++ti) {
       const Tri& tri = setup[ti];
-      // Edge e is opposite vertex e: E_e(p) = dx (p.y - y0) - dy (p.x - x0), inside when > 0
-      // or when 0 on a top or left edge.
-      int64_t edx[3], edy[3];
-      bool top_left[3];
-      for (int e = 0; e < 3; ++e) {
-        int i0 = (e + 1) % 3, i1 = (e + 2) % 3;
-        edx[e] = tri.x[i1] - tri.x[i0];
-        edy[e] = tri.y[i1] - tri.y[i0];
-        top_left[e] = edy[e] < 0 || (edy[e] == 0 && edx[e] < 0);
-      }
+      edge_steps(tri, lane_x, lane_y, &steps);
       if (front_facing != ir::kNoReg) std::fill_n(ex.reg(front_facing), kLanes, tri.front ? 1u : 0u);
       int tminy = std::max(ty0, tri.miny / 8), tmaxy = std::min(ty1 - 1, tri.maxy / 8);
       for (int ty = tminy; ty <= tmaxy; ++ty)
         for (int tx = tri.minx / 8; tx <= tri.maxx / 8; ++tx) {
-          uint64_t cover = 0;
-          int64_t ox = int64_t(tx) * 8 * 256 + 128, oy = int64_t(ty) * 8 * 256 + 128;
-          int64_t e0[3];
-          for (int e = 0; e < 3; ++e) {
-            int i0 = (e + 1) % 3;
-            e0[e] = edx[e] * (oy - tri.y[i0]) - edy[e] * (ox - tri.x[i0]);
-          }
-          for (int l = 0; l < kLanes; ++l) {
-            int px = tx * 8 + lane_x[l], py = ty * 8 + lane_y[l];
-            bool inside = px >= tri.minx && px <= tri.maxx && py >= tri.miny && py <= tri.maxy;
-            for (int e = 0; e < 3; ++e) {
-              int64_t ef = e0[e] + edx[e] * 256 * lane_y[l] - edy[e] * 256 * lane_x[l];
-              inside = inside && (ef > 0 || (ef == 0 && top_left[e]));
-              b[e][l] = float(double(ef) * tri.inv_area);
-            }
-            fz[l] = b[0][l] * tri.z[0] + b[1][l] * tri.z[1] + b[2][l] * tri.z[2];
-            inside = inside && fz[l] >= 0.0f && fz[l] <= 1.0f;  // depth clipping
-            cover |= uint64_t(inside) << l;
-          }
+          uint64_t cover = cover_tile(tri, steps, tx, ty, lane_x, lane_y, b, fz);
           if (!cover) continue;
           uint64_t quads = 0;
           for (int q = 0; q < 16; ++q)
             if ((cover >> (4 * q)) & 0xf) quads |= 0xfull << (4 * q);
-          // Perspective-correct weights for every lane of a live quad (helpers included).
-          for (int l = 0; l < kLanes; ++l) {
-            float s0 = b[0][l] * tri.inv_w[0], s1 = b[1][l] * tri.inv_w[1], s2 = b[2][l] * tri.inv_w[2];
-            float sum = s0 + s1 + s2;
-            float inv = 1.0f / sum;
-            pw[0][l] = s0 * inv;
-            pw[1][l] = s1 * inv;
-            pw[2][l] = s2 * inv;
-            fw[l] = sum;
-          }
+          perspective_weights(tri, b, pw, fw);
           if (frag_coord != ir::kNoReg) {
             float* fx = ex.freg(frag_coord);
             float* fy = ex.freg(frag_coord + 1);
@@ -441,12 +498,8 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
             float* r = ex.freg(v.reg);
             float a0 = tri.var[0][v.offset], a1 = tri.var[1][v.offset], a2 = tri.var[2][v.offset];
             switch (v.mode) {
-              case VaryingSlot::kPerspective:
-                for (int l = 0; l < kLanes; ++l) r[l] = pw[0][l] * a0 + pw[1][l] * a1 + pw[2][l] * a2;
-                break;
-              case VaryingSlot::kLinear:
-                for (int l = 0; l < kLanes; ++l) r[l] = b[0][l] * a0 + b[1][l] * a1 + b[2][l] * a2;
-                break;
+              case VaryingSlot::kPerspective: interpolate(pw, a0, a1, a2, r); break;
+              case VaryingSlot::kLinear: interpolate(b, a0, a1, a2, r); break;
               case VaryingSlot::kFlat: std::fill_n(r, kLanes, tri.flat[v.offset]); break;
             }
           }

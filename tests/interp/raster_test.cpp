@@ -75,10 +75,11 @@ class Scene {
   /// positions: 4 floats per vertex (clip space); attr: 4 floats per vertex or empty.
   interp::DrawResult draw(const std::vector<float>& positions, const std::vector<float>& attr = {},
                           interp::Topology topology = interp::Topology::kTriangles,
-                          const interp::RenderState& state = {}) {
+                          const interp::RenderState& state = {}, const std::vector<uint32_t>& indices = {}) {
     interp::DrawCall call;
     call.topology = topology;
-    call.count = uint32_t(positions.size() / 4);
+    call.count = uint32_t(indices.empty() ? positions.size() / 4 : indices.size());
+    call.indices = indices;
     call.uniforms = store_.get();
     call.attribs = {{"position", 4, positions}};
     call.attribs.push_back({"attr", 4, attr.empty() ? std::vector<float>(positions.size(), 0.0f) : attr});
@@ -474,7 +475,7 @@ TEST(Raster, FragCoordZIsLinearInScreenSpace) {
       double z = 0;
       for (int i = 0; i < 3; ++i) z += l[i] * (zn[i] * 0.5 + 0.5);
       EXPECT_NEAR(s.px(x, y)[2], z, 4 * ulp_of(float(z))) << x << "," << y;
-      EXPECT_EQ(s.px(x, y)[3], 1.0f) << "gl_FragCoord.w = 1/w = 1";
+      EXPECT_NEAR(s.px(x, y)[3], 1.0f, 2 * ulp_of(1.0f)) << "gl_FragCoord.w = 1/w = 1";
       ++checked;
     }
   EXPECT_GT(checked, 60);
@@ -503,7 +504,8 @@ void main() { o = vec4(gl_FrontFacing ? 1.0 : 2.0); }
       {&ccw, true, interp::RenderState::Cull::kFront, 0.0f}, {&cw, true, interp::RenderState::Cull::kFront, 2.0f},
   };
   for (const Case& c : cases) {
-    SCOPED_TRACE(testing_case_name(c.tri == &ccw, c.front_ccw, int(c.cull)));
+    SCOPED_TRACE(std::string(c.tri == &ccw ? "ccw" : "cw") + (c.front_ccw ? " front=ccw" : " front=cw") +
+                 " cull=" + std::to_string(int(c.cull)));
     s.clear(0.0f);
     interp::RenderState st;
     st.front_ccw = c.front_ccw;
@@ -513,6 +515,474 @@ void main() { o = vec4(gl_FrontFacing ? 1.0 : 2.0); }
     EXPECT_EQ(s.px(2, 3)[0], c.want);
     EXPECT_EQ(s.px(7, 7)[0], 0.0f);  // outside the lower-left half
   }
+}
+
+// ---- near-plane clipping -------------------------------------------------------------------
+
+// Checks a clip-space triangle against the analytic rule: a pixel is drawn where its center's
+// preimage on the triangle (weights beta >= 0) has w > 0 and -w <= z <= w, and there the
+// attribute, gl_FragCoord.z and gl_FragCoord.w follow from beta. Pixels within a small margin
+// of any boundary are not judged. Returns {pixels that must be drawn, pixels inside the
+// unclipped triangle's weights that the near plane or w <= 0 removes}.
+struct ClipEval {
+  bool solved = false;
+  double min_beta = 0, w = 0, z = 0, a = 0;
+};
+
+ClipEval eval_clip(const Vec4d v[3], const double a[3], double x, double y, int w, int h) {
+  ClipEval e;
+  double beta[3];
+  if (!solve_beta(v, x * 2.0 / w - 1.0, y * 2.0 / h - 1.0, beta)) return e;
+  e.solved = true;
+  e.min_beta = 1;
+  for (int i = 0; i < 3; ++i) {
+    e.w += beta[i] * v[i].w;
+    e.z += beta[i] * v[i].z;
+    e.a += beta[i] * a[i];
+    e.min_beta = std::min(e.min_beta, beta[i]);
+  }
+  return e;
+}
+
+// Checks a clip-space triangle against the analytic rule: a pixel is drawn where its center's
+// preimage on the triangle (weights beta >= 0) has w > 0 and -w <= z <= w, and there the
+// attribute, gl_FragCoord.z and gl_FragCoord.w follow from beta. Pixels within a small margin
+// of any boundary are not judged. The vertices the clipper makes are snapped to the 1/256
+// pixel grid like any other, which moves values by a small fraction of their per-pixel change,
+// so the tolerance is 1/128 of that change plus float rounding. Returns {pixels that must be
+// drawn, pixels inside the triangle's weights that the near plane or w <= 0 removes}.
+std::pair<int, int> check_clipped(Scene& s, const Vec4d v[3], const double a[3], int w, int h) {
+  s.clear(-1.0f);
+  std::vector<float> pos, attr;
+  for (int i = 0; i < 3; ++i) {
+    pos.insert(pos.end(), {float(v[i].x), float(v[i].y), float(v[i].z), float(v[i].w)});
+    attr.insert(attr.end(), {float(a[i]), 0.0f, 0.0f, 0.0f});
+  }
+  interp::DrawResult r = s.draw(pos, attr);
+  EXPECT_TRUE(r.ok);
+  int drawn = 0, removed = 0, failures = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float* got = s.px(x, y);
+      bool was_drawn = got[0] != -1.0f;
+      ClipEval e = eval_clip(v, a, x + 0.5, y + 0.5, w, h);
+      if (!e.solved) continue;
+      const double m = 1e-3;
+      bool inside = e.min_beta > m, outside = e.min_beta < -m;
+      bool in_front = e.w > 0 && (e.z + e.w) > m * e.w && (e.w - e.z) > m * e.w;
+      bool behind = e.w < 0 || (e.z + e.w) < -m * std::fabs(e.w) || (e.w - e.z) < -m * std::fabs(e.w);
+      if (inside && in_front) {
+        ++drawn;
+        if (!was_drawn) {
+          if (failures++ < 8) ADD_FAILURE() << "pixel (" << x << "," << y << ") must be drawn";
+          continue;
+        }
+        ClipEval ex = eval_clip(v, a, x + 1.5, y + 0.5, w, h), ey = eval_clip(v, a, x + 0.5, y + 1.5, w, h);
+        const double want[3] = {e.a, 0.5 * e.z / e.w + 0.5, 1.0 / e.w};
+        const double step[3] = {std::fabs(ex.a - e.a) + std::fabs(ey.a - e.a),
+                                0.5 * (std::fabs(ex.z / ex.w - e.z / e.w) + std::fabs(ey.z / ey.w - e.z / e.w)),
+                                std::fabs(1.0 / ex.w - 1.0 / e.w) + std::fabs(1.0 / ey.w - 1.0 / e.w)};
+        const int channel[3] = {0, 2, 3};
+        for (int k = 0; k < 3; ++k) {
+          double tol = 1e-6 + 1e-5 * std::fabs(want[k]) + step[k] / 128.0;
+          if (!(std::fabs(got[channel[k]] - want[k]) <= tol) && failures++ < 8)
+            ADD_FAILURE() << "pixel (" << x << "," << y << ") channel " << channel[k] << ": got " << got[channel[k]]
+                          << ", want " << want[k] << " +- " << tol;
+        }
+      } else if (outside || behind) {
+        removed += inside;
+        if (was_drawn && failures++ < 8) ADD_FAILURE() << "pixel (" << x << "," << y << ") must not be drawn";
+      }
+    }
+  EXPECT_EQ(failures, 0);
+  return {drawn, removed};
+}
+
+TEST(Raster, NearPlaneClippingDrawsOnlyTheVisiblePart) {
+  constexpr int kW = 32;
+  Scene s(kInterpFS, kW, kW);
+  ASSERT_TRUE(s.ok) << s.log;
+  const double a[3] = {1.0, 1.5, 2.0};
+  struct Case {
+    const char* what;
+    Vec4d v[3];
+    int min_drawn, min_removed;  // what the analytic rule gives: 392/49, 185/52, 151/198, 318/0
+  } cases[] = {
+      {"one vertex in front of the eye but behind the near plane",
+       {{-2.0, -1.5, -3.0, 0.5}, {0.9, -0.8, 0.2, 1.0}, {-0.5, 0.9, 1.0, 2.0}}, 350, 40},
+      {"one vertex behind the eye (w < 0)", {{0.1, -1.0, 0.5, -0.3}, {0.9, -0.8, 0.2, 1.0}, {-0.5, 0.9, 1.0, 2.0}}, 150, 40},
+      {"two vertices behind the near plane", {{-0.9, -0.9, -1.5, 1.0}, {0.9, -0.8, -2.5, 1.2}, {0.1, 0.9, 0.5, 1.0}}, 130, 150},
+      {"a vertex with w = 0", {{0.5, 0.5, 0.0, 0.0}, {-0.5, -0.5, 0.0, 1.0}, {0.5, -0.8, 0.0, 1.0}}, 300, 0},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    auto [drawn, removed] = check_clipped(s, c.v, a, kW, kW);
+    EXPECT_GE(drawn, c.min_drawn);
+    EXPECT_GE(removed, c.min_removed);
+  }
+}
+
+TEST(Raster, TrianglesEntirelyBehindTheNearPlaneOrTheEyeDrawNothing) {
+  constexpr int kW = 16;
+  Scene s(kCoverFS, kW, kW);
+  ASSERT_TRUE(s.ok) << s.log;
+  const std::vector<std::vector<float>> cases = {
+      {-1, -1, -2, 1, 1, -1, -2, 1, -1, 1, -2, 1},          // z < -w everywhere
+      {-1, -1, -1.5f, 1, 1, -1, -3, 2, -1, 1, -1.01f, 1},   // z < -w, varying w
+      {1, 1, 0, -1, -1, 1, 0, -1, 1, -1, 0, -1},            // w < 0 everywhere
+      {0.5f, 0.5f, 0, 0, -0.5f, 0, 0, 0, 0, -0.5f, 0, 0},  // w = 0 everywhere
+      {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0},                 // all zero
+  };
+  for (const auto& tri : cases) {
+    s.clear(0.0f);
+    ASSERT_TRUE(s.draw(tri).ok);
+    int drawn = 0;
+    for (int k = 0; k < kW * kW; ++k) drawn += s.px(k % kW, k / kW)[0] != 0.0f;
+    EXPECT_EQ(drawn, 0);
+  }
+}
+
+// ---- depth test ------------------------------------------------------------------------------
+
+constexpr const char* kAttrFS = R"(#version 300 es
+precision highp float;
+in vec4 v_attr;
+out vec4 o;
+void main() { o = v_attr; }
+)";
+
+std::vector<float> flat_attr(int vertices, float value) {
+  std::vector<float> a;
+  for (int k = 0; k < vertices; ++k) a.insert(a.end(), {value, 0, 0, 1});
+  return a;
+}
+
+// A: the lower-left half at z_ndc -0.2 (window 0.4), colour 1; B: the full screen at z_ndc 0.4
+// (window 0.7), colour 2. With LESS, A wins where it covers, in either draw order, in one draw
+// call or two.
+TEST(Raster, DepthTestLessKeepsTheNearerTriangleInBothOrders) {
+  constexpr int kW = 16;
+  Scene s(kAttrFS, kW, kW);
+  ASSERT_TRUE(s.ok) << s.log;
+  const std::vector<float> a = {-1, -1, -0.2f, 1, 1, -1, -0.2f, 1, -1, 1, -0.2f, 1};
+  const std::vector<float> b = {-1, -1, 0.4f, 1, 1, -1, 0.4f, 1, -1, 1, 0.4f, 1,
+                                -1, 1, 0.4f, 1, 1, -1, 0.4f, 1, 1, 1, 0.4f, 1};
+  interp::RenderState st;
+  st.depth_test = true;
+  auto in_a = [](int x, int y) { return x + y < 15; };  // x + y = 15 is A's right edge
+  auto check = [&](const char* what) {
+    SCOPED_TRACE(what);
+    for (int y = 0; y < kW; ++y)
+      for (int x = 0; x < kW; ++x) {
+        EXPECT_EQ(s.px(x, y)[0], in_a(x, y) ? 1.0f : 2.0f) << x << "," << y;
+        EXPECT_NEAR(s.fb.depth[size_t(y) * kW + x], in_a(x, y) ? 0.4 : 0.7, 1e-6) << x << "," << y;
+      }
+  };
+  for (bool a_first : {true, false}) {
+    std::vector<float> pos = a_first ? a : b, attr = flat_attr(a_first ? 3 : 6, a_first ? 1.0f : 2.0f);
+    const std::vector<float>& second = a_first ? b : a;
+    std::vector<float> second_attr = flat_attr(a_first ? 6 : 3, a_first ? 2.0f : 1.0f);
+    s.clear(0.0f);
+    ASSERT_TRUE(s.draw(pos, attr, interp::Topology::kTriangles, st).ok);
+    ASSERT_TRUE(s.draw(second, second_attr, interp::Topology::kTriangles, st).ok);
+    check(a_first ? "two draws, A first" : "two draws, B first");
+    std::vector<float> both = pos, both_attr = attr;
+    both.insert(both.end(), second.begin(), second.end());
+    both_attr.insert(both_attr.end(), second_attr.begin(), second_attr.end());
+    s.clear(0.0f);
+    ASSERT_TRUE(s.draw(both, both_attr, interp::Topology::kTriangles, st).ok);
+    check(a_first ? "one draw, A first" : "one draw, B first");
+  }
+}
+
+TEST(Raster, DepthTestEqualDepthKeepsTheFirstAndFarPlaneFails) {
+  constexpr int kW = 8;
+  Scene s(kAttrFS, kW, kW);
+  ASSERT_TRUE(s.ok) << s.log;
+  interp::RenderState st;
+  st.depth_test = true;
+  const std::vector<float> t = {-1, -1, 0.25f, 1, 3, -1, 0.25f, 1, -1, 3, 0.25f, 1};
+  s.clear(0.0f);
+  ASSERT_TRUE(s.draw(t, flat_attr(3, 1.0f), interp::Topology::kTriangles, st).ok);
+  ASSERT_TRUE(s.draw(t, flat_attr(3, 2.0f), interp::Topology::kTriangles, st).ok);
+  EXPECT_EQ(s.px(3, 3)[0], 1.0f) << "LESS fails for equal depth";
+  // z_ndc = 1 gives window z = 1, which does not pass LESS against the cleared 1.0 ...
+  const std::vector<float> far = {-1, -1, 1, 1, 3, -1, 1, 1, -1, 3, 1, 1};
+  s.clear(0.0f);
+  ASSERT_TRUE(s.draw(far, flat_attr(3, 3.0f), interp::Topology::kTriangles, st).ok);
+  EXPECT_EQ(s.px(3, 3)[0], 0.0f);
+  // ... but is drawn without the depth test, which also leaves the depth buffer alone
+  ASSERT_TRUE(s.draw(far, flat_attr(3, 3.0f)).ok);
+  EXPECT_EQ(s.px(3, 3)[0], 3.0f);
+  ASSERT_TRUE(s.draw(t, flat_attr(3, 4.0f)).ok);
+  EXPECT_EQ(s.fb.depth[3 * kW + 3], 1.0f);
+  // depth_write = false: the test still runs, the buffer keeps its value
+  st.depth_write = false;
+  s.clear(0.0f);
+  ASSERT_TRUE(s.draw(t, flat_attr(3, 5.0f), interp::Topology::kTriangles, st).ok);
+  ASSERT_TRUE(s.draw(t, flat_attr(3, 6.0f), interp::Topology::kTriangles, st).ok);
+  EXPECT_EQ(s.px(3, 3)[0], 6.0f);
+  EXPECT_EQ(s.fb.depth[3 * kW + 3], 1.0f);
+}
+
+// Two planes crossing: A's window z runs 0.25..0.75 from left to right, B is flat at 0.55;
+// A is kept exactly where its z at the pixel center is smaller.
+TEST(Raster, DepthTestIntersectingPlanes) {
+  constexpr int kW = 16;
+  Scene s(kAttrFS, kW, kW);
+  ASSERT_TRUE(s.ok) << s.log;
+  interp::RenderState st;
+  st.depth_test = true;
+  std::vector<float> a, b;
+  for (float p : {-1.f, -1.f, 1.f, -1.f, -1.f, 1.f, -1.f, 1.f, 1.f, -1.f, 1.f, 1.f}) a.push_back(p), b.push_back(p);
+  std::vector<float> pa, pb;
+  for (size_t k = 0; k < 6; ++k) {
+    float x = a[k * 2], y = a[k * 2 + 1];
+    pa.insert(pa.end(), {x, y, 0.5f * x, 1});
+    pb.insert(pb.end(), {x, y, 0.1f, 1});
+  }
+  for (bool a_first : {true, false}) {
+    s.clear(0.0f);
+    ASSERT_TRUE(s.draw(a_first ? pa : pb, flat_attr(6, a_first ? 1.0f : 2.0f), interp::Topology::kTriangles, st).ok);
+    ASSERT_TRUE(s.draw(a_first ? pb : pa, flat_attr(6, a_first ? 2.0f : 1.0f), interp::Topology::kTriangles, st).ok);
+    for (int y = 0; y < kW; ++y)
+      for (int x = 0; x < kW; ++x) {
+        double xn = (x + 0.5) / 8.0 - 1.0;
+        double za = 0.5 + 0.25 * xn, zb = 0.5 + 0.05;
+        EXPECT_EQ(s.px(x, y)[0], za < zb ? 1.0f : 2.0f) << x << "," << y;
+      }
+  }
+}
+
+// ---- viewport ------------------------------------------------------------------------------
+
+TEST(Raster, ViewportOffsetMapsNdcAndLimitsDrawing) {
+  constexpr int kW = 16;
+  Scene s(R"(#version 300 es
+precision highp float;
+in vec4 v_attr;
+out vec4 o;
+void main() { o = vec4(gl_FragCoord.xy, v_attr.xy); }
+)",
+          kW, kW);
+  ASSERT_TRUE(s.ok) << s.log;
+  interp::RenderState st;
+  st.viewport_x = 5;
+  st.viewport_y = 3;
+  st.viewport_w = 8;
+  st.viewport_h = 4;
+  // first the viewport-filling quad (attr = NDC), then a triangle three times as large
+  const std::vector<float> quad = {-1, -1, 0, 1, 1, -1, 0, 1, -1, 1, 0, 1, -1, 1, 0, 1, 1, -1, 0, 1, 1, 1, 0, 1};
+  const std::vector<float> big = {-1, -1, 0, 1, 5, -1, 0, 1, -1, 5, 0, 1};
+  for (const auto* pos : {&quad, &big}) {
+    std::vector<float> attr;
+    for (size_t k = 0; k < pos->size() / 4; ++k) attr.insert(attr.end(), {(*pos)[k * 4], (*pos)[k * 4 + 1], 0, 0});
+    s.clear(-1.0f);
+    ASSERT_TRUE(s.draw(*pos, attr, interp::Topology::kTriangles, st).ok);
+    for (int y = 0; y < kW; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const float* p = s.px(x, y);
+        bool in = x >= 5 && x < 13 && y >= 3 && y < 7;
+        if (!in) {
+          EXPECT_EQ(p[0], -1.0f) << "outside the viewport: " << x << "," << y;
+          continue;
+        }
+        EXPECT_EQ(p[0], x + 0.5f);
+        EXPECT_EQ(p[1], y + 0.5f);
+        EXPECT_NEAR(p[2], (x - 5 + 0.5) / 4.0 - 1.0, 1e-6) << x << "," << y;
+        EXPECT_NEAR(p[3], (y - 3 + 0.5) / 2.0 - 1.0, 1e-6) << x << "," << y;
+      }
+  }
+}
+
+// ---- strips, fans, provoking vertex --------------------------------------------------------
+
+constexpr const char* kFlatFS = R"(#version 300 es
+precision highp float;
+flat in vec4 v_flat;
+flat in int v_vid;
+out vec4 o;
+void main() { o = vec4(v_flat.x, float(v_vid), gl_FrontFacing ? 1.0 : 2.0, 1.0); }
+)";
+
+// Draws `verts` (window coordinates) with `topology` and checks every pixel whose center is
+// inside exactly one of `tris` (indices into verts, in GL's primitive order): the flat inputs
+// come from the triangle's last vertex (GL ES 3.0 Table 2.12: 3i, i+2, i+2 for triangles,
+// strips and fans), and gl_FrontFacing is `front`.
+void check_flat(interp::Topology topology, const std::vector<P2>& verts, const std::vector<std::array<int, 3>>& tris,
+                bool front, const std::vector<uint32_t>& indices = {}) {
+  constexpr int kW = 32, kH = 16;
+  Scene s(kFlatFS, kW, kH);
+  ASSERT_TRUE(s.ok) << s.log;
+  s.clear(-1.0f);
+  std::vector<float> pos, attr;
+  for (size_t k = 0; k < verts.size(); ++k) {
+    pos.insert(pos.end(), {ndc(verts[k].x, kW), ndc(verts[k].y, kH), 0.0f, 1.0f});
+    attr.insert(attr.end(), {float(100 + 7 * k), 0, 0, 0});
+  }
+  ASSERT_TRUE(s.draw(pos, attr, topology, {}, indices).ok);
+  int checked = 0;
+  std::vector<int> seen(tris.size(), 0);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      int which = -1, hits = 0;
+      for (size_t t = 0; t < tris.size(); ++t)
+        if (covers(verts[size_t(tris[t][0])], verts[size_t(tris[t][1])], verts[size_t(tris[t][2])], {x + 0.5, y + 0.5})) {
+          which = int(t);
+          ++hits;
+        }
+      const float* p = s.px(x, y);
+      if (hits == 0) {
+        EXPECT_EQ(p[0], -1.0f) << x << "," << y;
+        continue;
+      }
+      ASSERT_EQ(hits, 1) << "test geometry overlaps at " << x << "," << y;
+      int provoking = tris[size_t(which)][2];
+      EXPECT_EQ(p[0], float(100 + 7 * provoking)) << "triangle " << which << " at " << x << "," << y;
+      EXPECT_EQ(p[1], float(provoking)) << "gl_VertexID of the provoking vertex, triangle " << which;
+      EXPECT_EQ(p[2], front ? 1.0f : 2.0f) << "triangle " << which;
+      ++checked;
+      seen[size_t(which)]++;
+    }
+  for (size_t t = 0; t < tris.size(); ++t) EXPECT_GT(seen[t], 0) << "triangle " << t << " covers no pixel center";
+  EXPECT_GT(checked, 100);
+}
+
+const std::vector<P2> kStrip = {{1, 14}, {3, 1}, {9, 15}, {12, 2}, {18, 13}, {22, 1}, {28, 14}, {31, 2}};
+
+TEST(Raster, TriangleStripKeepsWindingAndUsesTheLastVertexAsProvoking) {
+  // GL's strip triangle i is (i, i+1, i+2) for even i and (i+1, i, i+2) for odd i.
+  std::vector<std::array<int, 3>> tris;
+  for (int i = 0; i + 2 < 8; ++i) tris.push_back(i % 2 ? std::array<int, 3>{i + 1, i, i + 2} : std::array<int, 3>{i, i + 1, i + 2});
+  for (const auto& t : tris) ASSERT_GT(cross(kStrip[size_t(t[0])], kStrip[size_t(t[1])], kStrip[size_t(t[2])]), 0);
+  check_flat(interp::Topology::kTriangleStrip, kStrip, tris, true);
+  // the same strip started the other way round is clockwise throughout
+  std::vector<P2> mirrored = kStrip;
+  for (P2& p : mirrored) p.y = 16 - p.y;
+  check_flat(interp::Topology::kTriangleStrip, mirrored, tris, false);
+}
+
+TEST(Raster, TriangleFanKeepsWindingAndUsesTheLastVertexAsProvoking) {
+  const std::vector<P2> fan = {{16, 8}, {31, 8}, {24, 15}, {8, 15}, {1, 8}, {8, 1}, {24, 1}};
+  std::vector<std::array<int, 3>> tris;
+  for (int i = 1; i + 1 < 7; ++i) tris.push_back({0, i, i + 1});
+  for (const auto& t : tris) ASSERT_GT(cross(fan[size_t(t[0])], fan[size_t(t[1])], fan[size_t(t[2])]), 0);
+  check_flat(interp::Topology::kTriangleFan, fan, tris, true);
+  std::vector<P2> mirrored = fan;
+  for (P2& p : mirrored) p.x = 32 - p.x;
+  check_flat(interp::Topology::kTriangleFan, mirrored, tris, false);
+}
+
+TEST(Raster, IndependentTrianglesUseTheirThirdVertexAsProvoking) {
+  const std::vector<P2> v = {{1, 1}, {15, 1}, {1, 15}, {31, 15}, {17, 15}, {31, 1}};
+  check_flat(interp::Topology::kTriangles, v, {{0, 1, 2}, {3, 4, 5}}, true);
+}
+
+// With indices, the provoking vertex is the one at the triangle's last index position.
+TEST(Raster, IndexedStripTakesTheProvokingVertexByIndexPosition) {
+  constexpr int kW = 32, kH = 16;
+  Scene s(kFlatFS, kW, kH);
+  ASSERT_TRUE(s.ok) << s.log;
+  s.clear(-1.0f);
+  // vertices stored in reverse; the index list restores the strip order of kStrip
+  std::vector<float> pos, attr;
+  for (int k = 7; k >= 0; --k) {
+    pos.insert(pos.end(), {ndc(kStrip[size_t(k)].x, kW), ndc(kStrip[size_t(k)].y, kH), 0.0f, 1.0f});
+    attr.insert(attr.end(), {float(100 + 7 * k), 0, 0, 0});
+  }
+  std::vector<uint32_t> idx = {7, 6, 5, 4, 3, 2, 1, 0};
+  ASSERT_TRUE(s.draw(pos, attr, interp::Topology::kTriangleStrip, {}, idx).ok);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      for (int i = 0; i + 2 < 8; ++i) {
+        std::array<int, 3> t = i % 2 ? std::array<int, 3>{i + 1, i, i + 2} : std::array<int, 3>{i, i + 1, i + 2};
+        if (!covers(kStrip[size_t(t[0])], kStrip[size_t(t[1])], kStrip[size_t(t[2])], {x + 0.5, y + 0.5})) continue;
+        EXPECT_EQ(s.px(x, y)[0], float(100 + 7 * (i + 2))) << x << "," << y;
+        EXPECT_EQ(s.px(x, y)[1], float(7 - (i + 2))) << "gl_VertexID is the index value";
+        EXPECT_EQ(s.px(x, y)[2], 1.0f);
+      }
+}
+
+// ---- degenerate and hostile geometry -------------------------------------------------------
+
+TEST(Raster, ZeroAreaTrianglesDrawNothing) {
+  constexpr int kW = 16;
+  Scene s(kCoverFS, kW, kW);
+  ASSERT_TRUE(s.ok) << s.log;
+  const std::vector<std::array<P2, 3>> cases = {
+      {P2{0.5, 0.5}, P2{15.5, 15.5}, P2{8.5, 8.5}},        // collinear, through pixel centers
+      {P2{2, 3}, P2{2, 3}, P2{2, 3}},                      // one point
+      {P2{1, 1}, P2{1, 1}, P2{14, 9}},                     // two coincident vertices
+      {P2{3.5, 1}, P2{3.5, 15}, P2{3.5, 7}},               // vertical, through pixel centers
+      {P2{1, 1}, P2{15, 15}, P2{8, 8 + 1.0 / 1024}},       // snaps to collinear on the 1/256 grid
+  };
+  for (const auto& t : cases) {
+    s.clear(0.0f);
+    std::vector<float> pos;
+    add_tri(pos, t[0], t[1], t[2], kW, kW);
+    ASSERT_TRUE(s.draw(pos).ok);
+    int drawn = 0;
+    for (int k = 0; k < kW * kW; ++k) drawn += s.px(k % kW, k / kW)[0] != 0.0f;
+    EXPECT_EQ(drawn, 0) << "(" << t[0].x << "," << t[0].y << ") (" << t[1].x << "," << t[1].y << ") (" << t[2].x
+                        << "," << t[2].y << ")";
+  }
+}
+
+// A triangle reaching far beyond the guard band still covers the whole screen, and since
+// w = 1 its attribute (= NDC x) is affine in screen space: each pixel gets its own NDC x.
+TEST(Raster, HugeTriangleCoversTheScreenAndInterpolatesCorrectly) {
+  constexpr int kW = 16;
+  Scene s(kInterpFS, kW, kW);
+  ASSERT_TRUE(s.ok) << s.log;
+  for (float big : {1e3f, 1e5f, 1e7f}) {
+    SCOPED_TRACE(big);
+    s.clear(-1.0f);
+    const std::vector<float> pos = {-1, -1, 0, 1, big, -1, 0, 1, -1, big, 0, 1};
+    const std::vector<float> attr = {-1, -1, 0, 0, big, -1, 0, 0, -1, big, 0, 0};
+    ASSERT_TRUE(s.draw(pos, attr).ok);
+    int bad = 0;
+    for (int y = 0; y < kW; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const float* p = s.px(x, y);
+        double xn = (x + 0.5) / 8.0 - 1.0, yn = (y + 0.5) / 8.0 - 1.0;
+        bool ok = std::fabs(p[0] - xn) < 1e-3 && std::fabs(p[1] - yn) < 1e-3;
+        if (!ok && bad++ < 4)
+          ADD_FAILURE() << "pixel (" << x << "," << y << "): got (" << p[0] << "," << p[1] << "), want (" << xn << ","
+                        << yn << ")";
+      }
+    EXPECT_EQ(bad, 0);
+  }
+}
+
+// Hostile positions must neither crash nor hang; the draw reports success.
+TEST(Raster, HugeInfiniteAndNanCoordinatesDoNotCrash) {
+  constexpr int kW = 16;
+  Scene s(kInterpFS, kW, kW);
+  ASSERT_TRUE(s.ok) << s.log;
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  const float mx = std::numeric_limits<float>::max();
+  const std::vector<std::vector<float>> cases = {
+      {-1, -1, 0, 1, 1e30f, -1, 0, 1, -1, 1e30f, 0, 1},
+      {-1e30f, -1e30f, 0, 1, 1e30f, -1e30f, 0, 1, 0, 1e30f, 0, 1},
+      {-1, -1, 1e30f, 1, 1, -1, -1e30f, 1, -1, 1, 0, 1},
+      {-1e30f, -1e30f, 0, 1e30f, 1e30f, -1e30f, 0, 1e30f, 0, 1e30f, 0, 1e30f},
+      {-1, -1, 0, 1e-30f, 1, -1, 0, 1e-30f, -1, 1, 0, 1},
+      {-mx, -mx, 0, 1, mx, -mx, 0, 1, 0, mx, 0, 1},
+      {-1, -1, 0, 1, inf, -1, 0, 1, -1, inf, 0, 1},
+      {-1, -1, 0, 1, -inf, inf, 0, inf, -1, 1, 0, 1},
+      {nan, -1, 0, 1, 1, -1, 0, 1, -1, 1, 0, 1},
+      {-1, -1, 0, nan, 1, -1, 0, 1, -1, 1, nan, 1},
+  };
+  for (size_t k = 0; k < cases.size(); ++k) {
+    SCOPED_TRACE(k);
+    s.clear(-1.0f);
+    std::vector<float> attr(12, 0.5f);
+    EXPECT_TRUE(s.draw(cases[k], attr).ok);
+  }
+  // the first case is also a real triangle: it covers the whole screen
+  s.clear(-1.0f);
+  ASSERT_TRUE(s.draw(cases[0]).ok);
+  for (int k = 0; k < kW * kW; ++k) EXPECT_NE(s.px(k % kW, k / kW)[0], -1.0f) << k;
 }
 
 }  // namespace

@@ -1,0 +1,7 @@
+// expect: assign_to_varying_in_fs.frag:5:8: error: can't modify shader input
+precision mediump float;
+varying vec2 v_uv;
+void main() {
+  v_uv = vec2(0.0);
+  gl_FragColor = vec4(v_uv, 0.0, 1.0);
+}

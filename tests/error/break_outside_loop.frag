@@ -1,0 +1,5 @@
+// expect: break_outside_loop.frag:4:21: error: 'break' : break statement only allowed in switch and loops
+precision mediump float;
+void main() {
+  gl_FragColor = vec4(1.0); break;
+}

@@ -1,0 +1,6 @@
+// expect: write_attribute.vert:4:12: error: can't modify shader input
+attribute vec4 position;
+void main() {
+  position = vec4(0.0);
+  gl_Position = position;
+}
