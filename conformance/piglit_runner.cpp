@@ -392,6 +392,8 @@ LineResult Runner::draw(interp::Topology topo, uint32_t first, uint32_t count,
     call.textures[u] = tex;
   }
   interp::RenderState state;
+  state.api = !cfg_.es ? interp::Api::kDesktopGl
+                       : cfg_.glsl_version >= 300 ? interp::Api::kGles3 : interp::Api::kGles2;
   // Without `depthbuffer` the FBO has no depth attachment, so the depth test does nothing.
   state.depth_test = depth_test_ && cfg_.depth_buffer;
   state.threads = opts_.threads;

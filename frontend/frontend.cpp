@@ -422,6 +422,28 @@ StageResult compile_stage(const ShaderSource& src, ir::Stage stage, const Compil
   ParsedStage p = parse_stage(src, stage, opts, r.diagnostics);
   if (!p.ok) return r;
   r.ok = lower_stage(*p.shader->getIntermediate(), stage, src, opts, r.module, r.diagnostics);
+  // glslang checks this rule only when linking, which a single stage never does.
+  if (r.ok && stage == ir::Stage::kFragment && r.module.es && r.module.version >= 300) {
+    const ir::InterfaceVar* unplaced = nullptr;
+    TextPos at;
+    int user_outputs = 0;
+    for (const ir::InterfaceVar& o : r.module.outputs) {
+      if (o.builtin != ir::Builtin::kNone) continue;
+      ++user_outputs;
+      if (o.location >= 0) continue;
+      TextPos p = find_declaration(src.text, o.name);
+      if (!unplaced || (p.found() && (!at.found() || std::pair(p.line, p.column) < std::pair(at.line, at.column)))) {
+        unplaced = &o;
+        at = p;
+      }
+    }
+    if (user_outputs > 1 && unplaced) {
+      r.diagnostics.push_back(Diagnostic{Severity::kError, src.name, at.line, at.column,
+                                         "when more than one fragment shader output, all must have location "
+                                         "qualifiers ('" + unplaced->name + "' has none)"});
+      r.ok = false;
+    }
+  }
   return r;
 }
 
@@ -475,13 +497,19 @@ BuildResult build_program(const std::vector<ShaderSource>& vertex,
   // only if it survives; the program is linked again without that check's verdict.
   // Recursion is lowered first too, for the place of the recursive call (glslang gives none),
   // but its verdict stands: GLSL ES forbids even static recursion in code that never runs.
+  // Cross-stage mismatches ("Types must match", "Precision qualifiers must match") wait for
+  // check_interface, which says what differs in words; glslang's stand where it says nothing.
   bool only_deferred = !linked;
-  Diagnostics recursion;
+  Diagnostics recursion, cross_stage;
   for (const Diagnostic& d : link_diags) {
     if (d.severity != Severity::kError || d.message.find("No function definition (body) found") != std::string::npos)
       continue;
     if (d.message.find("Recursion detected") != std::string::npos) {
       recursion.push_back(d);
+      continue;
+    }
+    if (d.message.find("must match") != std::string::npos && !fragment_detail_name(d.message).empty()) {
+      cross_stage.push_back(d);
       continue;
     }
     only_deferred = false;
@@ -526,6 +554,13 @@ BuildResult build_program(const std::vector<ShaderSource>& vertex,
   }
   size_t before = r.diagnostics.size();
   check_interface(r.vertex, r.fragment, fmain, r.diagnostics);
+  Diagnostics own(r.diagnostics.begin() + long(before), r.diagnostics.end());
+  for (const Diagnostic& d : cross_stage) {
+    std::string quoted = "'" + fragment_detail_name(d.message) + "'";
+    bool covered = false;
+    for (const Diagnostic& o : own) covered = covered || o.message.find(quoted) != std::string::npos;
+    if (!covered) r.diagnostics.push_back(d);
+  }
   if (has_errors(Diagnostics(r.diagnostics.begin() + long(before), r.diagnostics.end())))
     r.status = BuildResult::Status::kLinkError;
   return r;

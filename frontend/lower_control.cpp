@@ -4,6 +4,7 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 
 #include "frontend/lower.h"
+#include "frontend/source_locate.h"
 #include "ir/check.h"
 
 namespace fragcheck::frontend {
@@ -83,7 +84,7 @@ bool Lowerer::run(Diagnostics& diags) {
         declare_linker_objects(a);
       }
     }
-    if (!main_fn) fail("no main() function", glslang::TSourceLoc{});
+    if (!main_fn) fail("Missing entry point: the shader has no main() function", glslang::TSourceLoc{});
     ir::ScopeStmt scope;
     scope.function = "main";
     builder_.push_block(&scope.body);
@@ -262,10 +263,20 @@ Value Lowerer::call(glslang::TIntermAggregate* n) {
   std::string name = n->getName().c_str();
   auto it = functions_.find(name);
   std::string plain = name.substr(0, name.find('('));
+  // glslang places a call at its closing parenthesis: errors point at the function's name.
+  auto at_name = [&] {
+    glslang::TSourceLoc l = loc;
+    TextPos p = find_name_before(source_, plain, loc.line, loc.column);
+    if (p.found()) {
+      l.line = p.line;
+      l.column = p.column;
+    }
+    return l;
+  };
   if (it == functions_.end())
-    throw LowerError("function " + plain + " is called but has no definition", loc, true);
+    throw LowerError("function " + plain + " is called but has no definition", at_name(), true);
   for (const std::string& s : call_stack_)
-    if (s == name) fail("recursive call of " + plain, loc);
+    if (s == name) fail("recursive call of " + plain, at_name());
   if (call_stack_.size() > 64) fail("function calls nested too deeply", loc);
   check_limits(loc);
   glslang::TIntermAggregate* def = it->second;

@@ -168,7 +168,22 @@ VarInfo& Lowerer::create_symbol(const TIntermSymbol* s) {
   const glslang::TSourceLoc loc = declaration_loc(s);
   std::string name = s->getName().c_str();
   VarInfo v;
-  v.type = convert_type(t, loc);
+  try {
+    v.type = convert_type(t, loc);
+  } catch (const LowerError& e) {
+    // Name the variable, and for a local (created at its first use: a declaration without
+    // initializer leaves no node) point at the declaration before that use.
+    glslang::TSourceLoc at = e.loc;
+    if (s->getLoc().line > 0) {
+      TextPos p = find_name_before(source_, name, loc.line > 0 && loc.column > 1 ? loc.line : loc.line - 1,
+                                   loc.column > 1 ? loc.column - 1 : 0);
+      if (p.found()) {
+        at.line = p.line;
+        at.column = p.column;
+      }
+    }
+    throw LowerError("'" + name + "' : " + e.what(), at, e.link_error);
+  }
   v.precision = convert_precision(t.getQualifier());
   if (v.precision == ir::Precision::kNone && !m_.es) v.precision = ir::Precision::kHigh;
   auto storage = t.getQualifier().storage;

@@ -148,6 +148,11 @@ bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
       for (int k = 0; k < 4; ++k) scene->clear_color[k] = c[k].get<float>();
     }
     scene->depth_test = j.value("depth_test", false);
+    scene->api = j.value("api", "");
+    if (!scene->api.empty() && scene->api != "gles2" && scene->api != "gles3" && scene->api != "gl") {
+      err.error("api", "api must be gles2, gles3 or gl");
+      return false;
+    }
     std::string cull = j.value("cull", "none");
     if (cull == "back") scene->cull = interp::RenderState::Cull::kBack;
     else if (cull == "front") scene->cull = interp::RenderState::Cull::kFront;
@@ -328,6 +333,12 @@ bool render_scene(const Scene& scene, int threads, interp::Framebuffer* fb, Stag
   *fb = interp::Framebuffer(scene.width, scene.height, program.draw_buffer_count());
   fb->clear_color(scene.clear_color);
   interp::RenderState state;
+  // The texture rules of the API the shaders are written for, unless the scene says otherwise.
+  const ir::Module& fsm = program.fragment();
+  state.api = !fsm.es ? interp::Api::kDesktopGl : fsm.version >= 300 ? interp::Api::kGles3 : interp::Api::kGles2;
+  if (scene.api == "gles2") state.api = interp::Api::kGles2;
+  else if (scene.api == "gles3") state.api = interp::Api::kGles3;
+  else if (scene.api == "gl") state.api = interp::Api::kDesktopGl;
   state.threads = threads;
   state.depth_test = scene.depth_test;
   state.cull = scene.cull;

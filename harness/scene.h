@@ -33,6 +33,7 @@ struct Scene {
   nlohmann::json uniforms = nlohmann::json::object();
   std::map<std::string, SamplerBinding> samplers;
   bool depth_test = false;
+  std::string api;  // "gles2", "gles3", "gl"; empty = from the fragment shader's version
   interp::RenderState::Cull cull = interp::RenderState::Cull::kNone;
 };
 

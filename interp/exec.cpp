@@ -372,26 +372,36 @@ void Executor<P>::sample(const ir::Inst& i) {
   const float* s = fslot(t.coord[0]);
   const float* tc = fslot(t.coord[1]);
   SampleRequest req;
+  req.offset_x = t.offset[0];
+  req.offset_y = t.offset[1];
+  const Texture2D* planned = nullptr;  // lanes usually share one texture: plan it once
+  SamplePlan plan;
   for (int l = 0; l < kLanes; ++l) {
-    int q = l & ~3;
     const Texture2D* tex = unit[l] < kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
-    float rgba[4] = {0, 0, 0, 1};
-    if (tex && tex->width > 0 && t.kind == ir::TexKind::kFetch) {
+    float rgba[4] = {0, 0, 0, 1};  // an unbound unit samples like an incomplete texture
+    if (tex && tex != planned) {
+      plan = plan_sampling(*tex, es2_npot_rule_);
+      planned = tex;
+    }
+    if (!tex || plan.incomplete) {
+      // (0, 0, 0, 1)
+    } else if (t.kind == ir::TexKind::kFetch) {
       const int32_t* x = reinterpret_cast<const int32_t*>(s);
       const int32_t* y = reinterpret_cast<const int32_t*>(tc);
       fetch_texel(*tex, x[l] + t.offset[0], y[l] + t.offset[1], rgba);
-    } else if (tex && tex->width > 0) {
+    } else {
       req.s = s[l];
       req.t = tc[l];
-      req.offset_x = t.offset[0];
-      req.offset_y = t.offset[1];
-      if (t.kind == ir::TexKind::kLod) {
+      req.lod = 0;
+      if (!plan.needs_lod) {
+        // both filters are the same: the LOD cannot change the result
+      } else if (t.kind == ir::TexKind::kLod) {
         req.lod = fslot(t.lod_or_bias)[l];
       } else if (t.kind == ir::TexKind::kGrad) {
         req.lod = lod_from_gradients(*tex, fslot(t.ddx[0])[l], fslot(t.ddx[1])[l], fslot(t.ddy[0])[l],
                                      fslot(t.ddy[1])[l]);
       } else {  // implicit: fine differences within the quad, in texel units
-        int row = (l - q) >> 1, col = (l - q) & 1;
+        int q = l & ~3, row = (l - q) >> 1, col = (l - q) & 1;
         float dsdx = s[q + 2 * row + 1] - s[q + 2 * row], dtdx = tc[q + 2 * row + 1] - tc[q + 2 * row];
         float dsdy = s[q + 2 + col] - s[q + col], dtdy = tc[q + 2 + col] - tc[q + col];
         req.lod = lod_from_gradients(*tex, dsdx, dtdx, dsdy, dtdy);

@@ -32,7 +32,10 @@ class Executor {
 
   /// Copy uniform values (one word per register) into the file, broadcast to all lanes.
   void set_uniform_words(ir::Reg first, const std::vector<uint32_t>& words);
-  void set_textures(const std::array<const Texture2D*, kMaxTextureUnits>* t) { textures_ = t; }
+  void set_textures(const std::array<const Texture2D*, kMaxTextureUnits>* t, bool es2_npot_rule) {
+    textures_ = t;
+    es2_npot_rule_ = es2_npot_rule;
+  }
 
   /// Zero the variables and run the stage for the lanes in `active`. Returns the lanes that
   /// were not discarded.
@@ -58,6 +61,7 @@ class Executor {
   std::vector<uint32_t> file_;
   std::vector<uint32_t> scratch_;
   const std::array<const Texture2D*, kMaxTextureUnits>* textures_ = nullptr;
+  bool es2_npot_rule_ = true;
   uint64_t exec_ = 0, batch_ = 0, killed_ = 0;
   std::vector<Breakable> breakables_;
   std::vector<uint64_t> returns_;

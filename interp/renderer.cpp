@@ -74,7 +74,7 @@ bool run_vertices(const Program& prog, const DrawCall& call, const RenderState& 
   const ir::Module& vs = prog.vertex();
   Executor<Fp32Policy> ex(prog.compiled_vertex(), state.budget);
   bind_uniforms(ex, vs, call.uniforms);
-  ex.set_textures(&call.textures);
+  ex.set_textures(&call.textures, state.api == Api::kGles2);
   for (const ir::InterfaceVar& o : vs.outputs) {
     if (o.builtin == ir::Builtin::kPosition) {
       io.position = o.first;
@@ -464,7 +464,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   auto worker = [&](int tid) {
     Executor<Fp32Policy> ex(prog.compiled_fragment(), state.budget);
     bind_uniforms(ex, fs, call.uniforms);
-    ex.set_textures(&call.textures);
+    ex.set_textures(&call.textures, state.api == Api::kGles2);
     for (ir::Reg r : unwritten) std::fill_n(ex.reg(r), kLanes, 0u);
     if (point_coord != ir::kNoReg) std::fill_n(ex.reg(point_coord), 2 * kLanes, 0u);
     int ty0 = tiles_y * tid / threads, ty1 = tiles_y * (tid + 1) / threads;

@@ -41,7 +41,12 @@ struct Budget {
   uint64_t max_instructions = 1ull << 32;      // per batch of 64 lanes
 };
 
+/// The API whose texture rules apply. ES 2.0 makes non-power-of-two textures incomplete unless
+/// they use CLAMP_TO_EDGE and a non-mipmapped min filter (§3.8.2); ES 3.0 and desktop GL do not.
+enum class Api : uint8_t { kGles2, kGles3, kDesktopGl };
+
 struct RenderState {
+  Api api = Api::kGles2;
   int viewport_x = 0, viewport_y = 0, viewport_w = -1, viewport_h = -1;  // -1: whole framebuffer
   bool depth_test = false;
   bool depth_write = true;

@@ -58,6 +58,9 @@ void sample_linear(const Texture2D& tex, const SampleRequest& r, float* out) {
 
 bool is_mipmapped(Filter f) { return f != Filter::kNearest && f != Filter::kLinear; }
 bool is_pot(int n) { return n > 0 && (n & (n - 1)) == 0; }
+bool is_linear(Filter f) {
+  return f == Filter::kLinear || f == Filter::kLinearMipmapNearest || f == Filter::kLinearMipmapLinear;
+}
 
 }  // namespace
 
@@ -68,26 +71,34 @@ float lod_from_gradients(const Texture2D& tex, float dsdx, float dtdx, float dsd
   return std::log2(rho);
 }
 
-void sample_2d(const Texture2D& tex, const SampleRequest& req, float out[4]) {
+SamplePlan plan_sampling(const Texture2D& tex, bool es2_npot_rule) {
   const SamplerState& s = tex.sampler;
+  SamplePlan p;
   // ES 2.0 §3.8.2: an NPOT texture with a non-CLAMP_TO_EDGE wrap or a mipmapped min filter
   // is incomplete and samples (0, 0, 0, 1).
-  if ((!is_pot(tex.width) || !is_pot(tex.height)) &&
-      (s.wrap_s != Wrap::kClampToEdge || s.wrap_t != Wrap::kClampToEdge || is_mipmapped(s.min_filter))) {
-    out[0] = out[1] = out[2] = 0;
-    out[3] = 1;
-    return;
-  }
+  p.incomplete = tex.width <= 0 || tex.height <= 0 ||
+                 (es2_npot_rule && (!is_pot(tex.width) || !is_pot(tex.height)) &&
+                  (s.wrap_s != Wrap::kClampToEdge || s.wrap_t != Wrap::kClampToEdge || is_mipmapped(s.min_filter)));
+  // With one level, the LOD only chooses between the mag and min filters.
+  p.needs_lod = is_linear(s.mag_filter) != is_linear(s.min_filter);
+  return p;
+}
+
+bool linear_at(const Texture2D& tex, float lod) {
+  const SamplerState& s = tex.sampler;
   float c = (s.mag_filter == Filter::kLinear &&
              (s.min_filter == Filter::kNearestMipmapNearest || s.min_filter == Filter::kNearestMipmapLinear))
                 ? 0.5f
                 : 0.0f;
-  bool magnify = !(req.lod > c);  // NaN lod (zero derivatives give -inf, fine) magnifies
-  Filter f = magnify ? s.mag_filter : s.min_filter;
-  bool linear = f == Filter::kLinear || f == Filter::kLinearMipmapNearest || f == Filter::kLinearMipmapLinear;
-  if (linear) sample_linear(tex, req, out);
+  bool magnify = !(lod > c);  // a NaN LOD magnifies
+  return is_linear(magnify ? s.mag_filter : s.min_filter);
+}
+
+void sample_2d(const Texture2D& tex, const SampleRequest& req, float out[4]) {
+  if (linear_at(tex, req.lod)) sample_linear(tex, req, out);
   else sample_nearest(tex, req, out);
 }
+
 
 void fetch_texel(const Texture2D& tex, int x, int y, float out[4]) {
   if (x < 0 || y < 0 || x >= tex.width || y >= tex.height) {

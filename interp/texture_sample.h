@@ -14,10 +14,20 @@ struct SampleRequest {
   int offset_x = 0, offset_y = 0;
 };
 
+/// What a lookup on `tex` does with the current rules: sample (0, 0, 0, 1) because the texture
+/// is incomplete, or filter, with or without needing the LOD to choose between filters.
+struct SamplePlan {
+  bool incomplete = false;
+  bool needs_lod = true;
+};
+SamplePlan plan_sampling(const Texture2D& tex, bool es2_npot_rule);
+
 /// λ = log2(max(|d(u,v)/dx|, |d(u,v)/dy|)) with u = s * width, v = t * height (the exact
 /// formula, ES 2.0 eq. 3.12).
 float lod_from_gradients(const Texture2D& tex, float dsdx, float dtdx, float dsdy, float dtdy);
 void sample_2d(const Texture2D& tex, const SampleRequest& req, float out[4]);
+/// The filter that applies at `lod` (the ES2 c = 0.5 magnification threshold included).
+bool linear_at(const Texture2D& tex, float lod);
 /// texelFetch: integer coordinates, out of range gives 0 (ES 3.0 §3.8.2 leaves it undefined).
 void fetch_texel(const Texture2D& tex, int x, int y, float out[4]);
 

@@ -1,4 +1,4 @@
-// expect: assign_to_uniform.frag:5:9: error: l-value required "tint" (can't modify a uniform)
+// expect: assign_to_uniform.frag:5:3: error: l-value required "tint" (can't modify a uniform)
 precision mediump float;
 uniform vec4 tint;
 void main() {

@@ -1,4 +1,4 @@
-// expect: assign_to_varying_in_fs.frag:5:8: error: can't modify shader input
+// expect: assign_to_varying_in_fs.frag:5:3: error: l-value required "v_uv" (can't modify shader input)
 precision mediump float;
 varying vec2 v_uv;
 void main() {

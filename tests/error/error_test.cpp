@@ -5,7 +5,8 @@
 //
 // on the first line, or on the second when the first is a #version directive (GLSL ES 3.00
 // allows nothing before `#version 300 es`, not even a comment). The column is left out where
-// neither glslang nor fragcheck can tell it (syntax errors on punctuation).
+// neither glslang nor fragcheck can tell it (syntax errors on punctuation), the line only for
+// errors that have no place (a missing main).
 //
 // A file compiles on its own through frontend::compile_stage, and also as half of a program
 // (build_program, with a trivial partner shader of the same language version), since scenes
@@ -48,7 +49,7 @@ struct Expectation {
 std::optional<Expectation> parse_expectation(const std::string& text, std::string* problem) {
   std::istringstream in(text);
   std::string line;
-  static const std::regex re(R"(^//\s*expect:\s*([^:\s]+):(\d+)(?::(\d+))?: error: (.+?)\s*$)");
+  static const std::regex re(R"(^//\s*expect:\s*([^:\s]+)(?::(\d+)(?::(\d+))?)?: error: (.+?)\s*$)");
   for (int k = 0; k < 2 && std::getline(in, line); ++k) {
     if (line.find("expect:") == std::string::npos) continue;
     std::smatch m;
@@ -58,7 +59,7 @@ std::optional<Expectation> parse_expectation(const std::string& text, std::strin
     }
     Expectation e;
     e.file = m[1];
-    e.line = std::stoi(m[2]);
+    e.line = m[2].matched ? std::stoi(m[2]) : 0;
     e.column = m[3].matched ? std::stoi(m[3]) : 0;
     e.substring = m[4];
     return e;
@@ -80,6 +81,8 @@ struct Case {
   std::string name;        // test name
   fs::path vert, frag;     // empty when absent
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 std::vector<Case> collect_cases() {
   std::map<std::string, Case> by_stem;
@@ -123,7 +126,7 @@ std::string check(const Expectation& e, const Diagnostics& diags) {
   bool ok = first->file == e.file && first->line == e.line && (e.column == 0 || first->column == e.column) &&
             first->message.find(e.substring) != std::string::npos;
   if (ok) return "";
-  std::string want = e.file + ":" + std::to_string(e.line) + (e.column ? ":" + std::to_string(e.column) : "") +
+  std::string want = e.file + (e.line ? ":" + std::to_string(e.line) : "") + (e.column ? ":" + std::to_string(e.column) : "") +
                      ": error: ..." + e.substring + "...";
   return "first error does not match\n  expected: " + want + "\n  got:      " + first->str() + "\nall diagnostics:\n" + all;
 }
@@ -188,6 +191,10 @@ TEST(ErrorFiles, ExpectationParser) {
   e = parse_expectation("// expect: b.vert:12: error: syntax error\n", &why);
   ASSERT_TRUE(e.has_value()) << why;
   EXPECT_EQ(e->column, 0);
+  e = parse_expectation("// expect: c.frag: error: Missing entry point\n", &why);
+  ASSERT_TRUE(e.has_value()) << why;
+  EXPECT_EQ(e->line, 0);
+  EXPECT_EQ(e->substring, "Missing entry point");
   EXPECT_FALSE(parse_expectation("// expect: nonsense\n", &why).has_value());
   EXPECT_FALSE(parse_expectation("void main() {}\n", &why).has_value());
 }

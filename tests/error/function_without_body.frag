@@ -1,4 +1,4 @@
-// expect: function_without_body.frag:5:37: error: function shade is called but has no definition
+// expect: function_without_body.frag:5:30: error: function shade is called but has no definition
 precision mediump float;
 varying vec2 v_uv;
 vec4 shade(vec2 uv);

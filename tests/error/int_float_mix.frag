@@ -1,4 +1,4 @@
-// expect: int_float_mix.frag:4:13: error: wrong operand types
+// expect: int_float_mix.frag:4:15: error: '*' : wrong operand types
 precision mediump float;
 void main() {
   float x = 2 * 0.5;

@@ -1,4 +1,4 @@
-// expect: mutual_recursion.frag:5:33: error: recursive call of ping
+// expect: mutual_recursion.frag:5:30: error: recursive call of ping
 precision mediump float;
 float pong(float x);
 float ping(float x) { return x > 0.0 ? pong(x - 1.0) : 0.0; }

@@ -1,4 +1,4 @@
-// expect: swizzle_out_of_range.frag:5:30: error: vector swizzle selection out of range
+// expect: swizzle_out_of_range.frag:5:28: error: 'xyz' : vector swizzle selection out of range
 precision mediump float;
 varying vec2 v_uv;
 void main() {

@@ -1,4 +1,4 @@
-// expect: undeclared_identifier.frag:5:25: error: 'colour' : undeclared identifier
+// expect: undeclared_identifier.frag:5:26: error: 'colour' : undeclared identifier
 precision mediump float;
 uniform vec4 color;
 void main() {

@@ -1,4 +1,4 @@
-// expect: write_attribute.vert:4:12: error: can't modify shader input
+// expect: write_attribute.vert:4:3: error: l-value required "position" (can't modify shader input)
 attribute vec4 position;
 void main() {
   position = vec4(0.0);
