@@ -87,7 +87,9 @@ void parse_info_log(const std::string& log, const std::string& name, const std::
     std::string rest;
     auto starts = [&](const char* p) { return raw.rfind(p, 0) == 0; };
     if (!raw.empty() && (raw[0] == ' ' || raw[0] == '\t') && out.size() > first_new) {
-      std::string detail = raw.substr(raw.find_first_not_of(" \t"));
+      size_t text_start = raw.find_first_not_of(" \t");
+      if (text_start == std::string::npos) continue;  // a blank line inside the log
+      std::string detail = raw.substr(text_start);
       while (!detail.empty() && isspace(static_cast<unsigned char>(detail.back()))) detail.pop_back();
       if (detail.empty()) continue;
       fix_stage_names(detail);

@@ -194,6 +194,7 @@ std::vector<Vertex> clip_plane(const std::vector<Vertex>& poly, D dist) {
 struct EdgeSteps {
   int64_t edx[3], edy[3];
   bool top_left[3];
+  int corner_lane[4];  // lanes of the tile's corner pixels (0,0), (7,0), (0,7), (7,7)
   alignas(64) double step[3][kLanes];
 };
 
@@ -209,6 +210,12 @@ void edge_steps(const Tri& tri, const int* lane_x, const int* lane_y, EdgeSteps*
     es->top_left[e] = es->edy[e] < 0 || (es->edy[e] == 0 && es->edx[e] > 0);
     for (int l = 0; l < kLanes; ++l)
       es->step[e][l] = double(es->edx[e] * 256 * lane_y[l] - es->edy[e] * 256 * lane_x[l]);
+  }
+  for (int l = 0; l < kLanes; ++l) {
+    if (lane_y[l] == 0 && lane_x[l] == 0) es->corner_lane[0] = l;
+    if (lane_y[l] == 0 && lane_x[l] == 7) es->corner_lane[1] = l;
+    if (lane_y[l] == 7 && lane_x[l] == 0) es->corner_lane[2] = l;
+    if (lane_y[l] == 7 && lane_x[l] == 7) es->corner_lane[3] = l;
   }
 }
 
@@ -226,17 +233,32 @@ FRAGCHECK_KERNEL_CLONES uint64_t cover_tile(const Tri& tri, const EdgeSteps& es,
     base[e] = double(es.edx[e] * (oy - tri.y[i0]) - es.edy[e] * (ox - tri.x[i0]));
   }
   int x0 = tx * 8, y0 = ty * 8;
+  // Barycentrics and window z of every lane: plain double/float loops that vectorize.
+  for (int e = 0; e < 3; ++e)
+    for (int l = 0; l < kLanes; ++l) b[e][l] = float((base[e] + es.step[e][l]) * tri.inv_area);
+  for (int l = 0; l < kLanes; ++l) fz[l] = b[0][l] * tri.z[0] + b[1][l] * tri.z[1] + b[2][l] * tri.z[2];
+  // A tile strictly inside all three edges at its four corner pixels is inside them everywhere
+  // (edge functions are linear). With the pixel bounds and every lane's depth in range too, the
+  // per-lane test below would accept all 64 lanes, so it is skipped.
+  bool full = x0 >= tri.minx && x0 + 7 <= tri.maxx && y0 >= tri.miny && y0 + 7 <= tri.maxy;
+  for (int c = 0; full && c < 4; ++c)
+    for (int e = 0; e < 3; ++e) full = full && base[e] + es.step[e][es.corner_lane[c]] > 0.0;
+  if (full) {
+    int depth_ok = 1;
+    for (int l = 0; l < kLanes; ++l) depth_ok &= (fz[l] >= 0.0f) & (fz[l] <= 1.0f);
+    if (depth_ok) return ~0ull;
+  }
+  int tl0 = es.top_left[0], tl1 = es.top_left[1], tl2 = es.top_left[2];
   uint8_t inside[kLanes];
   for (int l = 0; l < kLanes; ++l) {
     int px = x0 + lane_x[l], py = y0 + lane_y[l];
-    bool in = px >= tri.minx && px <= tri.maxx && py >= tri.miny && py <= tri.maxy;
-    for (int e = 0; e < 3; ++e) {
-      double ef = base[e] + es.step[e][l];
-      in = in && (ef > 0.0 || (ef == 0.0 && es.top_left[e]));
-      b[e][l] = float(ef * tri.inv_area);
-    }
-    fz[l] = b[0][l] * tri.z[0] + b[1][l] * tri.z[1] + b[2][l] * tri.z[2];
-    inside[l] = in && fz[l] >= 0.0f && fz[l] <= 1.0f;  // depth clipping
+    double e0 = base[0] + es.step[0][l], e1 = base[1] + es.step[1][l], e2 = base[2] + es.step[2][l];
+    int in = (px >= tri.minx) & (px <= tri.maxx) & (py >= tri.miny) & (py <= tri.maxy);
+    in &= (e0 > 0.0) | ((e0 == 0.0) & tl0);
+    in &= (e1 > 0.0) | ((e1 == 0.0) & tl1);
+    in &= (e2 > 0.0) | ((e2 == 0.0) & tl2);
+    in &= (fz[l] >= 0.0f) & (fz[l] <= 1.0f);  // depth clipping
+    inside[l] = uint8_t(in);
   }
   uint64_t cover = 0;
   for (int l = 0; l < kLanes; ++l) cover |= uint64_t(inside[l]) << l;
