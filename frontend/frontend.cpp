@@ -7,7 +7,10 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 
+#include <pthread.h>
+
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -257,6 +260,12 @@ ParsedStage parse_stage(const ShaderSource& src, ir::Stage stage, const CompileO
   ParsedStage p;
   p.shader = std::make_unique<glslang::TShader>(stage == ir::Stage::kVertex ? EShLangVertex
                                                                             : EShLangFragment);
+  if (src.text.size() > opts.max_source_bytes) {
+    diags.push_back(Diagnostic{Severity::kError, src.name, 0, 0,
+                               "shader source is too large (" + std::to_string(src.text.size()) +
+                                   " bytes; the limit is " + std::to_string(opts.max_source_bytes) + ")"});
+    return p;
+  }
   const char* text = src.text.c_str();
   int length = int(src.text.size());
   // No string name is given to glslang: with one, __FILE__ would need
@@ -415,10 +424,73 @@ void locate_output_location_error(Diagnostic& d, const std::vector<ParsedStage>&
   }
 }
 
+/// glslang and the lowering recurse over the syntax tree, whose depth a hostile source sets
+/// (`u+u+...+u`: glslang's traversals overflow an 8 MB stack near 37,000 terms). The frontend
+/// therefore runs on a thread with a large stack: only touched pages are committed, and with
+/// max_source_bytes = 1 MB a flat expression is at most ~500,000 levels (~110 MB of glslang
+/// frames). Macros can still expand a small source into a deeper tree; see docs.
+constexpr size_t kFrontendStack = size_t(256) << 20;
+
+template <class F>
+void run_with_large_stack(F&& f) {
+  struct Context {
+    F* f;
+    std::exception_ptr error;
+  } ctx{&f, nullptr};
+  auto trampoline = [](void* p) -> void* {
+    auto* c = static_cast<Context*>(p);
+    try {
+      (*c->f)();
+    } catch (...) {
+      c->error = std::current_exception();
+    }
+    return nullptr;
+  };
+  pthread_attr_t attr;
+  pthread_t thread;
+  bool started = pthread_attr_init(&attr) == 0;
+  if (started) {
+    started = pthread_attr_setstacksize(&attr, kFrontendStack) == 0 &&
+              pthread_create(&thread, &attr, trampoline, &ctx) == 0;
+    pthread_attr_destroy(&attr);
+  }
+  if (!started) {  // no thread (address space limits): run here, with the caller's stack
+    f();
+    return;
+  }
+  pthread_join(thread, nullptr);
+  if (ctx.error) std::rethrow_exception(ctx.error);
+}
+
+StageResult compile_stage_here(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts);
+BuildResult build_program_here(const std::vector<ShaderSource>& vertex,
+                               const std::vector<ShaderSource>& fragment, const CompileOptions& opts);
+
 }  // namespace
 
 StageResult compile_stage(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts) {
   std::lock_guard<std::mutex> lock(glslang_mutex());
+  StageResult r;
+  run_with_large_stack([&] { r = compile_stage_here(src, stage, opts); });
+  return r;
+}
+
+BuildResult build_program(const ShaderSource& vertex, const ShaderSource& fragment,
+                          const CompileOptions& opts) {
+  return build_program(std::vector<ShaderSource>{vertex}, std::vector<ShaderSource>{fragment}, opts);
+}
+
+BuildResult build_program(const std::vector<ShaderSource>& vertex,
+                          const std::vector<ShaderSource>& fragment, const CompileOptions& opts) {
+  std::lock_guard<std::mutex> lock(glslang_mutex());
+  BuildResult r;
+  run_with_large_stack([&] { r = build_program_here(vertex, fragment, opts); });
+  return r;
+}
+
+namespace {
+
+StageResult compile_stage_here(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts) {
   ensure_initialized();
   StageResult r;
   ParsedStage p = parse_stage(src, stage, opts, r.diagnostics);
@@ -449,14 +521,8 @@ StageResult compile_stage(const ShaderSource& src, ir::Stage stage, const Compil
   return r;
 }
 
-BuildResult build_program(const ShaderSource& vertex, const ShaderSource& fragment,
-                          const CompileOptions& opts) {
-  return build_program(std::vector<ShaderSource>{vertex}, std::vector<ShaderSource>{fragment}, opts);
-}
-
-BuildResult build_program(const std::vector<ShaderSource>& vertex,
-                          const std::vector<ShaderSource>& fragment, const CompileOptions& opts) {
-  std::lock_guard<std::mutex> lock(glslang_mutex());
+BuildResult build_program_here(const std::vector<ShaderSource>& vertex,
+                               const std::vector<ShaderSource>& fragment, const CompileOptions& opts) {
   ensure_initialized();
   BuildResult r;
   if (vertex.empty() || fragment.empty()) {
@@ -567,5 +633,7 @@ BuildResult build_program(const std::vector<ShaderSource>& vertex,
     r.status = BuildResult::Status::kLinkError;
   return r;
 }
+
+}  // namespace
 
 }  // namespace fragcheck::frontend

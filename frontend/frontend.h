@@ -28,6 +28,9 @@ struct CompileOptions {
   /// the stage needs more scalar registers, or more IR statements, than these.
   uint32_t max_registers = 1u << 20;
   uint32_t max_statements = 1u << 20;
+  /// Longest accepted source text per compilation unit, in bytes. glslang recurses over its
+  /// tree, so the source length bounds the stack a flat `u+u+...+u` needs (see frontend.cpp).
+  size_t max_source_bytes = 1u << 20;
 };
 
 struct BuildResult {

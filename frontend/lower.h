@@ -139,6 +139,24 @@ class Lowerer {
   /// The place of a global symbol's declaration (glslang's linker objects have no line).
   glslang::TSourceLoc declaration_loc(const glslang::TIntermSymbol* s) const;
 
+  /// Lowering recurses over the tree: a hostile `u + u + ... + u` with ten thousand terms
+  /// would overflow the stack. Nesting deeper than this is an error instead.
+  static constexpr int kMaxNesting = 4096;
+  struct NestingGuard {
+    NestingGuard(Lowerer& l, const glslang::TSourceLoc& loc) : l_(l) {
+      if (++l_.nesting_ > kMaxNesting) {
+        --l_.nesting_;
+        l_.fail("expression or statement nested too deeply (more than " + std::to_string(kMaxNesting) + " levels)", loc);
+      }
+    }
+    ~NestingGuard() { --l_.nesting_; }
+    NestingGuard(const NestingGuard&) = delete;
+    NestingGuard& operator=(const NestingGuard&) = delete;
+
+   private:
+    Lowerer& l_;
+  };
+
  private:
   struct Frame {
     std::unordered_map<long long, VarInfo> locals;
@@ -163,6 +181,7 @@ class Lowerer {
   std::vector<std::string> call_stack_;
   std::vector<int> call_lines_;  // line of each call_stack_ entry's call site (0 for main)
   int loop_depth_ = 0;
+  int nesting_ = 0;
   bool failed_at_link_ = false;
 
  public:

@@ -114,6 +114,7 @@ bool Lowerer::run(Diagnostics& diags) {
 
 void Lowerer::statement(TIntermNode* n) {
   if (!n) return;
+  NestingGuard nesting(*this, n->getLoc());
   set_loc(n->getLoc());
   check_limits(n->getLoc());
   if (auto* a = n->getAsAggregate()) {

@@ -263,7 +263,29 @@ VarInfo& Lowerer::create_symbol(const TIntermSymbol* s) {
     if (v.first == ir::kNoReg && v.type.slot_count() == 0) v.first = ir::kNoReg;
   }
   check_limits(loc);
-  if (list) {
+  bool is_block = t.getBasicType() == glslang::EbtBlock;
+  if (list && is_block && list == &m_.uniforms) {
+    // A uniform block's members are set by their GL names: "member" for an anonymous block,
+    // "Block.member" (the block's type name) otherwise, "Block[i].member" for block arrays.
+    std::string block = t.getTypeName().c_str();
+    bool anonymous = name.rfind("anon@", 0) == 0;
+    uint32_t count = v.type.is_array() ? v.type.array_size : 1;
+    const ir::Type& bt = v.type.is_array() ? *v.type.element : v.type;
+    uint32_t offset = 0;
+    for (uint32_t e = 0; e < count; ++e) {
+      std::string prefix = anonymous ? "" : block + (v.type.is_array() ? "[" + std::to_string(e) + "]" : "") + ".";
+      for (const ir::StructField& f : *bt.fields) {
+        ir::InterfaceVar member = iv;
+        member.name = prefix + f.name;
+        member.type = f.type;
+        member.precision = f.precision;
+        member.first = v.first + offset;
+        member.static_use = true;
+        offset += f.type.slot_count();
+        list->push_back(member);
+      }
+    }
+  } else if (list) {
     iv.first = v.first;
     v.interface_index = int(list->size());
     list->push_back(iv);

@@ -87,6 +87,7 @@ Value Lowerer::convert(const Value& v, const ir::Type& to) {
 // L-values
 
 LValue Lowerer::lvalue(TIntermTyped* n) {
+  NestingGuard nesting(*this, n->getLoc());
   set_loc(n->getLoc());
   if (auto* s = n->getAsSymbolNode()) {
     VarInfo& v = symbol(s);
@@ -283,6 +284,7 @@ Value Lowerer::index_value(const Value& base, Reg index, const glslang::TSourceL
 // R-values
 
 Value Lowerer::rvalue(TIntermTyped* n) {
+  NestingGuard nesting(*this, n->getLoc());
   set_loc(n->getLoc());
   check_limits(n->getLoc());
   if (auto* s = n->getAsSymbolNode()) {

@@ -149,7 +149,11 @@ TEST(Derivatives, HelperLanesOnATriangleEdgeUseExtrapolatedVaryings) {
 precision highp float;
 in vec2 v_uv;
 out vec4 o;
-void main() { o = vec4(dFdx(v_uv.x), dFdy(v_uv.y), dFdx(v_uv.x * v_uv.x), dFdy(v_uv.x + v_uv.y)); }
+void main() {
+  float acc = 0.0;  // a variable written in a loop: helpers must run these masked writes too
+  for (int i = 0; i < 3; ++i) acc += v_uv.x + v_uv.y;
+  o = vec4(dFdx(v_uv.x), dFdy(v_uv.y), dFdx(v_uv.x * v_uv.x), dFdy(acc));
+}
 )",
                   16, 16, true, pos, uv);
   int lonely = 0;  // covered pixels whose quad has uncovered lanes
@@ -163,7 +167,7 @@ void main() { o = vec4(dFdx(v_uv.x), dFdy(v_uv.y), dFdx(v_uv.x * v_uv.x), dFdy(v
   expect_image(out, 16, 16, [](int x, int y) -> Rgba {
     if (x + y > 14) return {kClear, kClear, kClear, kClear};  // x + y = 15 lies on a right edge
     double l = 2 * (x / 2) + 0.5;
-    return {1.0f / 16, 1.0f / 16, float(((l + 1) * (l + 1) - l * l) / 256), 1.0f / 16};
+    return {1.0f / 16, 1.0f / 16, float(((l + 1) * (l + 1) - l * l) / 256), 3.0f / 16};
   });
 }
 
