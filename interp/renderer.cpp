@@ -1,7 +1,7 @@
 // draw(): vertex stage -> primitive assembly -> near/w clipping -> GL rasterization on 8x8
-// tiles -> fragment stage -> depth test -> framebuffer. Tiles are owned by threads in fixed
-// bands and every thread walks the triangles in order, so the output does not depend on the
-// thread count.
+// tiles -> fragment stage -> depth test -> framebuffer. Bands of tile rows go to the thread
+// pool (interp/thread_pool.h); whoever shades a band walks the triangles in order, so the
+// output does not depend on the thread count.
 #include <algorithm>
 #include <bit>
 #include <chrono>
@@ -15,6 +15,7 @@
 #include "interp/kernel_clones.h"
 #include "interp/policy.h"
 #include "interp/renderer.h"
+#include "interp/thread_pool.h"
 #include "ir/check.h"
 
 namespace fragcheck::interp {
@@ -469,9 +470,14 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     }
   }
 
-  int threads = state.threads <= 0 ? int(std::max(1u, std::thread::hardware_concurrency())) : state.threads;
+  ThreadPool& pool = ThreadPool::shared();
   int tiles_y = (fb.height + 7) / 8;
+  int threads = state.threads <= 0 ? pool.max_workers() : std::min(state.threads, pool.max_workers());
   threads = std::max(1, std::min(threads, tiles_y));
+  // Bands of tile rows are the pool's tasks; a few per thread balance uneven scenes. Which
+  // thread shades a band never changes a pixel, so the count is free to depend on `threads`.
+  int bands = threads == 1 ? 1 : std::min(tiles_y, 4 * threads);
+  std::vector<std::unique_ptr<Executor<Fp32Policy>>> executors(static_cast<size_t>(threads));
   std::mutex err_mutex;
   std::vector<std::pair<uint64_t, Diagnostic>> errors;
   std::vector<RenderStats> per_thread(static_cast<size_t>(threads));
@@ -483,13 +489,17 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     lane_y[l] = (q / 4) * 2 + (sub >> 1);
   }
 
-  auto worker = [&](int tid) {
-    Executor<Fp32Policy> ex(prog.compiled_fragment(), state.budget);
-    bind_uniforms(ex, fs, call.uniforms);
-    ex.set_textures(&call.textures, state.api == Api::kGles2);
-    for (ir::Reg r : unwritten) std::fill_n(ex.reg(r), kLanes, 0u);
-    if (point_coord != ir::kNoReg) std::fill_n(ex.reg(point_coord), 2 * kLanes, 0u);
-    int ty0 = tiles_y * tid / threads, ty1 = tiles_y * (tid + 1) / threads;
+  auto worker = [&](int band, int tid) {
+    if (!executors[size_t(tid)]) {
+      auto e = std::make_unique<Executor<Fp32Policy>>(prog.compiled_fragment(), state.budget);
+      bind_uniforms(*e, fs, call.uniforms);
+      e->set_textures(&call.textures, state.api == Api::kGles2);
+      for (ir::Reg r : unwritten) std::fill_n(e->reg(r), kLanes, 0u);
+      if (point_coord != ir::kNoReg) std::fill_n(e->reg(point_coord), 2 * kLanes, 0u);
+      executors[size_t(tid)] = std::move(e);
+    }
+    Executor<Fp32Policy>& ex = *executors[size_t(tid)];
+    int ty0 = tiles_y * band / bands, ty1 = tiles_y * (band + 1) / bands;
     alignas(64) float b[3][kLanes], pw[3][kLanes], fz[kLanes], fw[kLanes];
     auto steps_store = std::make_unique<EdgeSteps>();
     EdgeSteps& steps = *steps_store;
@@ -558,13 +568,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
         }
     }
   };
-  if (threads == 1) {
-    worker(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker, t);
-    for (auto& t : pool) t.join();
-  }
+  pool.run(bands, threads, worker);
   for (const RenderStats& s : per_thread) {
     result.stats.fragments += s.fragments;
     result.stats.batches += s.batches;
