@@ -19,6 +19,7 @@
 #include "frontend/source_locate.h"
 #include "ir/check.h"
 #include "ir/passes/passes.h"
+#include "ir/validate.h"
 
 namespace fragcheck::frontend {
 
@@ -466,6 +467,32 @@ StageResult compile_stage_here(const ShaderSource& src, ir::Stage stage, const C
 BuildResult build_program_here(const std::vector<ShaderSource>& vertex,
                                const std::vector<ShaderSource>& fragment, const CompileOptions& opts);
 
+/// Vertex outputs the fragment stage never reads are ordinary variables: dead-code elimination
+/// then removes what computes them (DCE across the stage boundary).
+void prune_unused_varyings(ir::Module& vs, const ir::Module& fs, const CompileOptions& opts) {
+  std::vector<ir::InterfaceVar> kept;
+  bool pruned = false;
+  for (ir::InterfaceVar& o : vs.outputs) {
+    bool consumed = o.builtin != ir::Builtin::kNone;
+    for (const ir::InterfaceVar& in : fs.inputs)
+      if (in.builtin == ir::Builtin::kNone && in.used && in.name == varying_key(o.name, ir::Stage::kVertex))
+        consumed = true;
+    if (consumed) {
+      kept.push_back(o);
+      continue;
+    }
+    for (uint32_t k = 0; o.first != ir::kNoReg && k < o.type.slot_count(); ++k)
+      vs.regs[o.first + k].cls = ir::RegClass::kVariable;
+    pruned = true;
+  }
+  if (!pruned) return;
+  vs.outputs = std::move(kept);
+  if (opts.optimize) {
+    ir::eliminate_dead_code(vs);
+    ir::check_valid(vs, "varying pruning");
+  }
+}
+
 }  // namespace
 
 StageResult compile_stage(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts) {
@@ -631,6 +658,8 @@ BuildResult build_program_here(const std::vector<ShaderSource>& vertex,
   }
   if (has_errors(Diagnostics(r.diagnostics.begin() + long(before), r.diagnostics.end())))
     r.status = BuildResult::Status::kLinkError;
+  else
+    prune_unused_varyings(r.vertex, r.fragment, opts);
   return r;
 }
 

@@ -26,25 +26,65 @@ bool read_file(const std::string& path, std::string* out) {
   return true;
 }
 
-/// Line of the first occurrence of "key" in the scene text: points a field error at its line.
-int line_of_key(const std::string& text, const std::string& key) {
-  size_t pos = text.find("\"" + key + "\"");
-  if (pos == std::string::npos) return 0;
-  return 1 + int(std::count(text.begin(), text.begin() + long(pos), '\n'));
+/// Line of "key" in the scene text, to point a field error at its line. A path of keys finds
+/// each one after the previous ("samplers", "s_tex0", "min_filter"), so a key that occurs in
+/// several objects is found in the right one; the line of the deepest key found is returned.
+int line_of_key(const std::string& text, const std::vector<std::string>& path) {
+  size_t at = std::string::npos, from = 0;
+  for (const std::string& key : path) {
+    if (key.empty()) continue;
+    size_t pos = text.find("\"" + key + "\"", from);
+    if (pos == std::string::npos) break;
+    at = from = pos;
+  }
+  if (at == std::string::npos) return 0;
+  return 1 + int(std::count(text.begin(), text.begin() + long(at), '\n'));
 }
 
 struct SceneErrors {
   const Scene& scene;
   Diagnostics* diags;
-  void error(const std::string& key, const std::string& msg, Severity sev = Severity::kError) {
+  void error(const std::vector<std::string>& path, const std::string& msg, Severity sev = Severity::kError) {
     Diagnostic d;
     d.severity = sev;
     d.file = scene.path;
-    d.line = line_of_key(scene.text, key);
+    d.line = line_of_key(scene.text, path);
     d.message = msg;
     diags->push_back(d);
   }
+  void error(const std::string& key, const std::string& msg, Severity sev = Severity::kError) {
+    error(std::vector<std::string>{key}, msg, sev);
+  }
+  void error(const char* key, const std::string& msg, Severity sev = Severity::kError) {
+    error(std::vector<std::string>{key}, msg, sev);
+  }
 };
+
+/// An integer field in [lo, hi]: JSON floats ("width": 1e10) and strings are errors, not
+/// conversions.
+bool int_field(SceneErrors& err, const json& obj, const std::vector<std::string>& path, int64_t def,
+               int64_t lo, int64_t hi, int64_t* out) {
+  const std::string& key = path.back();
+  if (!obj.contains(key)) {
+    *out = def;
+    return true;
+  }
+  const json& v = obj[key];
+  bool in_range = false;
+  if (v.is_number_unsigned()) {
+    in_range = v.get<uint64_t>() <= uint64_t(hi);
+    *out = in_range ? int64_t(v.get<uint64_t>()) : hi;
+  } else if (v.is_number_integer()) {
+    *out = v.get<int64_t>();
+    in_range = *out >= lo && *out <= hi;
+  } else {
+    err.error(path, "'" + key + "' must be an integer");
+    return false;
+  }
+  if (in_range && *out >= lo) return true;
+  err.error(path, "'" + key + "' is " + v.dump() + "; it must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+  return false;
+}
 
 std::string resolve(const std::string& scene_path, const std::string& rel) {
   fs::path p(rel);
@@ -118,17 +158,39 @@ bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
     int col = int(byte - (bol == std::string::npos ? 0 : bol + 1));
     diags->push_back(Diagnostic{Severity::kError, path, line, std::max(1, col), std::string("invalid JSON: ") + e.what()});
     return false;
+  } catch (const json::exception& e) {
+    // Not a parse_error: "number overflow parsing '1e400'" (out_of_range) has no position,
+    // so find the quoted text.
+    std::string what = e.what();
+    size_t q1 = what.rfind('\'', what.size() - 2), q2 = what.size() - 1;
+    int line = 0, col = 0;
+    if (q1 != std::string::npos && what.back() == '\'' && q2 > q1 + 1) {
+      size_t at = scene->text.find(what.substr(q1 + 1, q2 - q1 - 1));
+      if (at != std::string::npos) {
+        line = 1 + int(std::count(scene->text.begin(), scene->text.begin() + long(at), '\n'));
+        size_t bol = scene->text.rfind('\n', at);
+        col = int(at - (bol == std::string::npos ? 0 : bol + 1)) + 1;
+      }
+    }
+    diags->push_back(Diagnostic{Severity::kError, path, line, col, "invalid JSON: " + what});
+    return false;
   }
   if (!j.is_object()) {
     err.error("", "the scene must be a JSON object");
     return false;
   }
+  // The field being read, for json exceptions (a string where a number belongs, ...).
+  std::vector<std::string> field;
   try {
-    scene->width = j.value("width", 256);
-    scene->height = j.value("height", 256);
-    if (scene->width <= 0 || scene->height <= 0 || scene->width > kMaxImageSize || scene->height > kMaxImageSize) {
-      err.error("width", "image size " + std::to_string(scene->width) + "x" + std::to_string(scene->height) +
-                             " is outside 1.." + std::to_string(kMaxImageSize));
+    int64_t w = 0, h = 0;
+    if (!int_field(err, j, {"width"}, 256, 1, kMaxImageSize, &w) ||
+        !int_field(err, j, {"height"}, 256, 1, kMaxImageSize, &h))
+      return false;
+    scene->width = int(w);
+    scene->height = int(h);
+    if (uint64_t(w) * uint64_t(h) > kMaxPixels) {
+      err.error("width", "image size " + std::to_string(w) + "x" + std::to_string(h) + " has more than " +
+                             std::to_string(kMaxPixels) + " pixels");
       return false;
     }
     for (const char* key : {"vertex_shader", "fragment_shader"}) {
@@ -139,6 +201,7 @@ bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
     }
     scene->vertex_shader = resolve(path, j["vertex_shader"]);
     scene->fragment_shader = resolve(path, j["fragment_shader"]);
+    field = {"clear_color"};
     if (j.contains("clear_color")) {
       const json& c = j["clear_color"];
       if (!c.is_array() || c.size() != 4) {
@@ -147,12 +210,15 @@ bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
       }
       for (int k = 0; k < 4; ++k) scene->clear_color[k] = c[k].get<float>();
     }
+    field = {"depth_test"};
     scene->depth_test = j.value("depth_test", false);
+    field = {"api"};
     scene->api = j.value("api", "");
     if (!scene->api.empty() && scene->api != "gles2" && scene->api != "gles3" && scene->api != "gl") {
       err.error("api", "api must be gles2, gles3 or gl");
       return false;
     }
+    field = {"cull"};
     std::string cull = j.value("cull", "none");
     if (cull == "back") scene->cull = interp::RenderState::Cull::kBack;
     else if (cull == "front") scene->cull = interp::RenderState::Cull::kFront;
@@ -160,6 +226,7 @@ bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
       err.error("cull", "cull must be none, back or front");
       return false;
     }
+    field = {"geometry"};
     const json& g = j.value("geometry", json::object());
     std::string type = g.value("type", "triangles");
     if (type == "fullscreen_quad") {
@@ -179,26 +246,33 @@ bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
       for (auto it = attrs.begin(); it != attrs.end(); ++it) {
         interp::VertexAttrib a;
         a.name = it.key();
-        a.components = it.value().value("components", 4);
-        if (a.components < 1 || a.components > 16) {
-          err.error(a.name, "attribute '" + a.name + "': components must be 1..16");
+        field = {"attributes", a.name};
+        int64_t components = 0;
+        if (!it.value().is_object()) {
+          err.error(field, "attribute '" + a.name + "' must be an object with \"components\" and \"data\"");
+          return false;
+        }
+        if (!int_field(err, it.value(), {"attributes", a.name, "components"}, 4, 1, 16, &components)) return false;
+        a.components = int(components);
+        if (!it.value().contains("data") || !it.value()["data"].is_array()) {
+          err.error(field, "attribute '" + a.name + "' needs a \"data\" array");
           return false;
         }
         for (const json& x : it.value().at("data")) {
-          if (!x.is_number() || !std::isfinite(x.get<double>())) {
-            err.error(a.name, "attribute '" + a.name + "' has a non-numeric or non-finite value");
+          if (!x.is_number() || !std::isfinite(x.get<double>()) || std::abs(x.get<double>()) > 3.4028234663852886e38) {
+            err.error(field, "attribute '" + a.name + "' has a non-numeric or non-finite value");
             return false;
           }
           a.data.push_back(x.get<float>());
         }
         if (a.data.size() % size_t(a.components)) {
-          err.error(a.name, "attribute '" + a.name + "' has " + std::to_string(a.data.size()) +
+          err.error(field, "attribute '" + a.name + "' has " + std::to_string(a.data.size()) +
                                 " values, not a multiple of its " + std::to_string(a.components) + " components");
           return false;
         }
         uint32_t n = uint32_t(a.data.size() / size_t(a.components));
         if (!first && n != count) {
-          err.error(a.name, "attribute '" + a.name + "' has " + std::to_string(n) + " vertices, others have " + std::to_string(count));
+          err.error(field, "attribute '" + a.name + "' has " + std::to_string(n) + " vertices, others have " + std::to_string(count));
           return false;
         }
         count = n;
@@ -210,9 +284,18 @@ bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
         return false;
       }
       scene->vertex_count = count;
+      field = {"geometry", "indices"};
       if (g.contains("indices")) {
+        if (!g["indices"].is_array()) {
+          err.error(field, "indices must be an array of integers");
+          return false;
+        }
         for (const json& x : g["indices"]) {
-          int64_t i = x.get<int64_t>();
+          if (!x.is_number_integer()) {
+            err.error(field, "index " + x.dump() + " is not an integer");
+            return false;
+          }
+          int64_t i = x.is_number_unsigned() && x.get<uint64_t>() > uint64_t(INT64_MAX) ? INT64_MAX : x.get<int64_t>();
           if (i < 0 || uint64_t(i) >= count) {
             err.error("indices", "index " + std::to_string(i) + " is outside the " + std::to_string(count) + " vertices");
             return false;
@@ -224,27 +307,43 @@ bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
       err.error("type", "unknown geometry type '" + type + "' (fullscreen_quad, triangles, triangle_strip, triangle_fan)");
       return false;
     }
-    if (j.contains("uniforms")) scene->uniforms = j["uniforms"];
+    field = {"uniforms"};
+    if (j.contains("uniforms")) {
+      if (!j["uniforms"].is_object()) {
+        err.error(field, "uniforms must be an object mapping names to values");
+        return false;
+      }
+      scene->uniforms = j["uniforms"];
+    }
+    field = {"samplers"};
     if (j.contains("samplers")) {
+      if (!j["samplers"].is_object()) {
+        err.error(field, "samplers must be an object mapping sampler names to textures");
+        return false;
+      }
       for (auto it = j["samplers"].begin(); it != j["samplers"].end(); ++it) {
         SamplerBinding b;
         b.field = "samplers." + it.key();
+        field = {"samplers", it.key()};
         const json& s = it.value();
-        if (!s.contains("image") || !s["image"].is_string()) {
-          err.error(it.key(), "sampler '" + it.key() + "' needs an \"image\" file");
+        if (!s.is_object() || !s.contains("image") || !s["image"].is_string()) {
+          err.error(field, "sampler '" + it.key() + "' needs an \"image\" file");
           return false;
         }
         b.image = resolve(path, s["image"]);
         auto filt = [&](const char* key, interp::Filter* f) {
           if (!s.contains(key)) return true;
-          if (interp::parse_filter(s[key].get<std::string>(), f)) return true;
-          err.error(key, "sampler '" + it.key() + "': unknown filter '" + s[key].get<std::string>() + "'");
+          if (s[key].is_string() && interp::parse_filter(s[key].get<std::string>(), f)) return true;
+          err.error({"samplers", it.key(), key}, "sampler '" + it.key() + "': unknown filter " + s[key].dump() +
+                                                     " (nearest, linear, nearest_mipmap_nearest, linear_mipmap_nearest, "
+                                                     "nearest_mipmap_linear, linear_mipmap_linear)");
           return false;
         };
         auto wrap = [&](const char* key, interp::Wrap* w) {
           if (!s.contains(key)) return true;
-          if (interp::parse_wrap(s[key].get<std::string>(), w)) return true;
-          err.error(key, "sampler '" + it.key() + "': unknown wrap mode '" + s[key].get<std::string>() + "'");
+          if (s[key].is_string() && interp::parse_wrap(s[key].get<std::string>(), w)) return true;
+          err.error({"samplers", it.key(), key}, "sampler '" + it.key() + "': unknown wrap mode " + s[key].dump() +
+                                                     " (repeat, clamp_to_edge, mirrored_repeat)");
           return false;
         };
         if (!filt("min_filter", &b.state.min_filter) || !filt("mag_filter", &b.state.mag_filter) ||
@@ -254,7 +353,8 @@ bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
       }
     }
   } catch (const json::exception& e) {
-    err.error("", std::string("malformed scene: ") + e.what());
+    std::string where = field.empty() ? "" : " in '" + field.back() + "'";
+    err.error(field, "malformed scene" + where + ": " + e.what());
     return false;
   }
   return true;
@@ -287,13 +387,13 @@ bool render_scene(const Scene& scene, int threads, interp::Framebuffer* fb, Stag
   for (auto it = scene.uniforms.begin(); it != scene.uniforms.end(); ++it) {
     const interp::ProgramUniform* u = program.find_uniform(it.key());
     if (!u) {
-      err.error(it.key(), "uniform '" + it.key() + "' is not declared by the shaders; ignored", Severity::kWarning);
+      err.error({"uniforms", it.key()}, "uniform '" + it.key() + "' is not declared by the shaders; ignored", Severity::kWarning);
       continue;
     }
     std::vector<double> flat;
     std::string why;
     if (!flatten(u->type, it.value(), flat, &why)) {
-      err.error(it.key(), "uniform '" + it.key() + "' (" + u->type.str() + "): " + why);
+      err.error({"uniforms", it.key()}, "uniform '" + it.key() + "' (" + u->type.str() + "): " + why);
       return false;
     }
     store.set(it.key(), flat);
@@ -305,14 +405,19 @@ bool render_scene(const Scene& scene, int threads, interp::Framebuffer* fb, Stag
   for (const auto& [name, b] : scene.samplers) {
     const interp::ProgramUniform* u = program.find_uniform(name);
     if (!u) {
-      err.error(name, "sampler '" + name + "' is not declared by the shaders; ignored", Severity::kWarning);
+      err.error({"samplers", name}, "sampler '" + name + "' is not declared by the shaders; ignored", Severity::kWarning);
       continue;
     }
     if (!u->used) continue;  // DCE found no lookup through it: do not load the image
+    if (unit >= interp::kMaxTextureUnits) {
+      err.error({"samplers", name}, "more than " + std::to_string(interp::kMaxTextureUnits) +
+                                        " samplers are used; sampler '" + name + "' has no texture unit");
+      return false;
+    }
     interp::Texture2D& tex = textures[size_t(unit)];
     std::string why;
     if (!load_texture(b.image, &tex, &why)) {
-      err.error(name, b.field + ": " + why);
+      err.error({"samplers", name}, b.field + ": " + why);
       return false;
     }
     tex.sampler = b.state;

@@ -37,8 +37,10 @@ struct Scene {
   interp::RenderState::Cull cull = interp::RenderState::Cull::kNone;
 };
 
-/// Largest accepted image side and vertex count (hostile scene files).
+/// Largest accepted image side, pixel count and vertex count (hostile scene files). The
+/// framebuffer keeps float RGBA and depth: 20 bytes a pixel, 320 MB at the pixel limit.
 constexpr int kMaxImageSize = 16384;
+constexpr uint64_t kMaxPixels = uint64_t(4096) * 4096;
 constexpr uint32_t kMaxVertices = 1u << 24;
 
 bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags);

@@ -14,6 +14,8 @@ void eliminate_dead_code(Module& m);
 /// Turns locals written once outside control flow into temporaries, propagating copies
 /// (promote.cpp).
 void promote_single_assignments(Module& m);
+/// Removes writes to variables that the same block overwrites before any read (dead_stores.cpp).
+void eliminate_dead_stores(Module& m);
 /// The standard pipeline: validate, fold, DCE, validate.
 void run_passes(Module& m);
 

@@ -10,6 +10,8 @@ void run_passes(Module& m) {
   check_valid(m, "promotion");
   fold_constants(m);
   check_valid(m, "constant folding");
+  eliminate_dead_stores(m);
+  check_valid(m, "dead store elimination");
   eliminate_dead_code(m);
   check_valid(m, "dead code elimination");
 }

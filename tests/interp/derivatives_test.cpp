@@ -34,7 +34,7 @@ testing::RenderOutput draw(const std::string& fs, int w, int h, bool es3 = true,
   return testing::render(fs, spec, es3 ? kVS300 : testing::kPassthroughVS);
 }
 
-// `expected` returns nullopt-like {NaN...} for pixels that must stay cleared.
+// Compares every pixel with `expected` (kClear where the pixel must stay cleared).
 void expect_image(const testing::RenderOutput& out, int w, int h, const std::function<Rgba(int, int)>& expected,
                   double tol = 0.0) {
   ASSERT_TRUE(out.ok) << out.log;
@@ -150,8 +150,14 @@ precision highp float;
 in vec2 v_uv;
 out vec4 o;
 void main() {
-  float acc = 0.0;  // a variable written in a loop: helpers must run these masked writes too
-  for (int i = 0; i < 3; ++i) acc += v_uv.x + v_uv.y;
+  // A variable assigned under a branch that splits the tile (each quad stays uniform): the
+  // helpers must take part in those masked writes, so the derivative after the branch works.
+  float acc = 0.0;
+  if ((int(gl_FragCoord.y) / 2) % 2 == 0) {
+    for (int i = 0; i < 3; ++i) acc += v_uv.x + v_uv.y;
+  } else {
+    acc = -2.0 * (v_uv.x + v_uv.y);
+  }
   o = vec4(dFdx(v_uv.x), dFdy(v_uv.y), dFdx(v_uv.x * v_uv.x), dFdy(acc));
 }
 )",
@@ -167,7 +173,7 @@ void main() {
   expect_image(out, 16, 16, [](int x, int y) -> Rgba {
     if (x + y > 14) return {kClear, kClear, kClear, kClear};  // x + y = 15 lies on a right edge
     double l = 2 * (x / 2) + 0.5;
-    return {1.0f / 16, 1.0f / 16, float(((l + 1) * (l + 1) - l * l) / 256), 3.0f / 16};
+    return {1.0f / 16, 1.0f / 16, float(((l + 1) * (l + 1) - l * l) / 256), (y / 2) % 2 == 0 ? 3.0f / 16 : -2.0f / 16};
   });
 }
 

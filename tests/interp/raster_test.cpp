@@ -240,7 +240,6 @@ TEST(Raster, JitteredMeshDrawsEveryPixelExactlyOnce) {
 TEST(Raster, HorizontalAndVerticalSharedEdgesThroughPixelCenters) {
   constexpr int kW = 16;
   const double xs[3] = {0, 5.5, 16}, ys[3] = {0, 9.5, 16};
-  std::vector<std::array<P2, 3>> all;
   std::vector<int> owner(kW * kW, -1), count(kW * kW, 0);
   Scene s(kCoverFS, kW, kW);
   ASSERT_TRUE(s.ok) << s.log;

@@ -7,6 +7,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -55,10 +56,12 @@ double div_err(double a, double b, double q) {
 double div_down(double a, double b) { double q = a / b; return down(q, div_err(a, b, q)); }
 double div_up(double a, double b) { double q = a / b; return up(q, div_err(a, b, q)); }
 
-// A libm double result is within an ULP or so of double; two double ULPs either side are
-// negligible next to the binary32 tolerances they are added to.
-double libm_down(double v) { return std::isfinite(v) ? std::nextafter(std::nextafter(v, -kInf), -kInf) : v; }
-double libm_up(double v) { return std::isfinite(v) ? std::nextafter(std::nextafter(v, kInf), kInf) : v; }
+// libm's double results are used as exact. They are within an ULP of double or so, which moves
+// a bound by 2^-29 binary32 ULPs: it could only matter for a result lying that close to a bound
+// that is not itself exact, while padding every bound by a double ULP would push exact bounds
+// (log2(2) - 2^-21, say) out by a whole binary32 step.
+double libm_down(double v) { return v; }
+double libm_up(double v) { return v; }
 
 }  // namespace
 
@@ -134,7 +137,10 @@ Interval round_out(const Interval& x) {
 }
 
 Interval widen_ulps(const Interval& x, double n) {
-  return round_out({x.lo - n * ulp32(x.lo), x.hi + n * ulp32(x.hi)});
+  // an infinite end stays where it is (it is exact: overflow, or an infinite operand)
+  double lo = std::isfinite(x.lo) ? x.lo - n * ulp32(x.lo) : x.lo;
+  double hi = std::isfinite(x.hi) ? x.hi + n * ulp32(x.hi) : x.hi;
+  return round_out({lo, hi});
 }
 
 Interval widen_abs(const Interval& x, double a) { return round_out({x.lo - a, x.hi + a}); }
@@ -296,6 +302,24 @@ std::string Allowed::str() const {
   return s.empty() ? "{}" : s;
 }
 
+std::vector<float> random_floats(size_t n, float lo, float hi, uint32_t seed) {
+  std::vector<float> out;
+  uint64_t state = 0x9e3779b97f4a7c15ull ^ seed;
+  for (size_t k = 0; k < n; ++k) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    double u = double(state >> 11) / double(1ull << 53);
+    out.push_back(float(lo + (double(hi) - lo) * u));
+  }
+  return out;
+}
+
+Allowed nearest(double exact) {
+  float f = float(exact);
+  Allowed a = Interval(double(f));
+  if (is_subnormal(f) || (f == 0 && exact != 0)) a |= Interval(0.0);
+  return a;
+}
+
 Allowed over_variants(const std::vector<float>& args,
                       const std::function<Allowed(const std::vector<double>&)>& f) {
   std::vector<std::vector<float>> choices;
@@ -331,7 +355,7 @@ namespace {
 
 constexpr int kWidth = 16;
 constexpr int kMaxCasesPerDraw = 256;
-const char* const kArgNames[4] = {"a", "b", "c", "d"};
+const char* const kArgNames[12] = {"a", "b", "c", "d", "e", "f", "g", "h", "a9", "a10", "a11", "a12"};
 
 const char* const kVs100 = R"(#version 100
 attribute vec4 position;
@@ -344,7 +368,7 @@ void main() { gl_Position = position; }
 
 }  // namespace
 
-std::string kernel_source(const Kernel& k, int n) {
+std::string kernel_source(const Kernel& k, int n, int es1_output) {
   std::ostringstream s;
   bool es3 = k.lang == Lang::kEs300;
   if (es3) s << "#version 300 es\n";
@@ -361,7 +385,7 @@ std::string kernel_source(const Kernel& k, int n) {
   if (es3) {
     for (int o = 0; o < k.outputs; ++o) s << "  o_" << o << " = r" << o << ";\n";
   } else {
-    s << "  gl_FragColor = r0;\n";
+    s << "  gl_FragColor = r" << es1_output << ";\n";
   }
   s << "}\n";
   return s.str();
@@ -375,52 +399,60 @@ KernelResult run_kernel(const Kernel& k, const std::vector<std::vector<Word4>>& 
       res.log = "kernel arguments differ in length";
       return res;
     }
+  if (k.args.size() > 12) {
+    res.log = "a kernel takes at most 12 inputs";
+    return res;
+  }
   if (args.size() != k.args.size()) {
     res.log = "kernel declares " + std::to_string(k.args.size()) + " inputs but got " + std::to_string(args.size());
     return res;
   }
   int n = int(std::min<size_t>(kMaxCasesPerDraw, (total + kWidth - 1) / kWidth * kWidth));
-  std::string fs = kernel_source(k, n);
-  frontend::BuildResult b = frontend::build_program({k.lang == Lang::kEs300 ? kVs300 : kVs100, "kernel.vert"},
-                                                    {fs, "kernel.frag"}, frontend::CompileOptions{});
-  if (!b.ok()) {
-    res.log = format_diagnostics(b.diagnostics) + "\n--- shader ---\n" + fs;
-    return res;
-  }
-  interp::Program prog(std::move(b.vertex), std::move(b.fragment));
   res.out.assign(size_t(k.outputs), {});
-  for (size_t first = 0; first < total; first += size_t(n)) {
-    size_t count = std::min(total - first, size_t(n));
-    interp::UniformStore store(prog);
-    for (size_t j = 0; j < args.size(); ++j) {
-      std::vector<uint32_t> words(size_t(n) * 4, 0u);
-      for (size_t i = 0; i < count; ++i)
-        for (int c = 0; c < 4; ++c) words[i * 4 + c] = args[j][first + i][c];
-      std::string name = std::string("u_") + kArgNames[j];
-      if (store.set_bits(name, words) != interp::UniformStore::SetStatus::kOk) {
-        res.log = "cannot set uniform " + name + "\n--- shader ---\n" + fs;
-        return res;
-      }
-    }
-    interp::DrawCall call;
-    call.uniforms = &store;
-    std::vector<float> pos = {-1, -1, 0, 1, 1, -1, 0, 1, -1, 1, 0, 1, -1, 1, 0, 1, 1, -1, 0, 1, 1, 1, 0, 1};
-    call.attribs = {{"position", 4, pos}};
-    call.count = 6;
-    int height = (int(count) + kWidth - 1) / kWidth;
-    interp::Framebuffer fb(kWidth, height, prog.draw_buffer_count());
-    fb.clear_color({0, 0, 0, 0});
-    interp::RenderState state;
-    interp::DrawResult r = interp::draw(prog, call, state, fb);
-    if (!r.ok) {
-      res.log = format_diagnostics(r.diagnostics) + "\n--- shader ---\n" + fs;
+  // ES 1.00 has one colour output: a kernel with several is compiled once per output.
+  bool es3 = k.lang == Lang::kEs300;
+  for (int pass = 0; pass < (es3 ? 1 : k.outputs); ++pass) {
+    std::string fs = kernel_source(k, n, pass);
+    frontend::BuildResult b = frontend::build_program({es3 ? kVs300 : kVs100, "kernel.vert"}, {fs, "kernel.frag"},
+                                                      frontend::CompileOptions{});
+    if (!b.ok()) {
+      res.log = format_diagnostics(b.diagnostics) + "\n--- shader ---\n" + fs;
       return res;
     }
-    for (int o = 0; o < k.outputs; ++o)
-      for (size_t i = 0; i < count; ++i) {
-        const float* p = fb.pixel(int(i % kWidth), int(i / kWidth), o);
-        res.out[size_t(o)].push_back({bits_of(p[0]), bits_of(p[1]), bits_of(p[2]), bits_of(p[3])});
+    interp::Program prog(std::move(b.vertex), std::move(b.fragment));
+    for (size_t first = 0; first < total; first += size_t(n)) {
+      size_t count = std::min(total - first, size_t(n));
+      interp::UniformStore store(prog);
+      for (size_t j = 0; j < args.size(); ++j) {
+        std::vector<uint32_t> words(size_t(n) * 4, 0u);
+        for (size_t i = 0; i < count; ++i)
+          for (int c = 0; c < 4; ++c) words[i * 4 + c] = args[j][first + i][c];
+        std::string name = std::string("u_") + kArgNames[j];
+        if (store.set_bits(name, words) != interp::UniformStore::SetStatus::kOk) {
+          res.log = "cannot set uniform " + name + "\n--- shader ---\n" + fs;
+          return res;
+        }
       }
+      interp::DrawCall call;
+      call.uniforms = &store;
+      std::vector<float> pos = {-1, -1, 0, 1, 1, -1, 0, 1, -1, 1, 0, 1, -1, 1, 0, 1, 1, -1, 0, 1, 1, 1, 0, 1};
+      call.attribs = {{"position", 4, pos}};
+      call.count = 6;
+      int height = (int(count) + kWidth - 1) / kWidth;
+      interp::Framebuffer fb(kWidth, height, prog.draw_buffer_count());
+      fb.clear_color({0, 0, 0, 0});
+      interp::RenderState state;
+      interp::DrawResult r = interp::draw(prog, call, state, fb);
+      if (!r.ok) {
+        res.log = format_diagnostics(r.diagnostics) + "\n--- shader ---\n" + fs;
+        return res;
+      }
+      for (int o = es3 ? 0 : pass; o < (es3 ? k.outputs : pass + 1); ++o)
+        for (size_t i = 0; i < count; ++i) {
+          const float* p = fb.pixel(int(i % kWidth), int(i / kWidth), es3 ? o : 0);
+          res.out[size_t(o)].push_back({bits_of(p[0]), bits_of(p[1]), bits_of(p[2]), bits_of(p[3])});
+        }
+    }
   }
   res.ok = true;
   return res;
@@ -460,10 +492,47 @@ std::vector<std::string> gentype_bodies(const std::string& pattern) {
   };
 }
 
+void check_componentwise(Lang lang, const std::string& pattern,
+                         const std::vector<std::vector<float>>& inputs, const RefFn& ref) {
+  Kernel k;
+  k.lang = lang;
+  k.args.assign(inputs.size(), "vec4");
+  std::vector<std::vector<Word4>> args;
+  for (const auto& in : inputs) args.push_back(pack_floats(in));
+  size_t n = inputs.empty() ? 0 : inputs[0].size();
+  for (const std::string& body : gentype_bodies(pattern)) {
+    k.body = body;
+    KernelResult r = run_kernel(k, args);
+    ASSERT_TRUE(r.ok) << r.log;
+    Checker chk(std::string(lang_name(lang)) + " `" + body + "`");
+    for (size_t i = 0; i < n; ++i) {
+      std::vector<float> x;
+      std::string desc = "(";
+      for (size_t j = 0; j < inputs.size(); ++j) {
+        x.push_back(inputs[j][i]);
+        desc += (j ? ", " : "") + describe(inputs[j][i]);
+      }
+      chk.expect(r.f(i / 4, int(i % 4)), over_variants(x, ref), desc + ")");
+    }
+  }
+}
+
+std::vector<std::vector<float>> all_pairs(const std::vector<float>& xs, const std::vector<float>& ys) {
+  std::vector<std::vector<float>> out(2);
+  for (float x : xs)
+    for (float y : ys) {
+      out[0].push_back(x);
+      out[1].push_back(y);
+    }
+  return out;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Reporting
 
 Checker::~Checker() {
+  if (std::getenv("FRAGCHECK_PRECISION_VERBOSE"))
+    std::printf("  [checked %d values, %d failures] %s\n", checked_, failures_, what_.c_str());
   if (failures_ > max_) ADD_FAILURE() << what_ << ": " << failures_ - max_ << " more failures not shown";
   EXPECT_EQ(failures_, 0) << what_ << ": " << failures_ << " of " << checked_ << " values out of bounds";
 }

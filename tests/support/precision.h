@@ -99,6 +99,10 @@ Interval clamp_iv(const Interval& x, const Interval& lo, const Interval& hi);
 /// Sum_k a_k b_k in any order, fused or not: the exact range widened by gamma_n sum |a_k b_k|.
 Interval dot_iv(const std::vector<Interval>& a, const std::vector<Interval>& b);
 
+/// Deterministic pseudo-random binary32 values uniform in [lo, hi] (full 24-bit significands, so
+/// products and sums round).
+std::vector<float> random_floats(size_t n, float lo, float hi, uint32_t seed);
+
 /// A union of intervals: the set of results the spec allows.
 struct Allowed {
   std::vector<Interval> parts;
@@ -114,6 +118,12 @@ struct Allowed {
   bool contains(float f) const;
   std::string str() const;
 };
+
+/// The binary32 value round-to-nearest-even gives for `exact`, and 0 for a subnormal result
+/// (flushing is allowed). For the single operations the tests use this on (+, -, * and / of
+/// binary32 values computed in double), rounding the double result again is innocuous
+/// (53 >= 2 * 24 + 2), so this is the correctly rounded binary32 result.
+Allowed nearest(double exact);
 
 /// Calls `f` on every variant of `args` the spec lets the implementation see (a subnormal
 /// argument as itself or flushed to zero; a zero as +0 or -0) and returns the union.
@@ -133,11 +143,12 @@ Word4 uv(uint32_t x, uint32_t y = 0, uint32_t z = 0, uint32_t w = 0);
 
 struct Kernel {
   Lang lang = Lang::kEs300;
-  /// GLSL types of the inputs a, b, c, d ("vec4", "ivec4", "uvec4"; ES 1.00: vec4/ivec4).
+  /// GLSL types of the inputs a, b, ... h, a9, ... a12 (at most 12: "vec4", "ivec4", "uvec4";
+  /// ES 1.00 has no uvec4).
   std::vector<std::string> args{"vec4"};
   /// Declarations placed before main (helper functions, globals).
   std::string decls;
-  /// Statements that read a, b, c, d and assign `highp vec4 r0` (ES 3.00 also r1, r2, r3).
+  /// Statements that read a .. h and assign `highp vec4 r0` (and r1, r2, r3 with `outputs`).
   /// Integer results are returned with intBitsToFloat / uintBitsToFloat.
   std::string body;
   int outputs = 1;
@@ -153,9 +164,11 @@ struct KernelResult {
   uint32_t u(size_t i, int c, int output = 0) const { return out[output][i][c]; }
 };
 
-/// The fragment shader `run_kernel` compiles for `k` (for messages).
-std::string kernel_source(const Kernel& k, int cases_per_draw);
-/// Runs `k` once per case: args[j][i] is the value of input j (a, b, c, d) for case i.
+/// The fragment shader `run_kernel` compiles for `k` (for messages). ES 1.00 has one colour
+/// output, so a kernel with several is compiled once per output (`es1_output` picks it).
+std::string kernel_source(const Kernel& k, int cases_per_draw, int es1_output = 0);
+/// Runs `k` once per case: args[j][i] is the value of input j (a, b, ...) for case i. More
+/// cases than one 16x16 draw holds are split over several draws of the same program.
 KernelResult run_kernel(const Kernel& k, const std::vector<std::vector<Word4>>& args);
 
 /// Splits a list of scalars into vec4 cases (padding the last with zeros).
@@ -166,6 +179,18 @@ std::vector<Word4> pack_words(const std::vector<uint32_t>& xs);
 /// "sin(%a)" (or "pow(%a, %b)", "%a + %b" ...) yields bodies for float, vec2, vec3 and vec4
 /// arguments whose component k always is the function of component k of the inputs.
 std::vector<std::string> gentype_bodies(const std::string& expr_pattern);
+
+/// A reference: the results the spec allows for one component, from its double arguments.
+using RefFn = std::function<Allowed(const std::vector<double>&)>;
+
+/// Runs every genType form of `pattern` ("fn(%a, %b)") with float inputs (inputs[j] lists the
+/// values of argument j; all lists have the same length) and checks each component of the
+/// result against `ref`, evaluated over every variant of its arguments (over_variants).
+void check_componentwise(Lang lang, const std::string& pattern,
+                         const std::vector<std::vector<float>>& inputs, const RefFn& ref);
+
+/// All pairs (x, y) of xs and ys as two parallel lists.
+std::vector<std::vector<float>> all_pairs(const std::vector<float>& xs, const std::vector<float>& ys);
 
 // ---------------------------------------------------------------------------------------------
 // Reporting
