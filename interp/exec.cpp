@@ -371,6 +371,19 @@ void Executor<P>::sample(const ir::Inst& i) {
                        t.loc);
   const float* s = fslot(t.coord[0]);
   const float* tc = fslot(t.coord[1]);
+  // Fast path: every lane reads one complete texture whose filter the LOD cannot change.
+  if (t.kind != ir::TexKind::kFetch && textures_) {
+    bool uniform_unit = true;
+    for (int l = 1; l < kLanes; ++l) uniform_unit = uniform_unit && unit[l] == unit[0];
+    const Texture2D* tex = uniform_unit && unit[0] < kMaxTextureUnits ? (*textures_)[unit[0]] : nullptr;
+    if (tex) {
+      SamplePlan p = plan_sampling(*tex, es2_npot_rule_);
+      if (!p.incomplete && !p.needs_lod) {
+        sample_2d_lanes(*tex, s, tc, t.offset[0], t.offset[1], out);
+        return;
+      }
+    }
+  }
   SampleRequest req;
   req.offset_x = t.offset[0];
   req.offset_y = t.offset[1];

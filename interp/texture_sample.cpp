@@ -100,6 +100,75 @@ void sample_2d(const Texture2D& tex, const SampleRequest& req, float out[4]) {
 }
 
 
+namespace {
+
+template <Wrap W>
+inline int wrap_fixed(int i, int size) {
+  if constexpr (W == Wrap::kClampToEdge) {
+    return std::clamp(i, 0, size - 1);
+  } else if constexpr (W == Wrap::kRepeat) {
+    int m = i % size;
+    return m < 0 ? m + size : m;
+  } else {
+    return wrap_index(Wrap::kMirroredRepeat, i, size);
+  }
+}
+
+template <Wrap WS, Wrap WT, bool kLinear>
+void lanes(const Texture2D& tex, const float* s, const float* t, int ox, int oy, float* const out[4]) {
+  float w = float(tex.width), h = float(tex.height);
+  for (int l = 0; l < 64; ++l) {
+    if constexpr (kLinear) {
+      // Same arithmetic as sample_linear, term for term.
+      float u = s[l] * w - 0.5f, v = t[l] * h - 0.5f;
+      float fu = std::floor(u), fv = std::floor(v);
+      float a = u - fu, b = v - fv;
+      int i0 = int(fu) + ox, j0 = int(fv) + oy;
+      int i1 = wrap_fixed<WS>(i0 + 1, tex.width), j1 = wrap_fixed<WT>(j0 + 1, tex.height);
+      i0 = wrap_fixed<WS>(i0, tex.width);
+      j0 = wrap_fixed<WT>(j0, tex.height);
+      const float* t00 = tex.texel(i0, j0);
+      const float* t10 = tex.texel(i1, j0);
+      const float* t01 = tex.texel(i0, j1);
+      const float* t11 = tex.texel(i1, j1);
+      for (int k = 0; k < 4; ++k)
+        out[k][l] = (1 - a) * (1 - b) * t00[k] + a * (1 - b) * t10[k] + (1 - a) * b * t01[k] + a * b * t11[k];
+    } else {
+      int i = wrap_fixed<WS>(int(std::floor(s[l] * w)) + ox, tex.width);
+      int j = wrap_fixed<WT>(int(std::floor(t[l] * h)) + oy, tex.height);
+      const float* p = tex.texel(i, j);
+      for (int k = 0; k < 4; ++k) out[k][l] = p[k];
+    }
+  }
+}
+
+template <Wrap WS, bool kLinear>
+void lanes_t(const Texture2D& tex, const float* s, const float* t, int ox, int oy, float* const out[4]) {
+  switch (tex.sampler.wrap_t) {
+    case Wrap::kRepeat: return lanes<WS, Wrap::kRepeat, kLinear>(tex, s, t, ox, oy, out);
+    case Wrap::kClampToEdge: return lanes<WS, Wrap::kClampToEdge, kLinear>(tex, s, t, ox, oy, out);
+    case Wrap::kMirroredRepeat: return lanes<WS, Wrap::kMirroredRepeat, kLinear>(tex, s, t, ox, oy, out);
+  }
+}
+
+template <bool kLinear>
+void lanes_s(const Texture2D& tex, const float* s, const float* t, int ox, int oy, float* const out[4]) {
+  switch (tex.sampler.wrap_s) {
+    case Wrap::kRepeat: return lanes_t<Wrap::kRepeat, kLinear>(tex, s, t, ox, oy, out);
+    case Wrap::kClampToEdge: return lanes_t<Wrap::kClampToEdge, kLinear>(tex, s, t, ox, oy, out);
+    case Wrap::kMirroredRepeat: return lanes_t<Wrap::kMirroredRepeat, kLinear>(tex, s, t, ox, oy, out);
+  }
+}
+
+}  // namespace
+
+void sample_2d_lanes(const Texture2D& tex, const float* s, const float* t, int offset_x, int offset_y,
+                     float* const out[4]) {
+  // Only called when the mag and min filters agree, so the LOD cannot matter.
+  if (is_linear(tex.sampler.mag_filter)) lanes_s<true>(tex, s, t, offset_x, offset_y, out);
+  else lanes_s<false>(tex, s, t, offset_x, offset_y, out);
+}
+
 void fetch_texel(const Texture2D& tex, int x, int y, float out[4]) {
   if (x < 0 || y < 0 || x >= tex.width || y >= tex.height) {
     out[0] = out[1] = out[2] = out[3] = 0;

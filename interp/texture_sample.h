@@ -28,6 +28,12 @@ float lod_from_gradients(const Texture2D& tex, float dsdx, float dtdx, float dsd
 void sample_2d(const Texture2D& tex, const SampleRequest& req, float out[4]);
 /// The filter that applies at `lod` (the ES2 c = 0.5 magnification threshold included).
 bool linear_at(const Texture2D& tex, float lod);
+/// All 64 lanes of one lookup on one texture whose filter does not depend on the LOD (the
+/// common case): the same results as sample_2d per lane, with the wrap modes and the filter
+/// resolved once instead of per lane.
+void sample_2d_lanes(const Texture2D& tex, const float* s, const float* t, int offset_x, int offset_y,
+                     float* const out[4]);
+
 /// texelFetch: integer coordinates, out of range gives 0 (ES 3.0 §3.8.2 leaves it undefined).
 void fetch_texel(const Texture2D& tex, int x, int y, float out[4]);
 
