@@ -27,8 +27,10 @@ if(FRAGCHECK_WERROR)
   target_compile_options(fragcheck_warnings INTERFACE -Werror)
 endif()
 if(FRAGCHECK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # glslang is built without RTTI, so UBSan's vptr check (which needs its typeinfo) is off.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 # Strict IEEE: results must stay within the spec's precision, so no fast-math anywhere.
 add_compile_options(-fno-fast-math -ffp-contract=off)

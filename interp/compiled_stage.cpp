@@ -46,12 +46,7 @@ struct Liveness {
       if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
         for (Reg r : i->src) use(r);
         if (i->op == ir::Op::kSample) {
-          const ir::TexOp& t = m.tex_ops[i->imm];
-          use(t.sampler);
-          for (Reg r : t.coord) use(r);
-          use(t.lod_or_bias);
-          for (Reg r : t.ddx) use(r);
-          for (Reg r : t.ddy) use(r);
+          ir::for_each_tex_operand(m.tex_ops[i->imm], [&](Reg r) { use(r); });
           for (Reg k = 0; k < 4; ++k) define(i->dst + k);
         } else {
           define(i->dst);
@@ -124,12 +119,7 @@ void mark(const ir::Module& m, const ir::Block& b, Marks& k) {
       if (i->op == ir::Op::kSample) {
         k.sample_first[i->dst] = true;
         for (Reg n = 0; n < 4; ++n) ref(i->dst + n);
-        const ir::TexOp& t = m.tex_ops[i->imm];
-        ref(t.sampler);
-        for (Reg r : t.coord) ref(r);
-        ref(t.lod_or_bias);
-        for (Reg r : t.ddx) ref(r);
-        for (Reg r : t.ddy) ref(r);
+        ir::for_each_tex_operand(m.tex_ops[i->imm], ref);
       }
     } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
       ref(f->cond);
@@ -251,13 +241,7 @@ CompiledStage compile_stage(const ir::Module& m) {
   Remapper{c.slot_of}.block(c.body);
   c.tex_ops = m.tex_ops;
   Remapper rm{c.slot_of};
-  for (ir::TexOp& t : c.tex_ops) {
-    rm.reg(t.sampler);
-    for (Reg& r : t.coord) rm.reg(r);
-    rm.reg(t.lod_or_bias);
-    for (Reg& r : t.ddx) rm.reg(r);
-    for (Reg& r : t.ddy) rm.reg(r);
-  }
+  for (ir::TexOp& t : c.tex_ops) ir::for_each_tex_operand(t, [&](Reg& r) { rm.reg(r); });
   return c;
 }
 

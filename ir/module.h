@@ -154,6 +154,20 @@ struct TexOp {
   SourceLoc loc;
 };
 
+/// Calls f on every register operand of a tex op (absent ones are kNoReg and skipped). The
+/// const and mutable forms serve analyses and rewrites alike.
+template <class T, class F>
+void for_each_tex_operand(T& t, F&& f) {
+  auto visit = [&](auto& r) {
+    if (r != kNoReg) f(r);
+  };
+  visit(t.sampler);
+  for (auto& r : t.coord) visit(r);
+  visit(t.lod_or_bias);
+  for (auto& r : t.ddx) visit(r);
+  for (auto& r : t.ddy) visit(r);
+}
+
 struct Module {
   Stage stage = Stage::kFragment;
   int version = 100;       // GLSL version (100, 300, 110, 120, 130)

@@ -18,13 +18,7 @@ class Folder {
 
   void run() {
     block(m_.body);
-    for (TexOp& t : m_.tex_ops) {
-      rewrite(t.sampler);
-      for (Reg& r : t.coord) rewrite(r);
-      rewrite(t.lod_or_bias);
-      for (Reg& r : t.ddx) rewrite(r);
-      for (Reg& r : t.ddy) rewrite(r);
-    }
+    for (TexOp& t : m_.tex_ops) for_each_tex_operand(t, [&](Reg& r) { rewrite(r); });
   }
 
  private:

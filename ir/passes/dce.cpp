@@ -68,12 +68,7 @@ class Dce {
     if (i.op == Op::kLoadIdx)
       for (int32_t k = 0; k < i.imm2; ++k) mark(Reg(i.imm + k), changed);
     if (i.op == Op::kSample) {
-      const TexOp& t = m_.tex_ops[i.imm];
-      mark(t.sampler, changed);
-      for (int k = 0; k < t.coord_count; ++k) mark(t.coord[k], changed);
-      mark(t.lod_or_bias, changed);
-      for (Reg r : t.ddx) mark(r, changed);
-      for (Reg r : t.ddy) mark(r, changed);
+      for_each_tex_operand(m_.tex_ops[i.imm], [&](Reg r) { mark(r, changed); });
     }
   }
 
@@ -184,12 +179,7 @@ class Dce {
         if (i->op == Op::kStoreIdx)
           for (int32_t k = 0; k < i->imm2; ++k) written[i->imm + k] = true;
         if (i->op == Op::kSample) {
-          const TexOp& t = m_.tex_ops[i->imm];
-          rd(t.sampler);
-          for (int k = 0; k < t.coord_count; ++k) rd(t.coord[k]);
-          rd(t.lod_or_bias);
-          for (Reg r : t.ddx) rd(r);
-          for (Reg r : t.ddy) rd(r);
+          for_each_tex_operand(m_.tex_ops[i->imm], rd);
           for (int k = 0; k < 4; ++k) written[i->dst + k] = true;
         } else if (i->dst != kNoReg) {
           written[i->dst] = true;

@@ -38,12 +38,7 @@ class DeadStores {
         continue;
       }
       if (i->op == Op::kSample) {
-        const TexOp& t = m_.tex_ops[i->imm];
-        read(t.sampler);
-        for (Reg r : t.coord) read(r);
-        read(t.lod_or_bias);
-        for (Reg r : t.ddx) read(r);
-        for (Reg r : t.ddy) read(r);
+        for_each_tex_operand(m_.tex_ops[i->imm], read);
         continue;
       }
       if (i->dst == kNoReg || m_.regs[i->dst].cls != RegClass::kVariable) continue;

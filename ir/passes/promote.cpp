@@ -45,13 +45,7 @@ class Promoter {
     }
     if (replace.empty()) return;
     rewrite(m_.body, replace);
-    for (TexOp& t : m_.tex_ops) {
-      rw(t.sampler, replace);
-      for (Reg& r : t.coord) rw(r, replace);
-      rw(t.lod_or_bias, replace);
-      for (Reg& r : t.ddx) rw(r, replace);
-      for (Reg& r : t.ddy) rw(r, replace);
-    }
+    for (TexOp& t : m_.tex_ops) for_each_tex_operand(t, [&](Reg& r) { rw(r, replace); });
   }
 
  private:
@@ -75,12 +69,7 @@ class Promoter {
           for (int32_t k = 0; k < i->imm2; ++k) indexed_[i->imm + k] = true;
         for (Reg r : i->src) note_read(r);
         if (i->op == Op::kSample) {
-          const TexOp& t = m_.tex_ops[i->imm];
-          note_read(t.sampler);
-          for (Reg r : t.coord) note_read(r);
-          note_read(t.lod_or_bias);
-          for (Reg r : t.ddx) note_read(r);
-          for (Reg r : t.ddy) note_read(r);
+          for_each_tex_operand(m_.tex_ops[i->imm], [&](Reg r) { note_read(r); });
           for (Reg k = 0; k < 4; ++k) note_write(i->dst + k, nullptr, depth);
         } else {
           note_write(i->dst, i, depth);
