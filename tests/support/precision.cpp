@@ -556,6 +556,10 @@ void Checker::expect(float got, const Allowed& allowed, const std::string& input
 void Checker::expect_bits(uint32_t got, uint32_t want, const std::string& inputs) {
   ++checked_;
   if (got == want) return;
+  // Two NaNs match whatever their sign and payload: GLSL specifies neither, and x86 picks the
+  // payload of one operand or the other depending on the operand order the compiler chose.
+  auto is_nan = [](uint32_t b) { return (b & 0x7f800000u) == 0x7f800000u && (b & 0x007fffffu) != 0; };
+  if (is_nan(got) && is_nan(want)) return;
   char buf[96];
   std::snprintf(buf, sizeof buf, " -> 0x%08x, want 0x%08x", got, want);
   fail(inputs + buf);
