@@ -140,6 +140,11 @@ bool run_vertices(const Program& prog, const DrawCall& call, const RenderState& 
       result.ok = false;
       result.diagnostics.push_back(runtime_diag(vs, e));
       return false;
+    } catch (const std::exception& e) {
+      result.ok = false;
+      result.diagnostics.push_back(Diagnostic{Severity::kError, vs.files.empty() ? "" : vs.files[0], 0, 0,
+                                              std::string("internal error in the vertex stage: ") + e.what()});
+      return false;
     }
     for (size_t l = 0; l < n; ++l) {
       Vertex& v = out[base + l];
@@ -541,6 +546,14 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
           } catch (const RuntimeError& e) {
             std::lock_guard<std::mutex> lock(err_mutex);
             errors.push_back({(uint64_t(ti) << 32) | uint64_t(ty * 65536 + tx), runtime_diag(fs, e)});
+            return;
+          } catch (const std::exception& e) {
+            // An internal check failed on a pool thread: report it instead of terminating.
+            std::lock_guard<std::mutex> lock(err_mutex);
+            Diagnostic d;
+            d.file = fs.files.empty() ? "" : fs.files[0];
+            d.message = std::string("internal error while shading: ") + e.what();
+            errors.push_back({(uint64_t(ti) << 32) | uint64_t(ty * 65536 + tx), d});
             return;
           }
           per_thread[size_t(tid)].batches++;
