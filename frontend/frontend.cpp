@@ -155,14 +155,18 @@ void parse_info_log(const std::string& log, const std::string& name, const std::
     if (d.line > 0 && size_t(d.line) <= src_lines.size()) {
       const std::string& text = src_lines[size_t(d.line) - 1];
       size_t col = std::string::npos;
+      std::string token;
       if (d.message.size() > 2 && d.message[0] == '\'') {
         size_t end = d.message.find('\'', 1);
-        if (end != std::string::npos && end > 1) col = find_token(text, d.message.substr(1, end - 1));
+        if (end != std::string::npos) token = d.message.substr(1, end - 1);
+        if (token != "assign") col = find_token(text, token);
       }
       size_t q1 = d.message.find('"');
       size_t q2 = q1 == std::string::npos ? q1 : d.message.find('"', q1 + 1);
       if (col == std::string::npos && q2 != std::string::npos && q2 > q1 + 1)
         col = find_token(text, d.message.substr(q1 + 1, q2 - q1 - 1));
+      // 'assign' is glslang's name for '=': the l-value's name above is more precise.
+      if (col == std::string::npos && token == "assign") col = find_assignment(text);
       if (col != std::string::npos) d.column = int(col) + 1;
     }
     // glslang reports #version problems ("version not supported", "#version: ...") with no

@@ -25,9 +25,12 @@ struct CompileOptions {
   bool optimize = true;
   /// Hard limits against hostile input. Inlining every call can grow code exponentially
   /// (f1 calls f0 twice, f2 calls f1 twice, ...): lowering stops with a "too large" error when
-  /// the stage needs more scalar registers, or more IR statements, than these.
-  uint32_t max_registers = 1u << 20;
-  uint32_t max_statements = 1u << 20;
+  /// the stage needs more scalar registers, or more IR statements, than these. The interpreter
+  /// keeps every register for 64 lanes (256 bytes each, per thread) and zeroes the variables
+  /// for every batch, so 65,536 registers cost 16 MB a thread; the dEQP and piglit suites
+  /// pass with a quarter of that.
+  uint32_t max_registers = 1u << 16;
+  uint32_t max_statements = 1u << 18;
   /// Longest accepted source text per compilation unit, in bytes. glslang recurses over its
   /// tree, so the source length bounds the stack a flat `u+u+...+u` needs (see frontend.cpp).
   size_t max_source_bytes = 1u << 20;

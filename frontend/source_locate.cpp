@@ -76,6 +76,17 @@ size_t find_token(const std::string& line, const std::string& token) {
   return std::string::npos;
 }
 
+size_t find_assignment(const std::string& line) {
+  static const std::string kBefore = "=<>!+-*/%&|^";
+  for (size_t pos = line.find('='); pos != std::string::npos; pos = line.find('=', pos + 1)) {
+    bool before = pos > 0 && kBefore.find(line[pos - 1]) != std::string::npos;
+    bool after = pos + 1 < line.size() && line[pos + 1] == '=';
+    if (!before && !after) return pos;
+    if (after) ++pos;  // skip the second '=' of ==
+  }
+  return std::string::npos;
+}
+
 TextPos find_declaration(const std::string& source, const std::string& name) {
   TextPos out;
   if (!is_identifier(name)) return out;

@@ -17,6 +17,10 @@ struct TextPos {
 /// 'x' is not found inside "max"), else as a substring. std::string::npos when absent.
 size_t find_token(const std::string& line, const std::string& token);
 
+/// 0-based column of the first plain `=` in `line` (not part of ==, <=, +=, ...): where
+/// glslang's 'assign' (its name for `=`) is. std::string::npos when there is none.
+size_t find_assignment(const std::string& line);
+
 /// The first whole-word occurrence of identifier `name` outside comments and preprocessor
 /// lines. GLSL declares before use, so for a global this is its declaration.
 TextPos find_declaration(const std::string& source, const std::string& name);

@@ -32,7 +32,7 @@ struct SamplerState {
 };
 
 /// Largest texture side accepted from any input (scene, piglit command, image file).
-constexpr int kMaxTextureSize = 8192;
+constexpr int kMaxTextureSize = 4096;  // 4096^2 float RGBA texels = 256 MiB
 
 struct Texture2D {
   int width = 0, height = 0;

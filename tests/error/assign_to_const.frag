@@ -1,4 +1,4 @@
-// expect: assign_to_const.frag:5: error: l-value required (can't modify a const)
+// expect: assign_to_const.frag:5:10: error: l-value required (can't modify a const)
 precision mediump float;
 const float kScale = 2.0;
 void main() {
