@@ -207,15 +207,10 @@ VarInfo& Lowerer::create_symbol(const TIntermSymbol* s) {
     }
     case glslang::EvqUniform:
       if (name == "gl_DepthRange") {
-        // The default glDepthRange(0, 1); fragcheck has no API to change it.
-        glslang::TConstUnionArray c(3);
-        c[0].setDConst(0.0);
-        c[1].setDConst(1.0);
-        c[2].setDConst(1.0);
-        std::vector<ir::Reg> regs;
+        // The default glDepthRange(0, 1): near, far, diff. fragcheck has no API to change it.
+        const float range[3] = {0.0f, 1.0f, 1.0f};
         v.first = builder_.new_regs(v.type, ir::Precision::kHigh, ir::RegClass::kConstant);
-        for (uint32_t k = 0; k < 3; ++k)
-          m_.regs[v.first + k].const_bits = std::bit_cast<uint32_t>(float(c[k].getDConst()));
+        for (uint32_t k = 0; k < 3; ++k) m_.regs[v.first + k].const_bits = std::bit_cast<uint32_t>(range[k]);
         v.cls = ir::RegClass::kConstant;
         break;
       }

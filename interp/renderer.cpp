@@ -118,14 +118,14 @@ bool run_vertices(const Program& prog, const DrawCall& call, const RenderState& 
             r[l] = 0;
             continue;
           }
+          // Component k of the vertex's data; absent vector components default to (0, 0, 0, 1)
+          // as GL's current attribute value does. Matrices take all their columns in order.
           int comps = as.data ? as.data->components : 0;
-          uint32_t row = k % 4, col_base = (k / 4) * 4;
-          (void)col_base;
-          uint32_t comp = in.type.is_matrix() ? k : row;
+          uint32_t comp = k;
           if (as.data && int(comp) < comps && size_t(id) * comps + comp < as.data->data.size())
             v = as.data->data[size_t(id) * comps + comp];
           else
-            v = (comp % 4 == 3 && !in.type.is_matrix()) ? 1.0f : 0.0f;
+            v = (comp == 3 && !in.type.is_matrix()) ? 1.0f : 0.0f;
           if (st == ir::ScalarType::kFloat) r[l] = std::bit_cast<uint32_t>(v);
           else if (st == ir::ScalarType::kInt) r[l] = uint32_t(int32_t(v));
           else if (st == ir::ScalarType::kUint) r[l] = uint32_t(v);
