@@ -322,14 +322,6 @@ bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSou
 
 bool is_builtin_name(const std::string& n) { return n.rfind("gl_", 0) == 0; }
 
-/// Names under which a vertex output reaches the fragment stage.
-std::string varying_key(const std::string& name, ir::Stage stage) {
-  if (stage == ir::Stage::kVertex) {
-    if (name == "gl_FrontColor") return "gl_Color";
-    if (name == "gl_FrontSecondaryColor") return "gl_SecondaryColor";
-  }
-  return name;
-}
 
 /// GLSL ES requires a uniform shared by both stages to agree in precision, struct members
 /// included (glslang 12 checks only the top level).
@@ -364,7 +356,7 @@ void check_interface(const ir::Module& vs, const ir::Module& fs, const ShaderSou
     if (in.builtin != ir::Builtin::kNone) continue;
     const ir::InterfaceVar* out = nullptr;
     for (const ir::InterfaceVar& o : vs.outputs)
-      if (varying_key(o.name, ir::Stage::kVertex) == in.name) out = &o;
+      if (ir::varying_link_name(o.name) == in.name) out = &o;
     if (!out) {
       if (is_builtin_name(in.name)) continue;  // desktop gl_Color etc. default when unwritten
       if (in.static_use)
@@ -479,7 +471,7 @@ void prune_unused_varyings(ir::Module& vs, const ir::Module& fs, const CompileOp
   for (ir::InterfaceVar& o : vs.outputs) {
     bool consumed = o.builtin != ir::Builtin::kNone;
     for (const ir::InterfaceVar& in : fs.inputs)
-      if (in.builtin == ir::Builtin::kNone && in.used && in.name == varying_key(o.name, ir::Stage::kVertex))
+      if (in.builtin == ir::Builtin::kNone && in.used && in.name == ir::varying_link_name(o.name))
         consumed = true;
     if (consumed) {
       kept.push_back(o);

@@ -132,6 +132,9 @@ class Lowerer {
     return r;
   }
   ir::Reg fconst(float v) { return builder_.const_float(v); }
+  /// Replace v's registers by copies, so later writes to the variables it reads (side effects
+  /// further right in the expression, or the store it feeds) cannot change it.
+  void snapshot(Value& v);
   /// A register range that holds a copy of v: v's own registers when they already are one.
   ir::Reg contiguous(const Value& v);
   /// Check the module's register and statement counts against the limits.

@@ -44,6 +44,11 @@ Value Lowerer::make_value(const ir::Type& t, ir::Precision p) {
   return v;
 }
 
+void Lowerer::snapshot(Value& v) {
+  for (Reg& r : v.regs)
+    if (m_.regs[r].cls != ir::RegClass::kConstant) r = emit(Op::kMov, m_.regs[r].type, v.precision, r);
+}
+
 Reg Lowerer::contiguous(const Value& v) {
   bool ok = !v.regs.empty();
   for (size_t k = 1; ok && k < v.regs.size(); ++k) ok = v.regs[k] == v.regs[0] + k;
@@ -236,8 +241,7 @@ void Lowerer::store(const LValue& lv, const Value& value) {
     }
     if (overlap) break;
   }
-  if (overlap)
-    for (Reg& r : v.regs) r = emit(Op::kMov, m_.regs[r].type, lv.precision, r);
+  if (overlap) snapshot(v);
   for (size_t k = 0; k < lv.slots.size(); ++k) {
     const Slot& s = lv.slots[k];
     Reg src = v.regs[k];
@@ -484,8 +488,7 @@ Value Lowerer::binary(TIntermBinary* n) {
   if (TOperator base = base_of_assign(op); base != glslang::EOpNull) {
     LValue lv = lvalue(n->getLeft());
     Value cur = load(lv);
-    if (has_side_effects(n->getRight()))
-      for (Reg& r : cur.regs) r = emit(Op::kMov, m_.regs[r].type, cur.precision, r);
+    if (has_side_effects(n->getRight())) snapshot(cur);
     Value rhs = rvalue(n->getRight());
     set_loc(loc);
     Value res = arith(base, lv.type, cur, rhs, loc);
@@ -554,9 +557,7 @@ Value Lowerer::binary(TIntermBinary* n) {
     return out;
   }
   Value a = rvalue(n->getLeft());
-  if (has_side_effects(n->getRight()))
-    for (Reg& r : a.regs)
-      if (m_.regs[r].cls != ir::RegClass::kConstant) r = emit(Op::kMov, m_.regs[r].type, a.precision, r);
+  if (has_side_effects(n->getRight())) snapshot(a);
   Value bv = rvalue(n->getRight());
   set_loc(loc);
   switch (op) {
@@ -598,8 +599,7 @@ Value Lowerer::unary(glslang::TIntermUnary* n) {
       Value cur = load(lv);
       bool post = op == glslang::EOpPostIncrement || op == glslang::EOpPostDecrement;
       bool inc = op == glslang::EOpPreIncrement || op == glslang::EOpPostIncrement;
-      if (post)
-        for (Reg& r : cur.regs) r = emit(Op::kMov, m_.regs[r].type, lv.precision, r);
+      if (post) snapshot(cur);
       Value res = make_value(lv.type, lv.precision);
       for (Reg r : cur.regs) {
         ScalarType t = m_.regs[r].type;
@@ -688,9 +688,7 @@ Value Lowerer::construct(glslang::TIntermAggregate* n) {
     args.push_back(rvalue(seq[i]->getAsTyped()));
     bool later_effects = false;
     for (size_t j = i + 1; j < seq.size(); ++j) later_effects = later_effects || has_side_effects(seq[j]);
-    if (later_effects)
-      for (Reg& r : args.back().regs)
-        if (m_.regs[r].cls != ir::RegClass::kConstant) r = emit(Op::kMov, m_.regs[r].type, args.back().precision, r);
+    if (later_effects) snapshot(args.back());
   }
   set_loc(loc);
   ir::Precision p = precision_of(n);

@@ -19,7 +19,7 @@ namespace sem = ir::sem;
 
 template <class P>
 Executor<P>::Executor(const CompiledStage& stage, const Budget& budget)
-    : stage_(stage), m_(*stage.module), budget_(budget) {
+    : stage_(stage), budget_(budget) {
   file_.assign(size_t(stage.slot_count) * kLanes, 0u);
   scratch_.assign(kLanes * 4, 0u);
   for (const auto& [s, bits] : stage.constants) std::fill_n(slot(s), kLanes, bits);

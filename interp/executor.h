@@ -56,7 +56,6 @@ class Executor {
   void count(const ir::SourceLoc& loc, uint64_t n);
 
   const CompiledStage& stage_;
-  const ir::Module& m_;
   Budget budget_;
   std::vector<uint32_t> file_;
   std::vector<uint32_t> scratch_;

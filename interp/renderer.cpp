@@ -33,7 +33,8 @@ struct StageIo {
   struct Map {
     ir::Reg vs_first;
     uint32_t count;
-    uint32_t offset;  // into the per-vertex varying array
+    uint32_t offset;        // into the per-vertex varying array
+    std::string link_name;  // ir::varying_link_name of the output
   };
   std::vector<Map> vs_outputs;
   ir::Reg position = ir::kNoReg;
@@ -50,12 +51,6 @@ void bind_uniforms(Executor<Fp32Policy>& ex, const ir::Module& m, const UniformS
     const std::vector<uint32_t>* v = store->values(u.name);
     if (v && u.first != ir::kNoReg) ex.set_uniform_words(u.first, *v);
   }
-}
-
-std::string vs_key(const std::string& name) {
-  if (name == "gl_FrontColor") return "gl_Color";
-  if (name == "gl_FrontSecondaryColor") return "gl_SecondaryColor";
-  return name;
 }
 
 Diagnostic runtime_diag(const ir::Module& m, const RuntimeError& e) {
@@ -82,7 +77,7 @@ bool run_vertices(const Program& prog, const DrawCall& call, const RenderState& 
       continue;
     }
     if (o.builtin != ir::Builtin::kNone) continue;
-    io.vs_outputs.push_back({o.first, o.type.slot_count(), io.varying_floats});
+    io.vs_outputs.push_back({o.first, o.type.slot_count(), io.varying_floats, ir::varying_link_name(o.name)});
     io.varying_floats += o.type.slot_count();
   }
   // attribute sources
@@ -422,12 +417,8 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     else if (in.builtin == ir::Builtin::kPointCoord) point_coord = in.first;
     if (in.builtin != ir::Builtin::kNone) continue;
     int off = -1;
-    for (const auto& m : io.vs_outputs) {
-      const ir::InterfaceVar* match = nullptr;
-      for (const ir::InterfaceVar& o : prog.vertex().outputs)
-        if (o.first == m.vs_first) match = &o;
-      if (match && vs_key(match->name) == in.name) off = int(m.offset);
-    }
+    for (const auto& m : io.vs_outputs)
+      if (m.link_name == in.name) off = int(m.offset);
     for (uint32_t k = 0; k < in.type.slot_count(); ++k) {
       if (off < 0) {
         unwritten.push_back(in.first + k);

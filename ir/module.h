@@ -168,6 +168,15 @@ void for_each_tex_operand(T& t, F&& f) {
   for (auto& r : t.ddy) visit(r);
 }
 
+/// The name under which a vertex output reaches the fragment stage: its own, except for the
+/// desktop colours (gl_FrontColor is read as gl_Color). The linker and the renderer both match
+/// varyings by it.
+inline std::string varying_link_name(const std::string& vertex_output) {
+  if (vertex_output == "gl_FrontColor") return "gl_Color";
+  if (vertex_output == "gl_FrontSecondaryColor") return "gl_SecondaryColor";
+  return vertex_output;
+}
+
 struct Module {
   Stage stage = Stage::kFragment;
   int version = 100;       // GLSL version (100, 300, 110, 120, 130)

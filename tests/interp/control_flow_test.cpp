@@ -17,13 +17,6 @@
 namespace fragcheck {
 namespace {
 
-constexpr const char* kVS300 = R"(#version 300 es
-in vec4 position;
-in vec2 texcoord;
-out vec2 v_uv;
-void main() { v_uv = texcoord; gl_Position = position; }
-)";
-
 using Rgba = std::array<float, 4>;
 using Expect = std::function<Rgba(int x, int y)>;
 
@@ -32,7 +25,7 @@ testing::RenderOutput render300(const std::string& fs, int w = 8, int h = 8) {
   spec.width = w;
   spec.height = h;
   spec.clear = {-1, -1, -1, -1};
-  return testing::render(fs, spec, kVS300);
+  return testing::render(fs, spec, testing::kPassthroughVS300);
 }
 
 // Compares every pixel; stops reporting after a few mismatches so a broken mask stays readable.
@@ -570,7 +563,7 @@ struct DirectDraw {
 // Builds and draws a full-screen quad itself so the test sees the structured diagnostics.
 DirectDraw draw_direct(const std::string& fs, const interp::Budget& budget, int threads = 1) {
   DirectDraw d;
-  frontend::BuildResult b = frontend::build_program({kVS300, "test.vert"}, {fs, "test.frag"}, frontend::CompileOptions{});
+  frontend::BuildResult b = frontend::build_program({testing::kPassthroughVS300, "test.vert"}, {fs, "test.frag"}, frontend::CompileOptions{});
   if (!b.ok()) {
     d.build_log = format_diagnostics(b.diagnostics);
     return d;
@@ -707,7 +700,7 @@ void main() {
   testing::DrawSpec spec;
   spec.width = spec.height = 8;
   spec.state.budget.max_loop_iterations = 250000;
-  auto out = testing::render(fs, spec, kVS300);
+  auto out = testing::render(fs, spec, testing::kPassthroughVS300);
   expect_image(out, 8, 8, [](int px, int py) -> Rgba {
     int n = 200000 - px + py, x = 0;
     for (int i = 0; i < n; ++i) x ^= i;

@@ -14,13 +14,6 @@
 namespace fragcheck {
 namespace {
 
-constexpr const char* kVS300 = R"(#version 300 es
-in vec4 position;
-in vec2 texcoord;
-out vec2 v_uv;
-void main() { v_uv = texcoord; gl_Position = position; }
-)";
-
 using Rgba = std::array<float, 4>;
 
 testing::RenderOutput draw(const std::string& fs, int w, int h, bool es3 = true, std::vector<float> positions = {},
@@ -31,7 +24,7 @@ testing::RenderOutput draw(const std::string& fs, int w, int h, bool es3 = true,
   spec.clear = {-100, -100, -100, -100};
   spec.positions = std::move(positions);
   spec.texcoords = std::move(texcoords);
-  return testing::render(fs, spec, es3 ? kVS300 : testing::kPassthroughVS);
+  return testing::render(fs, spec, es3 ? testing::kPassthroughVS300 : testing::kPassthroughVS);
 }
 
 // Compares every pixel with `expected` (kClear where the pixel must stay cleared).

@@ -11,6 +11,13 @@ varying vec2 v_uv;
 void main() { v_uv = texcoord; gl_Position = position; }
 )";
 
+const char* const kPassthroughVS300 = R"(#version 300 es
+in vec4 position;
+in vec2 texcoord;
+out vec2 v_uv;
+void main() { v_uv = texcoord; gl_Position = position; }
+)";
+
 RenderOutput render(const std::string& fs, const DrawSpec& spec, const std::string& vs) {
   RenderOutput out;
   frontend::BuildResult b = frontend::build_program({vs, "test.vert"}, {fs, "test.frag"}, frontend::CompileOptions{});

@@ -14,6 +14,8 @@ namespace fragcheck::testing {
 
 /// A vertex shader that passes `position` (vec4) through and hands `texcoord` on as v_uv.
 extern const char* const kPassthroughVS;
+/// The same for GLSL ES 3.00 (in/out).
+extern const char* const kPassthroughVS300;
 
 struct RenderOutput {
   bool ok = false;
