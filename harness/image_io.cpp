@@ -6,7 +6,7 @@
 
 namespace fragcheck::harness {
 
-bool load_texture(const std::string& path, interp::Texture2D* out, std::string* error) {
+bool load_image_rgba8(const std::string& path, Image8* out, std::string* error) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
     *error = "cannot read image '" + path + "': " + OIIO::geterror();
@@ -41,7 +41,16 @@ bool load_texture(const std::string& path, interp::Texture2D* out, std::string* 
         d[3] = channels == 4 ? s[3] : 255;
       }
     }
-  *out = interp::Texture2D::from_unorm8(spec.width, spec.height, 4, rgba.data());
+  out->width = spec.width;
+  out->height = spec.height;
+  out->rgba8 = std::move(rgba);
+  return true;
+}
+
+bool load_texture(const std::string& path, interp::Texture2D* out, std::string* error) {
+  Image8 image;
+  if (!load_image_rgba8(path, &image, error)) return false;
+  *out = interp::Texture2D::from_unorm8(image.width, image.height, 4, image.rgba8.data());
   return true;
 }
 

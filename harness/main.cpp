@@ -1,4 +1,4 @@
-// The fragcheck command line: ir, render, test.
+// The fragcheck command line: ir, render, test, compare.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "frontend/frontend.h"
+#include "harness/compare_command.h"
 #include "harness/image_io.h"
 #include "harness/scene.h"
 #include "harness/test_command.h"
@@ -95,11 +96,31 @@ int main(int argc, char** argv) {
   test_cmd->add_flag("-v,--verbose", topts.verbose, "print every case");
   test_cmd->add_option("--threads", topts.threads, "renderer threads per draw");
 
+  harness::CompareOptions copts;
+  std::string engines_csv;
+  auto* compare_cmd = app.add_subcommand("compare", "render a scene on several engines and compare them");
+  compare_cmd->add_option("scene", copts.scene, "scene JSON file")->required();
+  compare_cmd->add_option("--engines", engines_csv,
+                          "comma-separated: interp, mesa-llvmpipe, mesa-llvmpipe-exact, mesa-softpipe, phong, "
+                          "phong-raycast (default: all that apply)");
+  compare_cmd->add_option("--against", copts.against, "reference engine (default: phong, else mesa-softpipe)");
+  compare_cmd->add_option("--out", copts.out_dir, "directory for images, report.json and error_vs_time.svg");
+  compare_cmd->add_option("--threads", copts.threads, "interpreter threads (0 = one per core)");
+  compare_cmd->add_option("--sweep", copts.sweep, "tessellation=8,16,32,...: error against cost per tessellation");
+  compare_cmd->add_option("--mesa-timeout", copts.mesa_timeout_s, "seconds before a Mesa render is killed");
+  compare_cmd->add_flag("--strict", copts.strict, "exit 1 when an engine exceeds the tolerance");
+
   CLI11_PARSE(app, argc, argv);
+  if (!engines_csv.empty()) {
+    std::stringstream ss(engines_csv);
+    for (std::string e; std::getline(ss, e, ',');)
+      if (!e.empty()) copts.engines.push_back(e);
+  }
   try {
     if (*ir_cmd) return cmd_ir(ir_file, ir_stage, ir_no_opt);
     if (*render_cmd) return cmd_render(scene_path, out_path, threads);
     if (*test_cmd) return harness::run_test_command(topts);
+    if (*compare_cmd) return harness::run_compare_command(copts);
   } catch (const InternalError& e) {
     std::fprintf(stderr, "fragcheck: %s\n", e.what());
     return 3;

@@ -4,9 +4,11 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include "interp/renderer.h"
@@ -18,6 +20,50 @@ struct SamplerBinding {
   std::string image;  // resolved path
   interp::SamplerState state;
   std::string field;  // "samplers.s_tex0", for diagnostics
+};
+
+/// The camera, in double so that the oracles see the exact matrices; the uniforms derived from
+/// it are rounded to float only when they are bound.
+struct Camera {
+  bool given = false;
+  glm::dmat4 view{1.0}, projection{1.0};
+  glm::dvec3 eye{0.0};  // world-space eye position (from look-at, or the inverse view)
+};
+
+/// Scene lights and material: bound to shader uniforms by name ("light[0].position") and read
+/// by the analytic Phong oracle. Absent material coefficients switch their term off.
+struct LightDesc {
+  enum class Type { kPoint, kDirectional, kSpot } type = Type::kPoint;
+  glm::dvec3 position{0.0}, direction{0.0, 0.0, -1.0};
+  glm::dvec3 ambient{0.0}, diffuse{1.0}, specular{1.0};
+  double c1 = 1, c2 = 0, c3 = 0;  // attenuation 1 / (c1 + c2 d + c3 d^2)
+  double spot_cutoff_deg = 180, spot_exponent = 0;
+};
+struct MaterialDesc {
+  std::optional<glm::dvec3> emissive, ka, kd, ks;
+  double shininess = 0, alpha = 1;
+  std::string diffuse_texture;  // sampler name whose texture multiplies kd, or empty
+};
+
+/// How the Phong oracle reads a scene: which fragment inputs carry the surface point (mode a)
+/// and in which space, and which analytic surface the geometry is (mode b).
+struct PhongDesc {
+  bool blinn = false;
+  std::string position_input = "v_worldpos", normal_input = "v_normal", texcoord_input = "v_texcoord";
+  bool eye_space = false;  // inputs in eye space: lights and eye are moved by the view matrix
+};
+
+/// A generated surface the ray caster can intersect exactly (object space, before `model`).
+struct AnalyticShape {
+  enum class Kind { kNone, kPlane, kSphere, kTorus } kind = Kind::kNone;
+  double radius = 1, major_radius = 1, minor_radius = 0.25;
+  glm::dvec2 size{2.0, 2.0};
+};
+
+struct ToleranceDesc {
+  int rgba8_steps = 1;  // the spec's +-1 step
+  double abs = -1;      // float tolerance, < 0: not checked
+  int channels = 4;
 };
 
 struct Scene {
@@ -35,7 +81,27 @@ struct Scene {
   bool depth_test = false;
   std::string api;  // "gles2", "gles3", "gl"; empty = from the fragment shader's version
   interp::RenderState::Cull cull = interp::RenderState::Cull::kNone;
+
+  Camera camera;
+  glm::dmat4 model{1.0};
+  std::vector<LightDesc> lights;
+  std::optional<MaterialDesc> material;
+  glm::dvec3 ambient_light{0.0};  // global Ia
+  PhongDesc phong;
+  AnalyticShape shape;  // what the geometry tessellates, when generated
+  std::string geometry_field = "geometry";  // for messages
+  int tessellation = 0;                     // generated geometry's parameter (0 = none)
+  ToleranceDesc tolerance;
+  nlohmann::json raw;                       // the parsed file, for re-loading with overrides
 };
+
+/// A uniform value that names scene data instead of numbers: "model", "view", "projection",
+/// "view_projection", "model_view", "model_view_projection", "normal_matrix" (world-space,
+/// mat3), "eye_normal_matrix" (eye space), "eye_position", "ambient_light",
+/// "light[i].position|direction|ambient|diffuse|specular|attenuation|spot_cutoff|spot_cos_cutoff|spot_exponent"
+/// ("light." = light[0]), "material.emissive|ambient|diffuse|specular|shininess|alpha".
+/// Returns false with `why` for an unknown name.
+bool derived_uniform(const Scene& scene, const std::string& name, std::vector<double>* out, std::string* why);
 
 /// Largest accepted image side, pixel count and vertex count (hostile scene files). The
 /// framebuffer keeps float RGBA and depth: 20 bytes a pixel, 320 MB at the pixel limit.
@@ -44,6 +110,9 @@ constexpr uint64_t kMaxPixels = uint64_t(4096) * 4096;
 constexpr uint32_t kMaxVertices = 1u << 24;
 
 bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags);
+/// The same from parsed JSON (sweeps re-load a scene with one field changed).
+bool load_scene_json(const std::string& path, const std::string& text, const nlohmann::json& j, Scene* scene,
+                     Diagnostics* diags);
 
 struct StageTimes {
   double compile_ms = 0, textures_ms = 0, vertex_ms = 0, fragment_ms = 0;

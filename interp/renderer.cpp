@@ -466,6 +466,34 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     }
   }
 
+  // Captured inputs: (register, value index in the pixel record) pairs.
+  std::vector<std::pair<ir::Reg, uint32_t>> captured;
+  if (FragmentCapture* cap = call.capture) {
+    cap->width = fb.width;
+    cap->height = fb.height;
+    cap->offsets.clear();
+    uint32_t stride = 0;
+    for (const std::string& name : cap->inputs) {
+      const ir::InterfaceVar* found = nullptr;
+      for (const ir::InterfaceVar& in : fs.inputs)
+        if (in.name == name && in.first != ir::kNoReg && in.used) found = &in;
+      if (!found) {
+        result.ok = false;
+        Diagnostic d;
+        d.file = fs.files.empty() ? "" : fs.files[0];
+        d.message = "fragment input '" + name + "' is not read by the fragment shader, so it cannot be captured";
+        result.diagnostics.push_back(d);
+        return result;
+      }
+      cap->offsets.push_back(stride);
+      for (uint32_t k = 0; k < found->type.slot_count(); ++k) captured.push_back({found->first + k, stride + k});
+      stride += found->type.slot_count();
+    }
+    cap->stride = stride;
+    cap->values.assign(size_t(fb.width) * fb.height * stride, 0.0f);
+    cap->covered.assign(size_t(fb.width) * fb.height, 0);
+  }
+
   ThreadPool& pool = ThreadPool::shared();
   int tiles_y = (fb.height + 7) / 8;
   int threads = state.threads <= 0 ? pool.max_workers() : std::min(state.threads, pool.max_workers());
@@ -497,6 +525,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     Executor<Fp32Policy>& ex = *executors[size_t(tid)];
     int ty0 = tiles_y * band / bands, ty1 = tiles_y * (band + 1) / bands;
     alignas(64) float b[3][kLanes], pw[3][kLanes], fz[kLanes], fw[kLanes];
+    std::vector<float> capture_lanes(captured.size() * kLanes);
     auto steps_store = std::make_unique<EdgeSteps>();
     EdgeSteps& steps = *steps_store;
     for (size_t ti = 0; ti < setup.size(); ++ti) {
@@ -531,6 +560,8 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
               case VaryingSlot::kFlat: std::fill_n(r, kLanes, tri.flat[v.offset]); break;
             }
           }
+          for (size_t c = 0; c < captured.size(); ++c)
+            std::copy_n(ex.freg(captured[c].first), kLanes, &capture_lanes[c * kLanes]);
           uint64_t live;
           try {
             live = ex.run(quads) & cover;
@@ -559,6 +590,12 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
               if (state.depth_write) depth = z;
             }
             per_thread[size_t(tid)].fragments++;
+            if (FragmentCapture* cap = call.capture) {
+              size_t pixel = size_t(py) * fb.width + px;
+              cap->covered[pixel] = 1;
+              float* rec = cap->values.data() + pixel * cap->stride;
+              for (size_t c = 0; c < captured.size(); ++c) rec[captured[c].second] = capture_lanes[c * kLanes + size_t(l)];
+            }
             for (const OutputSlot& o : outputs) {
               float* dst = fb.pixel(px, py, o.buffer);
               for (uint32_t k = 0; k < o.count; ++k) {

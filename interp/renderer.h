@@ -25,6 +25,21 @@ struct VertexAttrib {
   std::vector<float> data; // vertex_count * components; integer inputs take the value converted
 };
 
+/// Per-pixel record of what the fragment stage received, for oracles that recompute a pixel
+/// from the engine's own interpolated inputs (reference/phong's mode a checks the shader's
+/// arithmetic alone that way). Inputs are captured before the shader runs because the
+/// interpreter reuses an input's registers after its last read.
+struct FragmentCapture {
+  std::vector<std::string> inputs;  // fragment shader input names; may be empty (coverage only)
+  // Filled by draw(), for the fragment that last wrote each pixel:
+  int width = 0, height = 0;
+  std::vector<uint32_t> offsets;    // per input, its first value in a pixel's record
+  uint32_t stride = 0;              // values per pixel
+  std::vector<float> values;        // width*height*stride, row 0 = bottom
+  std::vector<uint8_t> covered;     // width*height, 1 = a fragment wrote the pixel
+  const float* at(int x, int y) const { return &values[(size_t(y) * width + x) * stride]; }
+};
+
 struct DrawCall {
   Topology topology = Topology::kTriangles;
   uint32_t first = 0;
@@ -33,6 +48,7 @@ struct DrawCall {
   std::vector<VertexAttrib> attribs;
   const UniformStore* uniforms = nullptr;
   std::array<const Texture2D*, kMaxTextureUnits> textures{};  // by texture unit
+  FragmentCapture* capture = nullptr;  // optional; its inputs must be read by the shader
 };
 
 /// Limits that stop hostile shaders: both raise an error naming the loop or the line.

@@ -395,12 +395,17 @@ TEST(SceneRender, WrongShapeUniformIsAnErrorNamingIt) {
   SceneDir d;
   d.write("shader.vert", kVS);
   d.write("shader.frag", kFS);
-  for (const char* v : {"[1, 2, 3]", "\"blue\"", "{\"x\": 1}", "[1, 2, 3, 4, 5]", "null"}) {
+  for (const char* v : {"[1, 2, 3]", "{\"x\": 1}", "[1, 2, 3, 4, 5]", "null"}) {
     std::string p = d.write("scene.json", quad_scene("", "shader.frag", std::string("\"tint\": ") + v));
     Outcome o = run(p);
     EXPECT_FALSE(o.rendered) << v;
     expect_error(o, p, 7, "uniform 'tint' (vec4): expected 4 number(s) for vec4");
   }
+  // A string is a binding to scene data (scene-format.md); an unknown one is named.
+  std::string p = d.write("scene.json", quad_scene("", "shader.frag", "\"tint\": \"blue\""));
+  Outcome o = run(p);
+  EXPECT_FALSE(o.rendered);
+  expect_error(o, p, 7, "uniform 'tint': unknown binding 'blue'");
 }
 
 std::string texture_scene(const std::string& sampler) {

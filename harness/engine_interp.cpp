@@ -1,0 +1,74 @@
+// The interpreter as a compare engine.
+#include <chrono>
+
+#include "harness/engines.h"
+#include "interp/uniforms.h"
+
+namespace fragcheck::harness {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+}  // namespace
+
+InterpDraw draw_with_interpreter(const Scene& scene, const PreparedScene& prepared, int threads,
+                                 interp::FragmentCapture* capture, interp::Framebuffer* fb) {
+  const interp::Program& program = *prepared.program;
+  interp::UniformStore store(program);
+  for (const PreparedUniform& u : prepared.uniforms) store.set(u.name, u.values);
+  std::vector<interp::Texture2D> textures(prepared.textures.size());
+  interp::DrawCall call;
+  for (size_t i = 0; i < prepared.textures.size(); ++i) {
+    const PreparedTexture& t = prepared.textures[i];
+    textures[i] = interp::Texture2D::from_unorm8(t.image.width, t.image.height, 4, t.image.rgba8.data());
+    textures[i].sampler = t.state;
+    store.set(t.sampler, {double(t.unit)});
+    call.textures[size_t(t.unit)] = &textures[i];
+  }
+  call.topology = scene.topology;
+  call.attribs = scene.attribs;
+  call.indices = scene.indices;
+  call.count = scene.indices.empty() ? scene.vertex_count : uint32_t(scene.indices.size());
+  call.uniforms = &store;
+  call.capture = capture;
+  *fb = interp::Framebuffer(scene.width, scene.height, program.draw_buffer_count());
+  fb->clear_color(scene.clear_color);
+  InterpDraw out;
+  out.result = interp::draw(program, call, render_state(scene, prepared, threads), *fb);
+  return out;
+}
+
+EngineRun run_interpreter(const Scene& scene, const PreparedScene& prepared, int threads,
+                          interp::FragmentCapture* capture) {
+  EngineRun run;
+  run.name = "interp";
+  run.detail = "fp32, " + std::to_string(threads) + " thread(s)" + (threads == 0 ? " (one per core)" : "");
+  run.setup_ms = prepared.read_ms + prepared.textures_ms;
+  run.compile_ms = prepared.compile_ms;
+  interp::Framebuffer fb;
+  interp::FragmentCapture coverage;  // coverage only: cheap, and every comparison wants it
+  auto t0 = Clock::now();
+  InterpDraw d = draw_with_interpreter(scene, prepared, threads, &coverage, &fb);
+  run.render_ms = ms_since(t0);
+  if (!d.result.ok) {
+    for (const Diagnostic& x : d.result.diagnostics) run.error += (run.error.empty() ? "" : "\n") + x.str();
+    return run;
+  }
+  auto t1 = Clock::now();
+  run.image.width = fb.width;
+  run.image.height = fb.height;
+  run.image.rgba = fb.color[0];
+  run.image.rgba8 = fb.to_rgba8(0);
+  run.image.covered = std::move(coverage.covered);
+  run.readback_ms = ms_since(t1);
+  run.total_ms = run.setup_ms + run.compile_ms + run.render_ms + run.readback_ms;
+  if (capture) {
+    interp::Framebuffer again;
+    InterpDraw c = draw_with_interpreter(scene, prepared, threads, capture, &again);
+    if (!c.result.ok) capture->covered.clear();  // the oracle reports it has no inputs
+  }
+  run.ok = true;
+  return run;
+}
+
+}  // namespace fragcheck::harness

@@ -1,0 +1,232 @@
+// The analytic Phong oracle as a compare engine: the scene's lights and material become
+// reference/phong's model, evaluated in double either on the interpreter's captured inputs
+// (mode a) or on the analytic surface each pixel's ray hits (mode b).
+#include <chrono>
+
+#include "harness/engines.h"
+#include "reference/phong/phong.h"
+#include "reference/phong/raycast.h"
+
+namespace fragcheck::harness {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+reference::Filter ref_filter(interp::Filter f) {
+  switch (f) {
+    case interp::Filter::kNearest: return reference::Filter::kNearest;
+    case interp::Filter::kLinear: return reference::Filter::kLinear;
+    case interp::Filter::kNearestMipmapNearest: return reference::Filter::kNearestMipmapNearest;
+    case interp::Filter::kLinearMipmapNearest: return reference::Filter::kLinearMipmapNearest;
+    case interp::Filter::kNearestMipmapLinear: return reference::Filter::kNearestMipmapLinear;
+    case interp::Filter::kLinearMipmapLinear: return reference::Filter::kLinearMipmapLinear;
+  }
+  return reference::Filter::kLinear;
+}
+
+reference::Wrap ref_wrap(interp::Wrap w) {
+  switch (w) {
+    case interp::Wrap::kRepeat: return reference::Wrap::kRepeat;
+    case interp::Wrap::kClampToEdge: return reference::Wrap::kClampToEdge;
+    case interp::Wrap::kMirroredRepeat: return reference::Wrap::kMirroredRepeat;
+  }
+  return reference::Wrap::kRepeat;
+}
+
+/// The scene's lighting as the oracle's model; `to_space` moves lights into the space the
+/// shader's inputs are in (the view matrix for eye space, the identity for world space).
+/// `texture` must outlive the model.
+reference::PhongModel phong_model(const Scene& scene, const PreparedScene& prepared, const glm::dmat4& to_space,
+                                  reference::Texture2D* texture) {
+  reference::PhongModel m;
+  const MaterialDesc& mat = *scene.material;
+  m.material.emissive = mat.emissive;
+  m.material.ka = mat.ka;
+  m.material.kd = mat.kd;
+  m.material.ks = mat.ks;
+  m.material.shininess = mat.shininess;
+  m.material.alpha = mat.alpha;
+  if (const PreparedTexture* t = mat.diffuse_texture.empty() ? nullptr : prepared.texture(mat.diffuse_texture)) {
+    texture->levels = {{t->image.width, t->image.height, t->image.rgba8}};
+    m.material.diffuse_texture = texture;
+    m.material.diffuse_sampler = {ref_filter(t->state.min_filter), ref_filter(t->state.mag_filter),
+                                  ref_wrap(t->state.wrap_s), ref_wrap(t->state.wrap_t)};
+  }
+  m.global_ambient = scene.ambient_light;
+  m.blinn = scene.phong.blinn;
+  for (const LightDesc& l : scene.lights) {
+    reference::Light r;
+    r.type = l.type == LightDesc::Type::kPoint         ? reference::Light::Type::kPoint
+             : l.type == LightDesc::Type::kDirectional ? reference::Light::Type::kDirectional
+                                                       : reference::Light::Type::kSpot;
+    r.position = glm::dvec3(to_space * glm::dvec4(l.position, 1.0));
+    r.direction = glm::dvec3(to_space * glm::dvec4(l.direction, 0.0));
+    r.ambient = l.ambient;
+    r.diffuse = l.diffuse;
+    r.specular = l.specular;
+    r.c1 = l.c1;
+    r.c2 = l.c2;
+    r.c3 = l.c3;
+    r.spot_cutoff_deg = l.spot_cutoff_deg;
+    r.spot_exponent = l.spot_exponent;
+    m.lights.push_back(r);
+  }
+  return m;
+}
+
+/// The oracle's image starts as the clear colour, uncovered; shaded pixels overwrite it.
+EngineImage blank_image(const Scene& scene) {
+  EngineImage img;
+  img.width = scene.width;
+  img.height = scene.height;
+  img.exact_double = true;
+  size_t n = size_t(scene.width) * scene.height;
+  img.rgba.resize(n * 4);
+  for (size_t p = 0; p < n; ++p)
+    for (int k = 0; k < 4; ++k) img.rgba[p * 4 + k] = scene.clear_color[size_t(k)];
+  img.covered.assign(n, 0);
+  return img;
+}
+
+void put(EngineImage* img, size_t pixel, const glm::dvec4& c) {
+  for (int k = 0; k < 4; ++k) img->rgba[pixel * 4 + size_t(k)] = float(c[k]);
+  img->covered[pixel] = 1;
+}
+
+bool texture_needs_lod(const Scene& scene, const PreparedScene& prepared, std::string* why) {
+  if (!scene.material || scene.material->diffuse_texture.empty()) return false;
+  const PreparedTexture* t = prepared.texture(scene.material->diffuse_texture);
+  if (!t) return false;
+  interp::Filter min = t->state.min_filter;
+  bool min_is_mag = (min == interp::Filter::kLinear && t->state.mag_filter == interp::Filter::kLinear) ||
+                    (min == interp::Filter::kNearest && t->state.mag_filter == interp::Filter::kNearest);
+  if (min_is_mag) return false;
+  *why = "the diffuse texture's min and mag filters differ (or are mipmapped); the oracle has no level of detail";
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::string> phong_capture_inputs(const Scene& scene) {
+  std::vector<std::string> in = {scene.phong.position_input, scene.phong.normal_input};
+  if (scene.material && !scene.material->diffuse_texture.empty()) in.push_back(scene.phong.texcoord_input);
+  return in;
+}
+
+bool phong_applies(const Scene& scene, bool raycast, std::string* why) {
+  if (scene.lights.empty() || !scene.material) {
+    *why = "the scene has no lights and material for the Phong oracle";
+    return false;
+  }
+  if (raycast) {
+    if (!scene.camera.given) {
+      *why = "ray casting needs the scene's camera";
+      return false;
+    }
+    if (scene.shape.kind == AnalyticShape::Kind::kNone) {
+      *why = "ray casting needs generated geometry (plane, sphere or torus)";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool phong_inputs_read(const PreparedScene& prepared, const Scene& scene, std::string* why) {
+  for (const std::string& name : phong_capture_inputs(scene)) {
+    bool found = false;
+    for (const ir::InterfaceVar& in : prepared.program->fragment().inputs)
+      if (in.name == name && in.used && in.first != ir::kNoReg) found = true;
+    if (!found) {
+      *why = "the fragment shader does not read '" + name + "' (phong.position/normal/texcoord name the inputs)";
+      return false;
+    }
+  }
+  return true;
+}
+
+EngineRun run_phong_interpolated(const Scene& scene, const PreparedScene& prepared,
+                                 const interp::FragmentCapture& capture) {
+  EngineRun run;
+  run.name = "phong";
+  run.detail = std::string("analytic ") + (scene.phong.blinn ? "Blinn-" : "") +
+               "Phong in double on the interpreter's interpolated inputs";
+  std::string why;
+  if (!phong_applies(scene, false, &why) || texture_needs_lod(scene, prepared, &why)) {
+    run.error = why;
+    return run;
+  }
+  auto t0 = Clock::now();
+  glm::dmat4 to_space = scene.phong.eye_space ? scene.camera.view : glm::dmat4(1.0);
+  glm::dvec3 eye = scene.phong.eye_space ? glm::dvec3(0.0) : scene.camera.eye;
+  reference::Texture2D texture;
+  reference::PhongModel model = phong_model(scene, prepared, to_space, &texture);
+  run.setup_ms = ms_since(t0);
+  auto t1 = Clock::now();
+  run.image = blank_image(scene);
+  bool textured = capture.offsets.size() >= 3;
+  for (int y = 0; y < scene.height; ++y)
+    for (int x = 0; x < scene.width; ++x) {
+      size_t pixel = size_t(y) * scene.width + x;
+      if (!capture.covered[pixel]) continue;
+      const float* rec = capture.at(x, y);
+      const float* p = rec + capture.offsets[0];
+      const float* n = rec + capture.offsets[1];
+      reference::SurfaceSample s;
+      s.position = {p[0], p[1], p[2]};
+      s.normal = {n[0], n[1], n[2]};
+      if (textured) s.texcoord = {rec[capture.offsets[2]], rec[capture.offsets[2] + 1]};
+      put(&run.image, pixel, reference::shade(model, s, eye));
+    }
+  run.render_ms = ms_since(t1);
+  run.total_ms = run.setup_ms + run.render_ms;
+  run.ok = true;
+  return run;
+}
+
+EngineRun run_phong_raycast(const Scene& scene, const PreparedScene& prepared) {
+  EngineRun run;
+  run.name = "phong-raycast";
+  std::string why;
+  if (!phong_applies(scene, true, &why) || texture_needs_lod(scene, prepared, &why)) {
+    run.error = why;
+    return run;
+  }
+  auto t0 = Clock::now();
+  reference::Texture2D texture;
+  reference::PhongModel model = phong_model(scene, prepared, glm::dmat4(1.0), &texture);
+  reference::Camera camera{scene.camera.view, scene.camera.projection, scene.width, scene.height};
+  reference::AnalyticSurface surface;
+  surface.kind = scene.shape.kind == AnalyticShape::Kind::kPlane    ? reference::AnalyticSurface::Kind::kPlane
+                 : scene.shape.kind == AnalyticShape::Kind::kSphere ? reference::AnalyticSurface::Kind::kSphere
+                                                                    : reference::AnalyticSurface::Kind::kTorus;
+  surface.model = scene.model;
+  surface.radius = scene.shape.radius;
+  surface.major_radius = scene.shape.major_radius;
+  surface.minor_radius = scene.shape.minor_radius;
+  surface.size = scene.shape.size;
+  // Culling back faces hides the inside of closed surfaces and the back of a plane, as the
+  // rasterizer does.
+  surface.one_sided = scene.cull == interp::RenderState::Cull::kBack;
+  run.detail = std::string("analytic ") + (scene.phong.blinn ? "Blinn-" : "") + "Phong in double on the ray-cast " +
+               (scene.shape.kind == AnalyticShape::Kind::kSphere  ? "sphere"
+                : scene.shape.kind == AnalyticShape::Kind::kTorus ? "torus"
+                                                                  : "plane");
+  std::vector<reference::AnalyticSurface> surfaces = {surface};
+  run.setup_ms = ms_since(t0);
+  auto t1 = Clock::now();
+  run.image = blank_image(scene);
+  for (int y = 0; y < scene.height; ++y)
+    for (int x = 0; x < scene.width; ++x) {
+      reference::RayHit hit = reference::cast_pixel(camera, surfaces, x, y);
+      if (!hit.hit) continue;
+      put(&run.image, size_t(y) * scene.width + x, reference::shade(model, hit.sample, scene.camera.eye));
+    }
+  run.render_ms = ms_since(t1);
+  run.total_ms = run.setup_ms + run.render_ms;
+  run.ok = true;
+  return run;
+}
+
+}  // namespace fragcheck::harness
