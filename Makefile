@@ -16,8 +16,10 @@ configure: bootstrap
 build: configure
 	@cmake --build --preset $(PRESET) -j $(JOBS)
 
+# The seed lecture's diffuse + texture shader on a textured sphere, on every engine: prints the
+# error-against-run-time table, writes images, report.json and a plot to $(BUILD)/demo.
 demo: build
-	./$(BUILD)/fragcheck render examples/seed/scene.json -o $(BUILD)/demo.png
+	./$(BUILD)/fragcheck compare examples/textured-sphere/scene.json --out $(BUILD)/demo
 
 test: build
 	ctest --preset $(PRESET) -j $(JOBS)

@@ -5,6 +5,8 @@ target_link_libraries(fragcheck_tests PRIVATE fragcheck_harness GTest::gtest_mai
 target_compile_definitions(fragcheck_tests PRIVATE
   FRAGCHECK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FRAGCHECK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+target_compile_definitions(fragcheck_tests PRIVATE FRAGCHECK_MESA_WORKER="$<TARGET_FILE:fragcheck-mesa-worker>")
+add_dependencies(fragcheck_tests fragcheck-mesa-worker)
 gtest_discover_tests(fragcheck_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The external suites (../shared/conformance), each against its list of expected failures.

@@ -143,5 +143,68 @@ TEST_F(Cli, RenderOfASceneWithABrokenShaderNamesTheShader) {
   EXPECT_TRUE(std::regex_search(err_, std::regex(R"(a\.frag:3:16: error: 'assign' : cannot convert)"))) << err_;
 }
 
+
+std::string example(const std::string& name) { return std::string(FRAGCHECK_SOURCE_DIR) + "/examples/" + name + "/scene.json"; }
+
+TEST_F(Cli, CompareWritesTheTableReportPlotAndImages) {
+  int rc = run("compare " + quote(example("phong")) + " --engines interp,phong,phong-raycast --out out --threads 1");
+  ASSERT_EQ(rc, 0) << out_ << err_;
+  for (const char* row : {"interp ", "phong ", "phong-raycast ", "errors against phong", "interp against each engine"})
+    EXPECT_NE(out_.find(row), std::string::npos) << row << "\n" << out_;
+  std::string report = read_text(dir_ / "out" / "report.json");
+  EXPECT_NE(report.find("\"against\": \"phong\""), std::string::npos) << report.substr(0, 400);
+  EXPECT_NE(report.find("\"mpixels_per_s\""), std::string::npos);
+  EXPECT_NE(report.find("\"against_reference\""), std::string::npos);
+  EXPECT_EQ(read_text(dir_ / "out" / "error_vs_time.svg").rfind("<svg", 0), 0u);
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "interp_diff.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "phong-raycast_side_by_side.png"));
+}
+
+TEST_F(Cli, CompareSweepsTheTessellationAgainstTheRayCastSurface) {
+  int rc = run("compare " + quote(example("phong")) + " --engines interp --against phong-raycast --sweep tessellation=8,32");
+  ASSERT_EQ(rc, 0) << out_ << err_;
+  EXPECT_NE(out_.find("tessellation sweep against phong-raycast"), std::string::npos) << out_;
+  // The coarse sphere is further from the true one than the fine sphere.
+  std::smatch m8, m32;
+  ASSERT_TRUE(std::regex_search(out_, m8, std::regex(R"(\n8\s+interp\s+(\d+)\s+\S+\s+(\S+)\s+(\S+))"))) << out_;
+  ASSERT_TRUE(std::regex_search(out_, m32, std::regex(R"(\n32\s+interp\s+(\d+)\s+\S+\s+(\S+)\s+(\S+))"))) << out_;
+  EXPECT_LT(std::stoul(m8[1]), std::stoul(m32[1]));      // triangles
+  EXPECT_GT(std::stod(m8[3]), std::stod(m32[3]));        // RMSE
+}
+
+TEST_F(Cli, CompareReportsTheEnginesThatWorkedWhenMesaFails) {
+  // A worker that does not exist, and one that crashes: the interpreter's row is still there.
+  setenv("FRAGCHECK_MESA_WORKER", "/nonexistent/worker", 1);
+  int rc = run("compare " + quote(example("phong")) + " --engines interp,mesa-softpipe,phong");
+  unsetenv("FRAGCHECK_MESA_WORKER");
+  EXPECT_EQ(rc, 1) << out_ << err_;
+  EXPECT_NE(out_.find("mesa-softpipe        FAILED"), std::string::npos) << out_;
+  EXPECT_NE(err_.find("/nonexistent/worker"), std::string::npos) << err_;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out_, m, std::regex(R"(\ninterp\s+[\d.]+\s+[\d.]+\s+[\d.]+\s+[\d.]+\s+[\d.]+\s+(\S+))")))
+      << out_;
+  EXPECT_LT(std::stod(m[1]), 1e-5);  // interp against phong, still reported
+
+  setenv("FRAGCHECK_MESA_WORKER_FAULT", "crash", 1);
+  rc = run("compare " + quote(example("phong")) + " --engines interp,mesa-llvmpipe --against interp");
+  unsetenv("FRAGCHECK_MESA_WORKER_FAULT");
+  EXPECT_EQ(rc, 1) << out_ << err_;
+  EXPECT_NE(err_.find("SIGSEGV"), std::string::npos) << err_;
+  EXPECT_NE(out_.find("interp "), std::string::npos) << out_;
+}
+
+TEST_F(Cli, CompareRejectsBadArguments) {
+  EXPECT_EQ(run("compare " + quote(example("phong")) + " --engines interp,warp-drive"), 1);
+  EXPECT_NE(err_.find("unknown engine 'warp-drive'"), std::string::npos) << err_;
+  EXPECT_EQ(run("compare missing.json"), 1);
+  EXPECT_NE(err_.find("missing.json: error: cannot read scene file"), std::string::npos) << err_;
+  EXPECT_EQ(run("compare " + quote(example("phong")) + " --engines interp --sweep tessellation=8,x"), 1);
+  EXPECT_NE(err_.find("'x' is not a tessellation"), std::string::npos) << err_;
+  // Gouraud shading has no position/normal inputs: the mode-a oracle says so and the rest runs.
+  EXPECT_EQ(run("compare " + quote(example("gouraud")) + " --engines interp,phong,phong-raycast --against phong-raycast"), 1);
+  EXPECT_NE(err_.find("does not read 'v_worldpos'"), std::string::npos) << err_;
+  EXPECT_NE(out_.find("interp "), std::string::npos) << out_;
+}
+
 }  // namespace
 }  // namespace fragcheck

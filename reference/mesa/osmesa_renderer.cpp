@@ -1,0 +1,193 @@
+#include "reference/mesa/osmesa_renderer.h"
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+
+#include "reference/mesa/child_process.h"
+#include "reference/mesa/protocol.h"
+
+extern char** environ;
+
+namespace fragcheck::reference {
+namespace {
+
+using mesa::ChildOutcome;
+
+constexpr size_t kStderrTailBytes = 2048;
+
+struct WorkerLocation {
+  std::string path;
+  std::string source;  // where the path came from, for the "not found" message
+};
+
+WorkerLocation locate_worker(const std::string& configured) {
+  if (!configured.empty()) return {configured, "from OsmesaOptions::worker_path"};
+  if (const char* env = std::getenv("FRAGCHECK_MESA_WORKER"); env && *env) {
+    return {env, "from $FRAGCHECK_MESA_WORKER"};
+  }
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return {"", "no path: /proc/self/exe cannot be read (" + ec.message() + ")"};
+  return {(self.parent_path() / "fragcheck-mesa-worker").string(), "beside the running executable"};
+}
+
+bool is_executable_file(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(path.c_str(), X_OK) == 0;
+}
+
+std::string format_seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f s", s);
+  return buf;
+}
+
+class OsmesaRenderer final : public GlRenderer {
+ public:
+  explicit OsmesaRenderer(const OsmesaOptions& options)
+      : options_(options), worker_(locate_worker(options.worker_path)) {
+    const bool llvmpipe = options.driver == OsmesaOptions::Driver::kLlvmpipe;
+    name_ = llvmpipe ? "mesa-llvmpipe" : "mesa-softpipe";
+    if (options.exact) name_ += "-exact";
+
+    // Every variable that changes Mesa's arithmetic is either set here or removed, so the
+    // oracle computes the same thing whatever the caller's shell exported.
+    env_set_.emplace_back("GALLIUM_DRIVER", llvmpipe ? "llvmpipe" : "softpipe");
+    if (options.llvmpipe_threads >= 0) {
+      env_set_.emplace_back("LP_NUM_THREADS", std::to_string(options.llvmpipe_threads));
+    } else {
+      env_unset_.emplace_back("LP_NUM_THREADS");
+    }
+    if (llvmpipe && options.exact) {
+      env_set_.emplace_back("GALLIVM_PERF", "no_aos_sampling");
+      env_set_.emplace_back("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1");
+    } else {
+      env_unset_.emplace_back("GALLIVM_PERF");
+      env_unset_.emplace_back("GALLIUM_OVERRIDE_CPU_CAPS");
+    }
+  }
+
+  std::string name() const override { return name_; }
+
+  GlRenderResult render(const GlRenderRequest& request) override {
+    const auto start = std::chrono::steady_clock::now();
+    GlRenderResult result;
+    try {
+      result = run_worker(request);
+    } catch (const std::exception& e) {
+      result = failure(std::string("internal error: ") + e.what(), {});
+    } catch (...) {
+      result = failure("internal error: unknown exception", {});
+    }
+    result.total_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
+
+ private:
+  GlRenderResult failure(const std::string& message, const std::string& stderr_tail) const {
+    GlRenderResult result;
+    result.error = name_ + ": " + message;
+    if (!stderr_tail.empty()) {
+      result.error += "\nworker stderr (tail):\n" + stderr_tail;
+      while (!result.error.empty() && result.error.back() == '\n') result.error.pop_back();
+    }
+    return result;
+  }
+
+  std::vector<std::string> child_environment() const {
+    std::vector<std::pair<std::string, std::string>> set = env_set_;
+    // An ASan build of the worker would report leaks at exit and turn every render into a
+    // non-zero exit: Mesa never frees its screen and compiler singletons, and the worker
+    // deliberately leaves its context to process exit (gl_render.cpp). The caller's other ASan
+    // options are kept.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    set.emplace_back("ASAN_OPTIONS",
+                     asan && *asan ? std::string(asan) + ":detect_leaks=0" : "detect_leaks=0");
+    set.insert(set.end(), options_.extra_env.begin(), options_.extra_env.end());
+    return mesa::environment_with(environ, set, env_unset_);
+  }
+
+  GlRenderResult run_worker(const GlRenderRequest& request) const {
+    if (const std::string problem = mesa::validate_request(request); !problem.empty()) {
+      return failure("invalid request: " + problem, {});
+    }
+    if (worker_.path.empty() || !is_executable_file(worker_.path)) {
+      return failure("worker not found" + (worker_.path.empty() ? "" : ": " + worker_.path) + " (" +
+                         worker_.source +
+                         "; build the fragcheck-mesa-worker target or set FRAGCHECK_MESA_WORKER)",
+                     {});
+    }
+
+    const std::vector<uint8_t> input = mesa::encode_request(request);
+    mesa::ChildSpec spec;
+    spec.program = worker_.path;
+    spec.environment = child_environment();
+    spec.input = input;
+    spec.max_output_bytes = mesa::max_result_bytes(request);
+    spec.stderr_tail_bytes = kStderrTailBytes;
+    spec.timeout_seconds = options_.timeout_seconds;
+    const ChildOutcome child = mesa::run_child(spec);
+
+    switch (child.status) {
+      case ChildOutcome::Status::kError:
+        return failure("cannot run worker " + worker_.path + ": " + child.error, child.stderr_tail);
+      case ChildOutcome::Status::kTimedOut:
+        return failure("timed out after " + format_seconds(options_.timeout_seconds),
+                       child.stderr_tail);
+      case ChildOutcome::Status::kOutputTooLarge:
+        return failure("worker wrote more than " + std::to_string(spec.max_output_bytes) +
+                           " bytes, more than any result can take",
+                       child.stderr_tail);
+      case ChildOutcome::Status::kSignaled:
+        return failure("worker killed by " + mesa::signal_name(child.signal) + " (" +
+                           ::strsignal(child.signal) + ")",
+                       child.stderr_tail);
+      case ChildOutcome::Status::kExited:
+        break;
+    }
+    if (child.exit_code != 0) {
+      return failure("worker exited with status " + std::to_string(child.exit_code),
+                     child.stderr_tail);
+    }
+    if (child.output.empty()) return failure("worker exited without a result", child.stderr_tail);
+
+    GlRenderResult result;
+    if (const std::string problem = mesa::decode_result(child.output, result); !problem.empty()) {
+      return failure("garbled result from worker: " + problem, child.stderr_tail);
+    }
+    if (result.ok && (result.width != request.width || result.height != request.height)) {
+      return failure("garbled result from worker: image is " + std::to_string(result.width) + "x" +
+                         std::to_string(result.height) + ", requested " +
+                         std::to_string(request.width) + "x" + std::to_string(request.height),
+                     child.stderr_tail);
+    }
+    if (!result.ok) {
+      // Keep the worker's renderer string and phase times: they say how far it got.
+      result.error = failure(result.error, child.stderr_tail).error;
+    }
+    return result;
+  }
+
+  OsmesaOptions options_;
+  WorkerLocation worker_;
+  std::string name_;
+  std::vector<std::pair<std::string, std::string>> env_set_;
+  std::vector<std::string> env_unset_;
+};
+
+}  // namespace
+
+std::unique_ptr<GlRenderer> make_osmesa_renderer(const OsmesaOptions& options) {
+  return std::make_unique<OsmesaRenderer>(options);
+}
+
+}  // namespace fragcheck::reference

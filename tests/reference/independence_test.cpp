@@ -1,0 +1,31 @@
+// reference/ must not include fragcheck's own front end, IR, interpreter, scene or harness
+// code (DESIGN.md: an oracle that shares code with what it checks checks nothing). CMake
+// already links it alone; this also catches a header-only include.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+namespace fragcheck {
+namespace {
+
+TEST(ReferenceIndependence, IncludesNothingOfTheCheckedCode) {
+  namespace fs = std::filesystem;
+  const std::regex include(R"re(#\s*include\s*"(ir|frontend|interp|harness|scene|conformance)/)re");
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(std::string(FRAGCHECK_SOURCE_DIR) + "/reference")) {
+    std::string ext = e.path().extension().string();
+    if (ext != ".h" && ext != ".cpp") continue;
+    ++files;
+    std::ifstream in(e.path());
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n)
+      EXPECT_FALSE(std::regex_search(line, include)) << e.path().string() << ":" << n << ": " << line;
+  }
+  EXPECT_GT(files, 5);
+}
+
+}  // namespace
+}  // namespace fragcheck
