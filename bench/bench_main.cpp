@@ -10,6 +10,8 @@
 
 namespace {
 
+constexpr int kPixels = 1024 * 1024;
+
 /// Keeps each benchmark's Mpix/s (the median when repetitions are aggregated).
 class RateCollector : public benchmark::ConsoleReporter {
  public:
@@ -21,15 +23,17 @@ class RateCollector : public benchmark::ConsoleReporter {
       if (r.error_occurred) continue;
       bool aggregate = r.run_type == Run::RT_Aggregate;
       if (aggregate && r.aggregate_name != "median") continue;
-      auto it = r.counters.find("Mpix/s");
-      if (it == r.counters.end()) continue;
+      // The rate from the (median) wall time per iteration: every benchmark here shades one
+      // 1024x1024 image per iteration (manual time for Mesa: the worker's own draw time).
+      double seconds = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
+      if (!(seconds > 0)) continue;
       // "run/phong_1thread/real_time" -> "run/phong_1thread": function and capture label.
       std::string name = r.run_name.function_name;
       size_t slash = name.find('/');
       std::string key = slash == std::string::npos ? name : name.substr(0, name.find('/', slash + 1));
       if (!aggregate && rate.count(key) && has_median_.count(key)) continue;
       if (aggregate) has_median_[key] = true;
-      rate[key] = it->second.value;
+      rate[key] = double(kPixels) / seconds / 1e6;
     }
   }
 

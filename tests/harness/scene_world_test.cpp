@@ -12,6 +12,7 @@
 #include "harness/engines.h"
 #include "harness/prepared_scene.h"
 #include "harness/scene.h"
+#include "reference/mesa/osmesa_renderer.h"
 
 namespace fragcheck {
 namespace {
@@ -308,6 +309,33 @@ TEST(SceneWorld, BundledPhongExamplesMatchTheOracleInFloat) {
     harness::CompareReport c = harness::compare_images(interp.image, phong.image, harness::Tolerance{});
     EXPECT_LT(c.max_abs, 1e-5) << name;
     EXPECT_EQ(c.max_rgba8_steps <= 1, true) << name;
+  }
+}
+
+/// The bar for the bundled examples: the interpreter's RGBA8 output within one step of
+/// softpipe's (an fp32 GL implementation) on at least 99.9 % of the pixels both cover.
+TEST(SceneWorld, BundledExamplesAgreeWithSoftpipe) {
+  reference::OsmesaOptions o;
+  o.driver = reference::OsmesaOptions::Driver::kSoftpipe;
+  o.worker_path = FRAGCHECK_MESA_WORKER;
+  o.timeout_seconds = 120;
+  auto softpipe = reference::make_osmesa_renderer(o);
+  for (const char* name : {"phong", "gouraud", "textured-sphere"}) {
+    harness::Scene scene;
+    harness::PreparedScene prepared;
+    Diagnostics diags;
+    std::string path = std::string(FRAGCHECK_SOURCE_DIR) + "/examples/" + name + "/scene.json";
+    ASSERT_TRUE(harness::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
+    ASSERT_TRUE(harness::prepare_scene(scene, &prepared, &diags)) << format_diagnostics(diags);
+    harness::EngineRun interp = harness::run_interpreter(scene, prepared, 1, nullptr);
+    ASSERT_TRUE(interp.ok) << interp.error;
+    harness::EngineRun mesa = harness::run_gl(*softpipe, scene, prepared);
+    ASSERT_TRUE(mesa.ok) << mesa.error;
+    harness::CompareReport c = harness::compare_images(interp.image, mesa.image, harness::Tolerance{});
+    EXPECT_GT(c.compared, 20000u) << name;
+    EXPECT_GE(1.0 - c.fraction_over, 0.999) << name << ": " << harness::summary_line(c);
+    // Both rasterize by GL's rules: only a handful of pixels on shared edges may differ.
+    EXPECT_LT(c.only_test + c.only_reference, c.compared / 1000 + 5) << name;
   }
 }
 
