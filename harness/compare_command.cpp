@@ -155,7 +155,7 @@ bool write_engine_images(const std::string& dir, const Row& row, const EngineRun
 
 /// Engines that apply to the scene, in table order.
 std::vector<std::string> default_engines(const Scene& scene, const PreparedScene& prepared) {
-  std::vector<std::string> e = {"interp", "mesa-llvmpipe", "mesa-softpipe"};
+  std::vector<std::string> e = {"interp", "mesa-llvmpipe", "mesa-llvmpipe-exact", "mesa-softpipe"};
   std::string why;
   if (phong_applies(scene, false, &why) && phong_inputs_read(prepared, scene, &why)) e.push_back("phong");
   if (phong_applies(scene, true, &why)) e.push_back("phong-raycast");
