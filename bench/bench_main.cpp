@@ -48,14 +48,14 @@ void print_ratios(const std::map<std::string, double>& rate) {
   };
   auto ratio = [](double a, double b) { return b > 0 && a > 0 ? a / b : 0.0; };
   std::printf("\nMpixels/s at 1024x1024, this run; ratios = interpreter / Mesa\n");
-  std::printf("%-10s %9s %9s %9s %9s %9s | %9s %9s %9s %9s\n", "shader", "interp-1", "interp-N", "llvmpipe-1",
+  std::printf("%-15s %9s %9s %9s %9s %9s | %9s %9s %9s %9s\n", "shader", "interp-1", "interp-N", "llvmpipe-1",
               "llvmpipe-N", "softpipe", "i1/lp1", "iN/lpN", "i1/sp", "iN/sp");
-  for (const char* s : {"flat", "phong", "phong_tex"}) {
+  for (const char* s : {"flat", "phong", "phong_tex", "phong_trilinear"}) {
     std::string k = s;
     double i1 = get("run/" + k + "_1thread"), iN = get("run/" + k + "_allthreads"),
            l1 = get("mesa/" + k + "_llvmpipe_1thread"), lN = get("mesa/" + k + "_llvmpipe_allthreads"),
            sp = get("mesa/" + k + "_softpipe");
-    std::printf("%-10s %9.1f %9.1f %10.1f %10.1f %9.1f | %9.2f %9.2f %9.2f %9.2f\n", s, i1, iN, l1, lN, sp,
+    std::printf("%-15s %9.1f %9.1f %10.1f %10.1f %9.1f | %9.2f %9.2f %9.2f %9.2f\n", s, i1, iN, l1, lN, sp,
                 ratio(i1, l1), ratio(iN, lN), ratio(i1, sp), ratio(iN, sp));
   }
   std::printf("(llvmpipe-1 = LP_NUM_THREADS=1; -N = every core; 0.00 = not run or failed)\n");

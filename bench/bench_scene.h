@@ -1,6 +1,8 @@
 // The benchmark scene, described once as plain data so that the interpreter and Mesa draw
 // exactly the same thing: a full-screen quad at 1024x1024 with position, normal and texture
-// coordinate, the Phong uniforms, and a 256x256 RGBA8 texture with LINEAR filtering.
+// coordinate, the Phong uniforms, and a 256x256 RGBA8 texture with LINEAR filtering (for
+// phong_trilinear.frag: LINEAR_MIPMAP_LINEAR with the chain from interp/texture_mipmap.h, which
+// Mesa receives level by level).
 #pragma once
 
 #include <cstdint>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "interp/renderer.h"
+#include "interp/texture_mipmap.h"
 #include "reference/gl_renderer.h"
 
 namespace fragcheck::bench {
@@ -64,6 +67,9 @@ inline std::vector<uint8_t> bench_texels() {
   return texels;
 }
 
+/// Whether the shader's texture is sampled with LINEAR_MIPMAP_LINEAR and a mip chain.
+inline bool bench_mipmapped(const std::string& fs_name) { return fs_name == "phong_trilinear.frag"; }
+
 /// The same scene as a GL implementation receives it; `repeat` draws are timed.
 inline reference::GlRenderRequest bench_gl_request(const char* fs_name, int repeat) {
   reference::GlRenderRequest r;
@@ -78,8 +84,14 @@ inline reference::GlRenderRequest bench_gl_request(const char* fs_name, int repe
   for (const BenchUniform& u : bench_uniforms()) r.uniforms.push_back({u.name, u.values});
   reference::GlTexture t;
   t.unit = 0;
-  t.levels.push_back({256, 256, bench_texels()});
-  r.textures.push_back(t);  // LINEAR / LINEAR / REPEAT, as the interpreter's sampler
+  std::vector<uint8_t> texels = bench_texels();
+  t.levels.push_back({256, 256, texels});
+  if (bench_mipmapped(fs_name)) {
+    for (interp::MipImage8& m : interp::generate_mipmaps(texels.data(), 256, 256))
+      t.levels.push_back({m.width, m.height, std::move(m.rgba8)});
+    t.min_filter = 0x2703;  // GL_LINEAR_MIPMAP_LINEAR
+  }
+  r.textures.push_back(t);  // LINEAR (or LINEAR_MIPMAP_LINEAR) / LINEAR / REPEAT, as the interpreter's
   r.repeat = repeat;
   return r;
 }

@@ -1,4 +1,4 @@
-// Interpreter throughput at 1024x1024 on the three bench/ shaders, one thread and all threads.
+// Interpreter throughput at 1024x1024 on the four bench/ shaders, one thread and all threads.
 // Reported as Mpixels/s (counter "Mpix/s"). Run: build/fragcheck_bench (bench_main.cpp prints
 // the ratios to Mesa measured in the same run).
 #include <benchmark/benchmark.h>
@@ -15,10 +15,15 @@ namespace {
 
 using namespace fragcheck;
 
-interp::Texture2D make_texture() {
+interp::Texture2D make_texture(const char* fs_name) {
   std::vector<uint8_t> texels = bench::bench_texels();
   interp::Texture2D t = interp::Texture2D::from_unorm8(256, 256, 4, texels.data());
   t.sampler.min_filter = interp::Filter::kLinear;
+  if (bench::bench_mipmapped(fs_name)) {
+    for (const interp::MipImage8& m : interp::generate_mipmaps(texels.data(), 256, 256))
+      t.add_level_unorm8(m.width, m.height, m.rgba8.data());
+    t.sampler.min_filter = interp::Filter::kLinearMipmapLinear;
+  }
   t.sampler.mag_filter = interp::Filter::kLinear;
   return t;
 }
@@ -34,7 +39,7 @@ void run(benchmark::State& state, const char* fs_name, int threads) {
   interp::Program prog(std::move(b.vertex), std::move(b.fragment));
   interp::UniformStore u(prog);
   for (const bench::BenchUniform& x : bench::bench_uniforms()) u.set(x.name, x.values);
-  interp::Texture2D tex = make_texture();
+  interp::Texture2D tex = make_texture(fs_name);
   interp::DrawCall call;
   call.uniforms = &u;
   call.textures[0] = &tex;
@@ -66,4 +71,8 @@ BENCHMARK_CAPTURE(run, phong_1thread, "phong.frag", 1)->Unit(benchmark::kMillise
 BENCHMARK_CAPTURE(run, phong_allthreads, "phong.frag", all_threads())->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run, phong_tex_1thread, "phong_tex.frag", 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run, phong_tex_allthreads, "phong_tex.frag", all_threads())->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run, phong_trilinear_1thread, "phong_trilinear.frag", 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run, phong_trilinear_allthreads, "phong_trilinear.frag", all_threads())
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 

@@ -1,4 +1,4 @@
-// Mesa (OSMesa) on the same three shaders and the same 1024x1024 scene as interp_bench.cpp:
+// Mesa (OSMesa) on the same four shaders and the same 1024x1024 scene as interp_bench.cpp:
 // llvmpipe with one rasterizer thread and with its default (one per core), and softpipe. Each
 // iteration is one worker process that draws `kRepeat` times; the time is the worker's own
 // per-draw render time (glFinish included, process start and shader JIT excluded, as the
@@ -50,3 +50,4 @@ constexpr auto kSoftpipe = reference::OsmesaOptions::Driver::kSoftpipe;
 FRAGCHECK_MESA_BENCH(flat, "flat.frag");
 FRAGCHECK_MESA_BENCH(phong, "phong.frag");
 FRAGCHECK_MESA_BENCH(phong_tex, "phong_tex.frag");
+FRAGCHECK_MESA_BENCH(phong_trilinear, "phong_trilinear.frag");

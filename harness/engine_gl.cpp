@@ -53,7 +53,10 @@ reference::GlRenderRequest gl_request(const Scene& scene, const PreparedScene& p
   for (const PreparedTexture& t : prepared.textures) {
     reference::GlTexture g;
     g.unit = t.unit;
+    // Every level explicitly: a full chain down to 1x1 is complete with GL's default
+    // BASE_LEVEL 0 / MAX_LEVEL 1000, so the worker needs no other texture state.
     g.levels.push_back({t.image.width, t.image.height, t.image.rgba8});
+    for (const Image8& m : t.mips) g.levels.push_back({m.width, m.height, m.rgba8});
     g.min_filter = gl_filter(t.state.min_filter);
     g.mag_filter = gl_filter(t.state.mag_filter);
     g.wrap_s = gl_wrap(t.state.wrap_s);
@@ -67,6 +70,18 @@ reference::GlRenderRequest gl_request(const Scene& scene, const PreparedScene& p
 EngineRun run_gl(reference::GlRenderer& renderer, const Scene& scene, const PreparedScene& prepared) {
   EngineRun run;
   run.name = renderer.name();
+  // The GL request (reference/gl_renderer.h) has no LOD range or base/max level yet: rather
+  // than compare against a GL that samples other levels, refuse such scenes here.
+  for (const PreparedTexture& t : prepared.textures) {
+    const interp::SamplerState d;
+    if (t.state.min_lod != d.min_lod || t.state.max_lod != d.max_lod || t.state.base_level != d.base_level ||
+        t.state.max_level != d.max_level) {
+      run.error = "sampler '" + t.sampler +
+                  "': min_lod/max_lod/base_level/max_level are not passed to GL engines yet; only the "
+                  "interpreter draws this scene";
+      return run;
+    }
+  }
   reference::GlRenderResult res = renderer.render(gl_request(scene, prepared));
   run.detail = res.renderer;
   run.setup_ms = res.setup_ms;

@@ -21,6 +21,7 @@ InterpDraw draw_with_interpreter(const Scene& scene, const PreparedScene& prepar
   for (size_t i = 0; i < prepared.textures.size(); ++i) {
     const PreparedTexture& t = prepared.textures[i];
     textures[i] = interp::Texture2D::from_unorm8(t.image.width, t.image.height, 4, t.image.rgba8.data());
+    for (const Image8& m : t.mips) textures[i].add_level_unorm8(m.width, m.height, m.rgba8.data());
     textures[i].sampler = t.state;
     store.set(t.sampler, {double(t.unit)});
     call.textures[size_t(t.unit)] = &textures[i];

@@ -5,6 +5,7 @@
 
 #include "frontend/frontend.h"
 #include "harness/scene_fields.h"
+#include "interp/texture_mipmap.h"
 
 namespace fragcheck::harness {
 
@@ -184,6 +185,9 @@ bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
       err.error({"samplers", name}, b.field + ": " + why);
       return false;
     }
+    if (t.state.min_filter != interp::Filter::kNearest && t.state.min_filter != interp::Filter::kLinear)
+      for (interp::MipImage8& m : interp::generate_mipmaps(t.image.rgba8.data(), t.image.width, t.image.height))
+        t.mips.push_back({m.width, m.height, std::move(m.rgba8)});
     out->textures.push_back(std::move(t));
   }
   for (const interp::ProgramUniform& u : program.uniforms())

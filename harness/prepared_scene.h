@@ -24,7 +24,10 @@ struct PreparedUniform {
 struct PreparedTexture {
   std::string sampler;  // sampler uniform name
   int unit = 0;
-  Image8 image;
+  Image8 image;              // level 0, as loaded
+  // Levels 1..n down to 1x1, built with Mesa's glGenerateMipmap arithmetic (texture_mipmap.h)
+  // when the min filter is mipmapped, else empty; every engine receives these same texels.
+  std::vector<Image8> mips;
   interp::SamplerState state;
 };
 

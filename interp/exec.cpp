@@ -355,8 +355,10 @@ void Executor<P>::sample(const ir::Inst& i) {
     const int32_t* lod = reinterpret_cast<const int32_t*>(slot(t.lod_or_bias));
     for (int l = 0; l < kLanes; ++l) {
       const Texture2D* tex = unit[l] < kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
-      int32_t w = tex ? std::max(1, tex->width >> std::clamp(lod[l], 0, 30)) : 0;
-      int32_t h = tex ? std::max(1, tex->height >> std::clamp(lod[l], 0, 30)) : 0;
+      // ES 3.0 §3.8.12 textureSize: the size of level_base + lod, from level_base's size
+      LevelView b = tex ? tex->level(std::clamp(tex->sampler.base_level, 0, tex->level_count() - 1)) : LevelView{};
+      int32_t w = tex ? std::max(1, b.width >> std::clamp(lod[l], 0, 30)) : 0;
+      int32_t h = tex ? std::max(1, b.height >> std::clamp(lod[l], 0, 30)) : 0;
       reinterpret_cast<int32_t*>(out[0])[l] = w;
       reinterpret_cast<int32_t*>(out[1])[l] = h;
       reinterpret_cast<int32_t*>(out[2])[l] = 0;
@@ -371,17 +373,24 @@ void Executor<P>::sample(const ir::Inst& i) {
                        t.loc);
   const float* s = fslot(t.coord[0]);
   const float* tc = fslot(t.coord[1]);
-  // Fast path: every lane reads one complete texture whose filter the LOD cannot change.
+  // Fast paths: every lane reads one texture, so its completeness, filters and levels are
+  // resolved once for the batch.
   if (t.kind != ir::TexKind::kFetch && textures_) {
     bool uniform_unit = true;
     for (int l = 1; l < kLanes; ++l) uniform_unit = uniform_unit && unit[l] == unit[0];
     const Texture2D* tex = uniform_unit && unit[0] < kMaxTextureUnits ? (*textures_)[unit[0]] : nullptr;
     if (tex) {
       SamplePlan p = plan_sampling(*tex, es2_npot_rule_);
-      if (!p.incomplete && !p.needs_lod) {
+      if (p.incomplete) {
+        for (int l = 0; l < kLanes; ++l) out[0][l] = out[1][l] = out[2][l] = 0, out[3][l] = 1;
+      } else if (!p.needs_lod) {
         sample_2d_lanes(*tex, s, tc, t.offset[0], t.offset[1], out);
-        return;
+      } else {
+        float lod[kLanes];
+        for (int l = 0; l < kLanes; ++l) lod[l] = lane_lod(t, p, s, tc, l);
+        sample_2d_lod_lanes(p, s, tc, lod, t.offset[0], t.offset[1], out);
       }
+      return;
     }
   }
   SampleRequest req;
@@ -405,25 +414,25 @@ void Executor<P>::sample(const ir::Inst& i) {
     } else {
       req.s = s[l];
       req.t = tc[l];
-      req.lod = 0;
-      if (!plan.needs_lod) {
-        // both filters are the same: the LOD cannot change the result
-      } else if (t.kind == ir::TexKind::kLod) {
-        req.lod = fslot(t.lod_or_bias)[l];
-      } else if (t.kind == ir::TexKind::kGrad) {
-        req.lod = lod_from_gradients(*tex, fslot(t.ddx[0])[l], fslot(t.ddx[1])[l], fslot(t.ddy[0])[l],
-                                     fslot(t.ddy[1])[l]);
-      } else {  // implicit: fine differences within the quad, in texel units
-        int q = l & ~3, row = (l - q) >> 1, col = (l - q) & 1;
-        float dsdx = s[q + 2 * row + 1] - s[q + 2 * row], dtdx = tc[q + 2 * row + 1] - tc[q + 2 * row];
-        float dsdy = s[q + 2 + col] - s[q + col], dtdy = tc[q + 2 + col] - tc[q + col];
-        req.lod = lod_from_gradients(*tex, dsdx, dtdx, dsdy, dtdy);
-        if (t.kind == ir::TexKind::kBias) req.lod += fslot(t.lod_or_bias)[l];
-      }
-      sample_2d(*tex, req, rgba);
+      req.lod = plan.needs_lod ? lane_lod(t, plan, s, tc, l) : 0.0f;  // else the LOD cannot change the result
+      sample_2d(plan, req, rgba);
     }
     for (int k = 0; k < 4; ++k) out[k][l] = rgba[k];
   }
+}
+
+template <class P>
+float Executor<P>::lane_lod(const ir::TexOp& t, const SamplePlan& plan, const float* s, const float* tc, int l) {
+  if (t.kind == ir::TexKind::kLod) return fslot(t.lod_or_bias)[l];
+  if (t.kind == ir::TexKind::kGrad)
+    return lod_from_gradients(plan, fslot(t.ddx[0])[l], fslot(t.ddx[1])[l], fslot(t.ddy[0])[l], fslot(t.ddy[1])[l]);
+  // implicit: fine differences within the quad, in texel units of level_base
+  int q = l & ~3, row = (l - q) >> 1, col = (l - q) & 1;
+  float dsdx = s[q + 2 * row + 1] - s[q + 2 * row], dtdx = tc[q + 2 * row + 1] - tc[q + 2 * row];
+  float dsdy = s[q + 2 + col] - s[q + col], dtdy = tc[q + 2 + col] - tc[q + col];
+  float lod = lod_from_gradients(plan, dsdx, dtdx, dsdy, dtdy);
+  if (t.kind == ir::TexKind::kBias) lod += fslot(t.lod_or_bias)[l];
+  return lod;
 }
 
 template class Executor<Fp32Policy>;

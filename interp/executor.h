@@ -11,6 +11,7 @@
 #include "interp/compiled_stage.h"
 #include "interp/renderer.h"
 #include "interp/texture.h"
+#include "interp/texture_sample.h"
 
 namespace fragcheck::interp {
 
@@ -50,6 +51,9 @@ class Executor {
   void stmt(const ir::Stmt& s);
   void inst(const ir::Inst& i);
   void sample(const ir::Inst& i);
+  /// Lane l's λ' for a lookup: the explicit lod, or λ_base from the gradients (given or the
+  /// quad's fine differences) plus the bias.
+  float lane_lod(const ir::TexOp& t, const SamplePlan& plan, const float* s, const float* tc, int l);
   uint64_t mask_of(ir::Reg cond) const;
   uint32_t* slot(uint32_t s) { return &file_[size_t(s) * kLanes]; }
   float* fslot(uint32_t s) { return reinterpret_cast<float*>(slot(s)); }

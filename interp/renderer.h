@@ -59,6 +59,7 @@ struct Budget {
 
 /// The API whose texture rules apply. ES 2.0 makes non-power-of-two textures incomplete unless
 /// they use CLAMP_TO_EDGE and a non-mipmapped min filter (§3.8.2); ES 3.0 and desktop GL do not.
+/// Mipmap completeness (levels base..q with the halving sizes) applies in all three.
 enum class Api : uint8_t { kGles2, kGles3, kDesktopGl };
 
 struct RenderState {

@@ -77,4 +77,13 @@ Texture2D Texture2D::from_unorm8(int w, int h, int channels, const uint8_t* data
   return t;
 }
 
+void Texture2D::add_level_unorm8(int w, int h, const uint8_t* rgba8) {
+  TextureLevel l;
+  l.width = w;
+  l.height = h;
+  l.texels.resize(size_t(w) * h * 4);
+  for (size_t k = 0; k < l.texels.size(); ++k) l.texels[k] = float(rgba8[k]) / 255.0f;  // as from_unorm8
+  mips.push_back(std::move(l));
+}
+
 }  // namespace fragcheck::interp

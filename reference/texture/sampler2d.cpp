@@ -33,6 +33,10 @@ Filter within_level_filter(Filter filter) {
 }
 
 void check_texel_count(const TextureLevel& level, std::size_t index) {
+  if (level.format != Format::kRgba8 || level.depth != 1) {
+    throw std::invalid_argument("sample_level0: level " + std::to_string(index) +
+                                " is not a single-slice RGBA8 level (use sample_2d)");
+  }
   const std::size_t expected =
       static_cast<std::size_t>(level.width) * static_cast<std::size_t>(level.height) * 4;
   if (level.rgba8.size() != expected) {
