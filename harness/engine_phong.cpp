@@ -49,7 +49,11 @@ reference::PhongModel phong_model(const Scene& scene, const PreparedScene& prepa
   m.material.shininess = mat.shininess;
   m.material.alpha = mat.alpha;
   if (const PreparedTexture* t = mat.diffuse_texture.empty() ? nullptr : prepared.texture(mat.diffuse_texture)) {
-    texture->levels = {{t->image.width, t->image.height, t->image.rgba8}};
+    reference::TextureLevel level;
+    level.width = t->image.width;
+    level.height = t->image.height;
+    level.rgba8 = t->image.rgba8;
+    texture->levels = {std::move(level)};
     m.material.diffuse_texture = texture;
     m.material.diffuse_sampler = {ref_filter(t->state.min_filter), ref_filter(t->state.mag_filter),
                                   ref_wrap(t->state.wrap_s), ref_wrap(t->state.wrap_t)};

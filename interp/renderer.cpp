@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -330,30 +331,36 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   // stay where 24.8 edge functions are exact in double and the clamp below never bends an edge
   // (clamping a far vertex would distort coverage and varyings).
   const float guard_x = float(65536.0 * 2.0 / std::max(vw, 1)), guard_y = float(65536.0 * 2.0 / std::max(vh, 1));
-  std::vector<Vertex> clipped_store;
-  clipped_store.reserve(tris.size() * 6);
+  // Vertices made by clipping; a deque keeps their addresses stable as it grows. Triangles
+  // that need no clipping (nearly all) point at the shaded vertices directly.
+  std::deque<Vertex> clipped_store;
   std::vector<Tri> setup;
+  std::vector<const Vertex*> poly_vertices;
   for (const auto& t : tris) {
-    std::vector<Vertex> poly{vertex_of(t[0]), vertex_of(t[1]), vertex_of(t[2])};
-    const float* flat_src = nullptr;
+    const Vertex* corners[3] = {&vertex_of(t[0]), &vertex_of(t[1]), &vertex_of(t[2])};
+    const float* flat_src = corners[2]->varyings.data();
     bool need_clip = false;
-    for (const Vertex& v : poly)
-      need_clip = need_clip || v.clip[2] < -v.clip[3] || v.clip[3] <= 0 || std::fabs(v.clip[0]) > guard_x * v.clip[3] ||
-                  std::fabs(v.clip[1]) > guard_y * v.clip[3];
+    for (const Vertex* v : corners)
+      need_clip = need_clip || v->clip[2] < -v->clip[3] || v->clip[3] <= 0 ||
+                  std::fabs(v->clip[0]) > guard_x * v->clip[3] || std::fabs(v->clip[1]) > guard_y * v->clip[3];
+    poly_vertices.assign(corners, corners + 3);
     if (need_clip) {
+      std::vector<Vertex> poly{*corners[0], *corners[1], *corners[2]};
       poly = clip_plane(poly, [](const Vertex& v) { return v.clip[2] + v.clip[3]; });
       poly = clip_plane(poly, [](const Vertex& v) { return v.clip[3] - 1e-6f; });
       poly = clip_plane(poly, [guard_x](const Vertex& v) { return guard_x * v.clip[3] - v.clip[0]; });
       poly = clip_plane(poly, [guard_x](const Vertex& v) { return guard_x * v.clip[3] + v.clip[0]; });
       poly = clip_plane(poly, [guard_y](const Vertex& v) { return guard_y * v.clip[3] - v.clip[1]; });
       poly = clip_plane(poly, [guard_y](const Vertex& v) { return guard_y * v.clip[3] + v.clip[1]; });
+      poly_vertices.clear();
+      for (Vertex& v : poly) {
+        clipped_store.push_back(std::move(v));
+        poly_vertices.push_back(&clipped_store.back());
+      }
     }
-    if (poly.size() < 3) continue;
-    size_t base = clipped_store.size();
-    for (Vertex& v : poly) clipped_store.push_back(std::move(v));
-    flat_src = vertex_of(t[2]).varyings.data();
-    for (size_t k = 1; k + 1 < poly.size(); ++k) {
-      const Vertex* vs[3] = {&clipped_store[base], &clipped_store[base + k], &clipped_store[base + k + 1]};
+    if (poly_vertices.size() < 3) continue;
+    for (size_t k = 1; k + 1 < poly_vertices.size(); ++k) {
+      const Vertex* vs[3] = {poly_vertices[0], poly_vertices[k], poly_vertices[k + 1]};
       Tri tri;
       bool finite = true;
       for (int i = 0; i < 3; ++i) {
@@ -513,6 +520,41 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     lane_y[l] = (q / 4) * 2 + (sub >> 1);
   }
 
+  // The fragment stage's per-lane inputs, in one list: each varying slot, then gl_FragCoord
+  // (x, y, z, w) and gl_FrontFacing when read. A batch of 16 quads is assembled from these
+  // before it runs, so quads of several small triangles share one batch.
+  struct InputSlot {
+    ir::Reg reg;
+    enum Kind : uint8_t { kVarying, kFragX, kFragY, kFragZ, kFragW, kFrontFacing } kind;
+    uint32_t varying = 0;  // index into `varyings` for kVarying
+  };
+  std::vector<InputSlot> input_slots;
+  for (uint32_t v = 0; v < varyings.size(); ++v) input_slots.push_back({varyings[v].reg, InputSlot::kVarying, v});
+  if (frag_coord != ir::kNoReg) {
+    input_slots.push_back({frag_coord, InputSlot::kFragX});
+    input_slots.push_back({frag_coord + 1, InputSlot::kFragY});
+    input_slots.push_back({frag_coord + 2, InputSlot::kFragZ});
+    input_slots.push_back({frag_coord + 3, InputSlot::kFragW});
+  }
+  if (front_facing != ir::kNoReg) input_slots.push_back({front_facing, InputSlot::kFrontFacing});
+  // Where each captured register sits among the input slots.
+  std::vector<std::pair<size_t, uint32_t>> captured_slots;
+  for (const auto& [reg, index] : captured)
+    for (size_t k = 0; k < input_slots.size(); ++k)
+      if (input_slots[k].reg == reg) captured_slots.push_back({k, index});
+
+  /// Up to 16 quads waiting to be shaded together. Batches are assembled per tile row, in
+  /// triangle order, so what shares a batch never depends on the thread count or the bands,
+  /// and a row's batches run in order, which keeps GL's primitive order for every pixel.
+  struct Batch {
+    int quads = 0;
+    uint64_t cover = 0;
+    uint64_t first_key = 0;   // (triangle, tile) of the first quad, orders runtime errors
+    std::vector<uint32_t> in; // input_slots.size() * kLanes
+    int px[kLanes], py[kLanes];
+    float fz[kLanes];
+  };
+
   auto worker = [&](int band, int tid) {
     if (!executors[size_t(tid)]) {
       auto e = std::make_unique<Executor<Fp32Policy>>(prog.compiled_fragment(), state.budget);
@@ -525,89 +567,135 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     Executor<Fp32Policy>& ex = *executors[size_t(tid)];
     int ty0 = tiles_y * band / bands, ty1 = tiles_y * (band + 1) / bands;
     alignas(64) float b[3][kLanes], pw[3][kLanes], fz[kLanes], fw[kLanes];
-    std::vector<float> capture_lanes(captured.size() * kLanes);
+    std::vector<float> tile_in(input_slots.size() * kLanes);
+    std::vector<Batch> rows(size_t(std::max(0, ty1 - ty0)));
+    for (Batch& r : rows) r.in.assign(input_slots.size() * kLanes, 0u);
     auto steps_store = std::make_unique<EdgeSteps>();
     EdgeSteps& steps = *steps_store;
-    for (size_t ti = 0; ti < setup.size(); ++ti) {
+    bool failed = false;
+
+    // Shade one batch and write its surviving fragments; a runtime error stops the band.
+    auto flush = [&](Batch& batch) {
+      int lanes = batch.quads * 4;
+      uint64_t cover = batch.cover;
+      batch.quads = 0;  // emptied whatever happens: the caller keeps filling it
+      batch.cover = 0;
+      if (lanes == 0 || failed) return;
+      for (size_t k = 0; k < input_slots.size(); ++k) {
+        uint32_t* r = ex.reg(input_slots[k].reg);
+        std::copy_n(&batch.in[k * kLanes], lanes, r);
+        std::fill(r + lanes, r + kLanes, 0u);  // unused lanes: masked off, but deterministic
+      }
+      // The interpreter may reuse any register once its value is dead, so constant inputs are
+      // rewritten for every batch too.
+      for (ir::Reg r : unwritten) std::fill_n(ex.reg(r), kLanes, 0u);
+      if (point_coord != ir::kNoReg) std::fill_n(ex.reg(point_coord), 2 * kLanes, 0u);
+      uint64_t quads = lanes == kLanes ? ~0ull : (1ull << lanes) - 1;
+      uint64_t live;
+      try {
+        live = ex.run(quads) & cover;
+      } catch (const RuntimeError& e) {
+        std::lock_guard<std::mutex> lock(err_mutex);
+        errors.push_back({batch.first_key, runtime_diag(fs, e)});
+        failed = true;
+        return;
+      } catch (const std::exception& e) {
+        // An internal check failed on a pool thread: report it instead of terminating.
+        std::lock_guard<std::mutex> lock(err_mutex);
+        Diagnostic d;
+        d.file = fs.files.empty() ? "" : fs.files[0];
+        d.message = std::string("internal error while shading: ") + e.what();
+        errors.push_back({batch.first_key, d});
+        failed = true;
+        return;
+      }
+      per_thread[size_t(tid)].batches++;
+      for (int l = 0; l < lanes; ++l) {
+        if (!((live >> l) & 1)) continue;
+        int px = batch.px[l], py = batch.py[l];
+        float z = batch.fz[l];
+        if (frag_depth != ir::kNoReg) z = std::clamp(ex.freg(frag_depth)[l], 0.0f, 1.0f);
+        float& depth = fb.depth[size_t(py) * fb.width + px];
+        if (state.depth_test) {
+          if (!(z < depth)) continue;
+          if (state.depth_write) depth = z;
+        }
+        per_thread[size_t(tid)].fragments++;
+        if (FragmentCapture* cap = call.capture) {
+          size_t pixel = size_t(py) * fb.width + px;
+          cap->covered[pixel] = 1;
+          float* rec = cap->values.data() + pixel * cap->stride;
+          for (const auto& [slot, index] : captured_slots)
+            rec[index] = std::bit_cast<float>(batch.in[slot * kLanes + size_t(l)]);
+        }
+        for (const OutputSlot& o : outputs) {
+          float* dst = fb.pixel(px, py, o.buffer);
+          for (uint32_t k = 0; k < o.count; ++k) {
+            uint32_t bits = ex.reg(o.reg[k])[l];
+            dst[k] = o.type[k] == ir::ScalarType::kFloat ? std::bit_cast<float>(bits)
+                     : o.type[k] == ir::ScalarType::kInt ? float(int32_t(bits))
+                                                         : float(bits);
+          }
+        }
+      }
+    };
+
+    for (size_t ti = 0; ti < setup.size() && !failed; ++ti) {
       const Tri& tri = setup[ti];
       edge_steps(tri, lane_x, lane_y, &steps);
-      if (front_facing != ir::kNoReg) std::fill_n(ex.reg(front_facing), kLanes, tri.front ? 1u : 0u);
       int tminy = std::max(ty0, tri.miny / 8), tmaxy = std::min(ty1 - 1, tri.maxy / 8);
-      for (int ty = tminy; ty <= tmaxy; ++ty)
-        for (int tx = tri.minx / 8; tx <= tri.maxx / 8; ++tx) {
+      for (int ty = tminy; ty <= tmaxy && !failed; ++ty)
+        for (int tx = tri.minx / 8; tx <= tri.maxx / 8 && !failed; ++tx) {
           uint64_t cover = cover_tile(tri, steps, tx, ty, lane_x, lane_y, b, fz);
           if (!cover) continue;
-          uint64_t quads = 0;
-          for (int q = 0; q < 16; ++q)
-            if ((cover >> (4 * q)) & 0xf) quads |= 0xfull << (4 * q);
           perspective_weights(tri, b, pw, fw);
-          if (frag_coord != ir::kNoReg) {
-            float* fx = ex.freg(frag_coord);
-            float* fy = ex.freg(frag_coord + 1);
-            for (int l = 0; l < kLanes; ++l) {
-              fx[l] = float(tx * 8 + lane_x[l]) + 0.5f;
-              fy[l] = float(ty * 8 + lane_y[l]) + 0.5f;
-            }
-            std::copy_n(fz, kLanes, ex.freg(frag_coord + 2));
-            std::copy_n(fw, kLanes, ex.freg(frag_coord + 3));
-          }
-          for (const VaryingSlot& v : varyings) {
-            float* r = ex.freg(v.reg);
-            float a0 = tri.var[0][v.offset], a1 = tri.var[1][v.offset], a2 = tri.var[2][v.offset];
-            switch (v.mode) {
-              case VaryingSlot::kPerspective: interpolate(pw, a0, a1, a2, r); break;
-              case VaryingSlot::kLinear: interpolate(b, a0, a1, a2, r); break;
-              case VaryingSlot::kFlat: std::fill_n(r, kLanes, tri.flat[v.offset]); break;
-            }
-          }
-          for (size_t c = 0; c < captured.size(); ++c)
-            std::copy_n(ex.freg(captured[c].first), kLanes, &capture_lanes[c * kLanes]);
-          uint64_t live;
-          try {
-            live = ex.run(quads) & cover;
-          } catch (const RuntimeError& e) {
-            std::lock_guard<std::mutex> lock(err_mutex);
-            errors.push_back({(uint64_t(ti) << 32) | uint64_t(ty * 65536 + tx), runtime_diag(fs, e)});
-            return;
-          } catch (const std::exception& e) {
-            // An internal check failed on a pool thread: report it instead of terminating.
-            std::lock_guard<std::mutex> lock(err_mutex);
-            Diagnostic d;
-            d.file = fs.files.empty() ? "" : fs.files[0];
-            d.message = std::string("internal error while shading: ") + e.what();
-            errors.push_back({(uint64_t(ti) << 32) | uint64_t(ty * 65536 + tx), d});
-            return;
-          }
-          per_thread[size_t(tid)].batches++;
-          for (int l = 0; l < kLanes; ++l) {
-            if (!((live >> l) & 1)) continue;
-            int px = tx * 8 + lane_x[l], py = ty * 8 + lane_y[l];
-            float z = fz[l];
-            if (frag_depth != ir::kNoReg) z = std::clamp(ex.freg(frag_depth)[l], 0.0f, 1.0f);
-            float& depth = fb.depth[size_t(py) * fb.width + px];
-            if (state.depth_test) {
-              if (!(z < depth)) continue;
-              if (state.depth_write) depth = z;
-            }
-            per_thread[size_t(tid)].fragments++;
-            if (FragmentCapture* cap = call.capture) {
-              size_t pixel = size_t(py) * fb.width + px;
-              cap->covered[pixel] = 1;
-              float* rec = cap->values.data() + pixel * cap->stride;
-              for (size_t c = 0; c < captured.size(); ++c) rec[captured[c].second] = capture_lanes[c * kLanes + size_t(l)];
-            }
-            for (const OutputSlot& o : outputs) {
-              float* dst = fb.pixel(px, py, o.buffer);
-              for (uint32_t k = 0; k < o.count; ++k) {
-                uint32_t bits = ex.reg(o.reg[k])[l];
-                dst[k] = o.type[k] == ir::ScalarType::kFloat ? std::bit_cast<float>(bits)
-                         : o.type[k] == ir::ScalarType::kInt ? float(int32_t(bits))
-                                                             : float(bits);
+          // Every input of the whole tile, then the covered quads move into the row's batch.
+          for (size_t k = 0; k < input_slots.size(); ++k) {
+            float* r = &tile_in[k * kLanes];
+            const InputSlot& in = input_slots[k];
+            switch (in.kind) {
+              case InputSlot::kVarying: {
+                const VaryingSlot& v = varyings[in.varying];
+                float a0 = tri.var[0][v.offset], a1 = tri.var[1][v.offset], a2 = tri.var[2][v.offset];
+                switch (v.mode) {
+                  case VaryingSlot::kPerspective: interpolate(pw, a0, a1, a2, r); break;
+                  case VaryingSlot::kLinear: interpolate(b, a0, a1, a2, r); break;
+                  case VaryingSlot::kFlat: std::fill_n(r, kLanes, tri.flat[v.offset]); break;
+                }
+                break;
               }
+              case InputSlot::kFragX:
+                for (int l = 0; l < kLanes; ++l) r[l] = float(tx * 8 + lane_x[l]) + 0.5f;
+                break;
+              case InputSlot::kFragY:
+                for (int l = 0; l < kLanes; ++l) r[l] = float(ty * 8 + lane_y[l]) + 0.5f;
+                break;
+              case InputSlot::kFragZ: std::copy_n(fz, kLanes, r); break;
+              case InputSlot::kFragW: std::copy_n(fw, kLanes, r); break;
+              case InputSlot::kFrontFacing:
+                std::fill_n(reinterpret_cast<uint32_t*>(r), kLanes, tri.front ? 1u : 0u);
+                break;
             }
+          }
+          Batch& batch = rows[size_t(ty - ty0)];
+          for (int q = 0; q < 16 && !failed; ++q) {
+            uint64_t qcover = (cover >> (4 * q)) & 0xf;
+            if (!qcover) continue;
+            if (batch.quads == 0) batch.first_key = (uint64_t(ti) << 32) | uint64_t(ty * 65536 + tx);
+            int d = batch.quads * 4, src = q * 4;
+            for (size_t k = 0; k < input_slots.size(); ++k)
+              std::memcpy(&batch.in[k * kLanes + size_t(d)], &tile_in[k * kLanes + size_t(src)], 4 * sizeof(float));
+            for (int j = 0; j < 4; ++j) {
+              batch.px[d + j] = tx * 8 + lane_x[src + j];
+              batch.py[d + j] = ty * 8 + lane_y[src + j];
+              batch.fz[d + j] = fz[src + j];
+            }
+            batch.cover |= qcover << d;
+            if (++batch.quads == 16) flush(batch);
           }
         }
     }
+    for (Batch& r : rows) flush(r);
   };
   pool.run(bands, threads, worker);
   for (const RenderStats& s : per_thread) {
