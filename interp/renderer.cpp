@@ -575,13 +575,14 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     bool failed = false;
 
     // Shade one batch and write its surviving fragments; a runtime error stops the band.
-    auto flush = [&](Batch& batch) {
+    // `loaded`: the inputs are already in the executor's registers (a full tile shaded directly).
+    auto flush = [&](Batch& batch, bool loaded) {
       int lanes = batch.quads * 4;
       uint64_t cover = batch.cover;
       batch.quads = 0;  // emptied whatever happens: the caller keeps filling it
       batch.cover = 0;
       if (lanes == 0 || failed) return;
-      for (size_t k = 0; k < input_slots.size(); ++k) {
+      for (size_t k = 0; k < input_slots.size() && !loaded; ++k) {
         uint32_t* r = ex.reg(input_slots[k].reg);
         std::copy_n(&batch.in[k * kLanes], lanes, r);
         std::fill(r + lanes, r + kLanes, 0u);  // unused lanes: masked off, but deterministic
@@ -649,9 +650,14 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
           uint64_t cover = cover_tile(tri, steps, tx, ty, lane_x, lane_y, b, fz);
           if (!cover) continue;
           perspective_weights(tri, b, pw, fw);
+          Batch& batch = rows[size_t(ty - ty0)];
+          // A fully covered tile meeting an empty batch is a batch by itself, lane for lane what
+          // packing would build: its inputs go straight into the registers (the capture reads
+          // them from the batch, so it takes the packing path).
+          bool direct = cover == ~0ull && batch.quads == 0 && !call.capture;
           // Every input of the whole tile, then the covered quads move into the row's batch.
           for (size_t k = 0; k < input_slots.size(); ++k) {
-            float* r = &tile_in[k * kLanes];
+            float* r = direct ? ex.freg(input_slots[k].reg) : &tile_in[k * kLanes];
             const InputSlot& in = input_slots[k];
             switch (in.kind) {
               case InputSlot::kVarying: {
@@ -677,7 +683,18 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
                 break;
             }
           }
-          Batch& batch = rows[size_t(ty - ty0)];
+          if (direct) {
+            batch.first_key = (uint64_t(ti) << 32) | uint64_t(ty * 65536 + tx);
+            for (int l = 0; l < kLanes; ++l) {
+              batch.px[l] = tx * 8 + lane_x[l];
+              batch.py[l] = ty * 8 + lane_y[l];
+              batch.fz[l] = fz[l];
+            }
+            batch.cover = ~0ull;
+            batch.quads = 16;
+            flush(batch, true);
+            continue;
+          }
           for (int q = 0; q < 16 && !failed; ++q) {
             uint64_t qcover = (cover >> (4 * q)) & 0xf;
             if (!qcover) continue;
@@ -691,11 +708,11 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
               batch.fz[d + j] = fz[src + j];
             }
             batch.cover |= qcover << d;
-            if (++batch.quads == 16) flush(batch);
+            if (++batch.quads == 16) flush(batch, false);
           }
         }
     }
-    for (Batch& r : rows) flush(r);
+    for (Batch& r : rows) flush(r, false);
   };
   pool.run(bands, threads, worker);
   for (const RenderStats& s : per_thread) {
