@@ -1,5 +1,7 @@
 #include "reference/texture/sampler2d.h"
 
+#include "reference/texture/sampler_detail.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -15,22 +17,9 @@ constexpr glm::dvec4 kIncompleteTextureColor{0.0, 0.0, 0.0, 1.0};
 
 bool is_power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
 
-bool is_mipmapped(Filter filter) { return filter != Filter::kNearest && filter != Filter::kLinear; }
-
-// The filter applied within one level: the first word of the GL name.
-Filter within_level_filter(Filter filter) {
-  switch (filter) {
-    case Filter::kNearest:
-    case Filter::kNearestMipmapNearest:
-    case Filter::kNearestMipmapLinear:
-      return Filter::kNearest;
-    case Filter::kLinear:
-    case Filter::kLinearMipmapNearest:
-    case Filter::kLinearMipmapLinear:
-      return Filter::kLinear;
-  }
-  throw std::invalid_argument("sample_level0: unknown filter value");
-}
+// is_mipmapped and within_level_filter are the ones the full sampler uses (sampler_detail.h).
+using detail::is_mipmapped;
+using detail::within_level_filter;
 
 void check_texel_count(const TextureLevel& level, std::size_t index) {
   if (level.format != Format::kRgba8 || level.depth != 1) {
