@@ -55,7 +55,7 @@ reference::GlRenderRequest gl_request(const Scene& scene, const PreparedScene& p
     g.unit = t.unit;
     // Every level explicitly: a full chain down to 1x1 is complete with GL's default
     // BASE_LEVEL 0 / MAX_LEVEL 1000, so the worker needs no other texture state.
-    g.levels.push_back({t.image.width, t.image.height, t.image.rgba8});
+    g.levels.push_back({t.image.width, t.image.height, t.image.rgba8, 1});
     for (const Image8& m : t.mips) g.levels.push_back({m.width, m.height, m.rgba8});
     g.min_filter = gl_filter(t.state.min_filter);
     g.mag_filter = gl_filter(t.state.mag_filter);

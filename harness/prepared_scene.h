@@ -12,6 +12,7 @@
 #include "harness/scene.h"
 #include "interp/program.h"
 #include "interp/renderer.h"
+#include "interp/texture_format.h"
 
 namespace fragcheck::harness {
 
@@ -21,14 +22,29 @@ struct PreparedUniform {
   std::vector<double> values;  // slot_count() numbers in register order (matrices column-major)
 };
 
+/// One mip level as glTexImage2D / glTexImage3D receives it: `depth` slices (3D), layers (2D
+/// array) or 6 faces (cube, GL's order +X -X +Y -Y +Z -Z) of width x height texels, row 0 = t
+/// near 0, tightly packed in the format's storage layout (interp/texture_format.h).
+struct PreparedLevel {
+  int width = 0, height = 0;
+  std::vector<uint8_t> data;
+  int depth = 1;
+};
+
 struct PreparedTexture {
   std::string sampler;  // sampler uniform name
   int unit = 0;
-  Image8 image;              // level 0, as loaded
-  // Levels 1..n down to 1x1, built with Mesa's glGenerateMipmap arithmetic (texture_mipmap.h)
-  // when the min filter is mipmapped, else empty; every engine receives these same texels.
-  std::vector<Image8> mips;
+  interp::TextureTarget target = interp::TextureTarget::k2D;
+  interp::TexelFormat format = interp::TexelFormat::kRgba8;
+  // Level 0 first. Levels beyond 0 are the scene's own (loaded level by level) or built with
+  // Mesa's glGenerateMipmap arithmetic (texture_mipmap.h) when a live sampler's min filter is
+  // mipmapped; every engine receives these same texels.
+  std::vector<PreparedLevel> levels;
   interp::SamplerState state;
+
+  // Superseded by `levels` (RGBA8 2D only); removed once every engine reads `levels`.
+  Image8 image;
+  std::vector<Image8> mips;
 };
 
 struct PreparedScene {

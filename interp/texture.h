@@ -20,6 +20,8 @@ enum class Filter : uint8_t {
   kLinearMipmapLinear,
 };
 enum class Wrap : uint8_t { kRepeat, kClampToEdge, kMirroredRepeat };
+/// ES 3.0 table 3.20 TEXTURE_COMPARE_FUNC.
+enum class CompareFunc : uint8_t { kLequal, kGequal, kLess, kGreater, kEqual, kNotequal, kAlways, kNever };
 
 bool parse_filter(const std::string& name, Filter* out);  // "nearest", "linear_mipmap_linear", GL_*
 bool parse_wrap(const std::string& name, Wrap* out);      // "repeat", "clamp_to_edge", GL_*
@@ -32,9 +34,13 @@ struct SamplerState {
   Filter mag_filter = Filter::kLinear;
   Wrap wrap_s = Wrap::kRepeat;
   Wrap wrap_t = Wrap::kRepeat;
+  Wrap wrap_r = Wrap::kRepeat;  // 3D textures (ES 3.0)
   // ES 3.0 §3.8.7 texture/sampler state (ES 2.0 has none of it: its defaults are ES2's rules).
   float min_lod = -1000, max_lod = 1000;  // λ is clamped to [min_lod, max_lod] (eq. 3.18)
   int base_level = 0, max_level = 1000;   // the levels a lookup may use
+  // ES 3.0 §3.8.16 depth comparison: off unless the scene names a compare function.
+  bool compare = false;
+  CompareFunc compare_func = CompareFunc::kLequal;
 };
 
 /// Largest texture side accepted from any input (scene, piglit command, image file).

@@ -29,17 +29,31 @@ struct GlUniform {
   std::vector<double> values;
 };
 
-/// A 2D texture bound to a unit, every level given explicitly (level 0 first), RGBA8 texels
-/// with row 0 = t near 0 (GL's order). Filters and wraps are GL enum values.
+/// A texture bound to a unit, every level given explicitly (level 0 first), texels exactly as
+/// glTexImage2D / glTexImage3D receive them (`format`/`type` describe `data`), rows with row 0
+/// = t near 0 (GL's order), tightly packed (UNPACK_ALIGNMENT 1). 3D textures and 2D arrays have
+/// `depth` slices per level one after the other; cube maps have depth 6, the faces in GL's
+/// order (+X, -X, +Y, -Y, +Z, -Z). Targets, formats, filters, wraps and compare state are GL
+/// enum values; the defaults are a 2D RGBA8 texture with LINEAR filters and REPEAT.
 struct GlTexture {
   int unit = 0;
+  uint32_t target = 0x0DE1;          // GL_TEXTURE_2D | GL_TEXTURE_3D | GL_TEXTURE_CUBE_MAP | GL_TEXTURE_2D_ARRAY
+  uint32_t internal_format = 0x1908; // GL_RGBA (unsized, ES2 style) or a sized format (GL_RGBA8, GL_RGBA16F, ...)
+  uint32_t format = 0x1908;          // GL_RGBA, GL_RGB, GL_LUMINANCE, GL_RGBA_INTEGER, GL_DEPTH_COMPONENT, ...
+  uint32_t type = 0x1401;            // GL_UNSIGNED_BYTE, GL_BYTE, GL_HALF_FLOAT, GL_FLOAT, GL_INT, GL_UNSIGNED_INT
   struct Level {
     int width = 0, height = 0;
-    std::vector<uint8_t> rgba8;
+    std::vector<uint8_t> data;       // width * height * depth texels in format/type's layout
+    int depth = 1;
   };
   std::vector<Level> levels;
   uint32_t min_filter = 0x2601 /*GL_LINEAR*/, mag_filter = 0x2601;
-  uint32_t wrap_s = 0x2901 /*GL_REPEAT*/, wrap_t = 0x2901;
+  uint32_t wrap_s = 0x2901 /*GL_REPEAT*/, wrap_t = 0x2901, wrap_r = 0x2901;
+  // ES 3.0 state (§3.8.7); the defaults are GL's, and a backend leaves defaults unset.
+  float min_lod = -1000, max_lod = 1000;
+  int base_level = 0, max_level = 1000;
+  uint32_t compare_mode = 0;         // GL_NONE or GL_COMPARE_REF_TO_TEXTURE (0x884E)
+  uint32_t compare_func = 0x0203;    // GL_LEQUAL
 };
 
 struct GlRenderRequest {

@@ -270,7 +270,7 @@ std::vector<uint8_t> encode_request(const GlRenderRequest& r) {
     for (const GlTexture::Level& level : t.levels) {
       out.i32(level.width);
       out.i32(level.height);
-      out.array(level.rgba8);
+      out.array(level.data);
     }
   }
   out.i32(r.repeat);
@@ -318,7 +318,7 @@ std::string decode_request(std::span<const uint8_t> bytes, GlRenderRequest& r) {
     for (GlTexture::Level& level : t.levels) {
       level.width = in.i32("level width");
       level.height = in.i32("level height");
-      level.rgba8 = in.array<uint8_t>("level texels");
+      level.data = in.array<uint8_t>("level texels");
     }
   }
   r.repeat = in.i32("repeat");
@@ -437,9 +437,9 @@ std::string validate_request(const GlRenderRequest& r) {
                "x" + std::to_string(level.height) + " out of range";
       }
       const uint64_t expected = uint64_t(level.width) * uint64_t(level.height) * 4;
-      if (level.rgba8.size() != expected) {
+      if (level.data.size() != expected) {
         return what + ": level " + std::to_string(l) + " has " +
-               std::to_string(level.rgba8.size()) + " bytes, expected " + std::to_string(expected);
+               std::to_string(level.data.size()) + " bytes, expected " + std::to_string(expected);
       }
     }
     if (!is_min_filter(t.min_filter)) return what + ": bad min filter " + hex(t.min_filter);

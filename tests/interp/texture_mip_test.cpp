@@ -418,7 +418,7 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv * 3.0); }
   reference::GlRenderRequest r = harness::gl_request(scene, prepared);
   ASSERT_EQ(r.textures[0].levels.size(), 6u);
   EXPECT_EQ(r.textures[0].levels[3].width, 4);
-  EXPECT_EQ(r.textures[0].levels[3].rgba8, t.mips[2].rgba8);
+  EXPECT_EQ(r.textures[0].levels[3].data, t.mips[2].rgba8);
 }
 
 TEST(TextureMip, SceneSamplerLodStateIsParsedAndValidated) {

@@ -157,7 +157,7 @@ TEST(MesaProtocolTest, RequestRoundTrips) {
   EXPECT_EQ(out.textures[0].wrap_t, kGlClampToEdge);
   ASSERT_EQ(out.textures[0].levels.size(), 2u);
   EXPECT_EQ(out.textures[0].levels[0].width, 2);
-  EXPECT_EQ(out.textures[0].levels[0].rgba8, in.textures[0].levels[0].rgba8);
+  EXPECT_EQ(out.textures[0].levels[0].data, in.textures[0].levels[0].data);
   EXPECT_EQ(out.repeat, 5);
   EXPECT_EQ(mesa::validate_request(out), "");
 }

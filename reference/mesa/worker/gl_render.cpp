@@ -119,7 +119,7 @@ std::string upload_textures(const GlRenderRequest& request) {
                std::to_string(max_size);
       }
       glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(level), GL_RGBA8, l.width, l.height, 0,
-                   GL_RGBA, GL_UNSIGNED_BYTE, l.rgba8.data());
+                   GL_RGBA, GL_UNSIGNED_BYTE, l.data.data());
     }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(texture.min_filter));
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(texture.mag_filter));
