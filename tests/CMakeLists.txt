@@ -1,4 +1,3 @@
-include(GoogleTest)
 file(GLOB_RECURSE FRAGCHECK_TEST_SOURCES CONFIGURE_DEPENDS */*_test.cpp support/*.cpp)
 add_executable(fragcheck_tests ${FRAGCHECK_TEST_SOURCES})
 target_link_libraries(fragcheck_tests PRIVATE fragcheck_harness GTest::gtest_main GTest::gmock fragcheck_warnings)
@@ -7,7 +6,13 @@ target_compile_definitions(fragcheck_tests PRIVATE
   FRAGCHECK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 target_compile_definitions(fragcheck_tests PRIVATE FRAGCHECK_MESA_WORKER="$<TARGET_FILE:fragcheck-mesa-worker>")
 add_dependencies(fragcheck_tests fragcheck-mesa-worker)
-gtest_discover_tests(fragcheck_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# One ctest test per GoogleTest suite (register_suites.cmake.in says why); run a single test
+# with `build/tests/fragcheck_tests --gtest_filter=Suite.Name`.
+set(FRAGCHECK_TESTS_EXE "$<TARGET_FILE:fragcheck_tests>")
+configure_file(register_suites.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/register_suites.cmake.gen @ONLY)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/register_suites.cmake
+     INPUT ${CMAKE_CURRENT_BINARY_DIR}/register_suites.cmake.gen)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/register_suites.cmake)
 
 # The external suites (../shared/conformance), each against its list of expected failures.
 foreach(suite deqp_gles2 deqp_gles3 piglit)
