@@ -58,4 +58,10 @@ bool phong_inputs_read(const PreparedScene& prepared, const Scene& scene, std::s
 /// Mode b: the Phong model on the analytic surface hit by a ray through each pixel centre.
 EngineRun run_phong_raycast(const Scene& scene, const PreparedScene& prepared);
 
+struct TextureCaseSpec;  // harness/texture_case.h
+/// The exact reference sampler (reference/texture) per covered pixel, on the coordinates the
+/// interpreter captured (`capture` from run_interpreter with texture_capture_inputs(spec)).
+EngineRun run_texture_reference(const Scene& scene, const PreparedScene& prepared, const TextureCaseSpec& spec,
+                                const interp::FragmentCapture& capture);
+
 }  // namespace fragcheck::harness

@@ -89,12 +89,14 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--threads", threads, "threads (0 = one per core)");
 
   harness::TestOptions topts;
-  auto* test_cmd = app.add_subcommand("test", "run dEQP .test and piglit .shader_test files");
+  auto* test_cmd = app.add_subcommand("test", "run dEQP .test, piglit .shader_test and texture case .json files");
   test_cmd->add_option("files", topts.files, "test files")->required();
   test_cmd->add_option("--junit", topts.junit, "write a JUnit XML report");
   test_cmd->add_option("--expected-failures", topts.expected_fail, "list of expected failures with reasons");
   test_cmd->add_flag("-v,--verbose", topts.verbose, "print every case");
   test_cmd->add_option("--threads", topts.threads, "renderer threads per draw");
+  test_cmd->add_option("--results", topts.results, "texture cases: write the per-case engine table (.md or .json)");
+  test_cmd->add_option("--mesa-timeout", topts.mesa_timeout_s, "texture cases: seconds before a Mesa render is killed");
 
   harness::CompareOptions copts;
   std::string engines_csv;

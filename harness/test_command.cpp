@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "harness/texture_case.h"
+
 namespace fragcheck::harness {
 
 using conformance::CaseResult;
@@ -63,12 +65,17 @@ bool read_expected(const std::string& path, std::map<std::string, std::string>* 
 
 }  // namespace
 
-std::vector<CaseResult> run_test_files(const std::vector<std::string>& files, int threads) {
+std::vector<CaseResult> run_test_files(const std::vector<std::string>& files, int threads,
+                                       std::vector<TextureCaseRow>* texture_rows, double mesa_timeout_s) {
   std::vector<CaseResult> all;
   conformance::RunOptions ro;
   ro.threads = threads;
+  // Texture case files run together, so that the Mesa renderers are made once for all of them.
+  std::vector<std::string> texture_files;
   for (const std::string& f : files) {
-    if (ends_with(f, ".test")) {
+    if (ends_with(f, ".json")) {
+      texture_files.push_back(f);
+    } else if (ends_with(f, ".test")) {
       std::vector<CaseResult> r = conformance::run_deqp_file(f, ro);
       all.insert(all.end(), r.begin(), r.end());
     } else if (ends_with(f, ".shader_test")) {
@@ -78,9 +85,16 @@ std::vector<CaseResult> run_test_files(const std::vector<std::string>& files, in
       r.file = f;
       r.name = f;
       r.outcome = Outcome::kFail;
-      r.reason = "unknown test file kind (expected .test or .shader_test)";
+      r.reason = "unknown test file kind (expected .test, .shader_test or a texture case .json)";
       all.push_back(r);
     }
+  }
+  if (!texture_files.empty()) {
+    TextureRunOptions to;
+    to.threads = threads;
+    to.mesa_timeout_s = mesa_timeout_s;
+    std::vector<CaseResult> r = run_texture_case_files(texture_files, to, texture_rows);
+    all.insert(all.end(), r.begin(), r.end());
   }
   return all;
 }
@@ -117,7 +131,8 @@ bool write_junit(const std::string& path, const std::vector<CaseResult>& results
 int run_test_command(const TestOptions& opts) {
   std::map<std::string, std::string> expected;
   if (!opts.expected_fail.empty() && !read_expected(opts.expected_fail, &expected)) return 2;
-  std::vector<CaseResult> results = run_test_files(opts.files, opts.threads);
+  std::vector<TextureCaseRow> texture_rows;
+  std::vector<CaseResult> results = run_test_files(opts.files, opts.threads, &texture_rows, opts.mesa_timeout_s);
   int passed = 0, failed = 0, skipped = 0, expected_failed = 0, unexpected_pass = 0;
   std::set<std::string> seen;
   for (const CaseResult& r : results) {
@@ -151,6 +166,13 @@ int run_test_command(const TestOptions& opts) {
   if (!opts.junit.empty() && !write_junit(opts.junit, results)) {
     std::fprintf(stderr, "%s: error: cannot write JUnit report\n", opts.junit.c_str());
     return 2;
+  }
+  if (!opts.results.empty()) {
+    std::string err;
+    if (!write_texture_results(opts.results, texture_rows, &err)) {
+      std::fprintf(stderr, "%s\n", err.c_str());
+      return 2;
+    }
   }
   if (expected_failed || unexpected_pass)
     std::printf("(%d failures were expected, %d expected failures passed)\n", expected_failed, unexpected_pass);

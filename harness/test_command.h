@@ -1,5 +1,6 @@
-// `fragcheck test FILE...`: runs dEQP .test and piglit .shader_test files (chosen by
-// extension), prints one line per failing case and a summary, writes JUnit XML on request.
+// `fragcheck test FILE...`: runs dEQP .test, piglit .shader_test and texture case .json files
+// (chosen by extension; harness/texture_case.h), prints one line per failing case and a
+// summary, writes JUnit XML and the texture cases' per-engine table on request.
 #pragma once
 
 #include <string>
@@ -15,12 +16,18 @@ struct TestOptions {
   std::string expected_fail;   // file listing expected failures (one "name  # reason" a line)
   bool verbose = false;        // also print passing and skipped cases
   int threads = 1;
+  std::string results;         // texture cases: per-case agreement table (.md or .json), or empty
+  double mesa_timeout_s = 60;  // texture cases: seconds before a Mesa render is killed
 };
 
 /// Returns the process exit code: 0 when nothing failed unexpectedly.
 int run_test_command(const TestOptions& opts);
 
-std::vector<conformance::CaseResult> run_test_files(const std::vector<std::string>& files, int threads);
+struct TextureCaseRow;  // harness/texture_case.h
+/// `texture_rows` (optional) receives the texture cases' per-engine rows.
+std::vector<conformance::CaseResult> run_test_files(const std::vector<std::string>& files, int threads,
+                                                    std::vector<TextureCaseRow>* texture_rows = nullptr,
+                                                    double mesa_timeout_s = 60);
 bool write_junit(const std::string& path, const std::vector<conformance::CaseResult>& results);
 
 }  // namespace fragcheck::harness

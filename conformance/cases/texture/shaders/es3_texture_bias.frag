@@ -1,0 +1,7 @@
+#version 300 es
+precision highp float;
+uniform highp sampler2D s;
+uniform float u_bias;
+in vec2 v_tc;
+out vec4 o_color;
+void main() { o_color = texture(s, v_tc, u_bias); }

@@ -1,0 +1,574 @@
+#include "harness/texture_case.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "harness/prepared_scene.h"
+#include "harness/scene.h"
+#include "harness/scene_fields.h"
+#include "reference/mesa/osmesa_renderer.h"
+
+namespace fragcheck::harness {
+
+using conformance::CaseResult;
+using conformance::Outcome;
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// Issue 4's pass criterion against softpipe.
+constexpr double kSoftpipeFraction = 0.999;
+
+bool parse_value(const json& v, const std::string& field, LookupValue* out, std::string* error) {
+  if (v.is_number()) {
+    out->values = {v.get<double>()};
+    return true;
+  }
+  if (v.is_array()) {
+    for (const json& e : v) {
+      if (!e.is_number()) {
+        *error = field + ": expected numbers";
+        return false;
+      }
+      out->values.push_back(e.get<double>());
+    }
+    return true;
+  }
+  if (v.is_string()) {
+    std::string s = v.get<std::string>();
+    size_t br = s.find('[');
+    if (br != std::string::npos) {
+      if (s.back() != ']' || br + 2 > s.size() - 1) {
+        *error = field + ": '" + s + "' is not NAME or NAME[INDEX]";
+        return false;
+      }
+      std::string idx = s.substr(br + 1, s.size() - br - 2);
+      if (idx.empty() || idx.find_first_not_of("0123456789") != std::string::npos || idx.size() > 6) {
+        *error = field + ": '" + s + "' has a bad index";
+        return false;
+      }
+      out->index = std::stoi(idx);
+      s = s.substr(0, br);
+    }
+    out->uniform = s;
+    return true;
+  }
+  *error = field + ": expected a number, numbers or a uniform name";
+  return false;
+}
+
+bool parse_lookup(const json& j, const std::string& field, TextureLookup* out, std::string* error) {
+  if (!j.is_object()) {
+    *error = field + " must be an object";
+    return false;
+  }
+  static const char* known[] = {"coord", "proj", "function", "bias", "lod", "dPdx", "dPdy", "offset", "when"};
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool ok = false;
+    for (const char* k : known) ok |= it.key() == k;
+    if (!ok) {
+      *error = field + ": unknown field '" + it.key() + "'";
+      return false;
+    }
+  }
+  if (!j.contains("coord") || !j["coord"].is_string()) {
+    *error = field + ".coord must name the fragment input holding the coordinate";
+    return false;
+  }
+  out->coord = j["coord"].get<std::string>();
+  if (j.contains("proj")) {
+    if (!j["proj"].is_number_integer() || (j["proj"].get<int>() != 3 && j["proj"].get<int>() != 4 && j["proj"].get<int>() != 0)) {
+      *error = field + ".proj must be 3 or 4 (the projective coordinate's size)";
+      return false;
+    }
+    out->proj = j["proj"].get<int>();
+  }
+  std::string fn = j.value("function", "implicit");
+  if (fn == "implicit") out->lod = TextureLookup::Lod::kImplicit;
+  else if (fn == "bias") out->lod = TextureLookup::Lod::kBias;
+  else if (fn == "lod") out->lod = TextureLookup::Lod::kLod;
+  else if (fn == "grad") out->lod = TextureLookup::Lod::kGrad;
+  else {
+    *error = field + ".function must be implicit, bias, lod or grad, not '" + fn + "'";
+    return false;
+  }
+  auto need = [&](const char* key, LookupValue* v) {
+    if (!j.contains(key)) {
+      *error = field + ": function '" + fn + "' needs \"" + key + "\"";
+      return false;
+    }
+    return parse_value(j[key], field + "." + key, v, error);
+  };
+  if (out->lod == TextureLookup::Lod::kBias && !need("bias", &out->bias)) return false;
+  if (out->lod == TextureLookup::Lod::kLod && !need("lod", &out->lod_value)) return false;
+  if (out->lod == TextureLookup::Lod::kGrad && (!need("dPdx", &out->dpdx) || !need("dPdy", &out->dpdy))) return false;
+  if (j.contains("offset")) {
+    const json& o = j["offset"];
+    if (!o.is_array() || o.size() != 2 || !o[0].is_number_integer() || !o[1].is_number_integer() ||
+        std::abs(o[0].get<int>()) > 8 || std::abs(o[1].get<int>()) > 8) {
+      *error = field + ".offset must be two integers in [-8, 8] (ES 3.0 MIN/MAX_PROGRAM_TEXEL_OFFSET)";
+      return false;
+    }
+    out->has_offset = true;
+    out->offset = {o[0].get<int>(), o[1].get<int>()};
+  }
+  if (j.contains("when")) {
+    const json& w = j["when"];
+    if (!w.is_object() || !w.contains("input") || !w["input"].is_string()) {
+      *error = field + ".when needs \"input\" (and optional component, ge, lt)";
+      return false;
+    }
+    LookupCondition c;
+    c.input = w["input"].get<std::string>();
+    c.component = w.value("component", 0);
+    if (c.component < 0 || c.component > 3) {
+      *error = field + ".when.component must be 0..3";
+      return false;
+    }
+    if (w.contains("ge")) c.ge = w["ge"].get<double>();
+    if (w.contains("lt")) c.lt = w["lt"].get<double>();
+    out->when = c;
+  }
+  return true;
+}
+
+std::string stem_of(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+/// A dimension's values in file order, each with its overrides.
+struct Dimension {
+  std::string name;
+  std::vector<std::pair<std::string, ordered_json>> values;
+};
+
+bool excluded(const ordered_json& exclude, const std::vector<std::pair<std::string, std::string>>& picks) {
+  for (const ordered_json& rule : exclude) {
+    bool all = true;
+    for (auto it = rule.begin(); it != rule.end() && all; ++it) {
+      bool match = false;
+      for (const auto& [d, v] : picks)
+        if (d == it.key()) {
+          if (it.value().is_string()) match = v == it.value().get<std::string>();
+          else if (it.value().is_array())
+            for (const auto& e : it.value()) match |= e.is_string() && e.get<std::string>() == v;
+        }
+      all = match;
+    }
+    if (all) return true;
+  }
+  return false;
+}
+
+std::string percent(double f) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f%%", 100.0 * f);
+  return b;
+}
+
+}  // namespace
+
+bool set_dotted(json* root, const std::string& path, const json& value, std::string* error) {
+  json* cur = root;
+  std::stringstream ss(path);
+  std::vector<std::string> parts;
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  if (parts.empty() || path.empty()) {
+    *error = "empty override path";
+    return false;
+  }
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::string& p = parts[i];
+    if (p.empty()) {
+      *error = "override path '" + path + "' has an empty part";
+      return false;
+    }
+    json* next;
+    if (cur->is_array()) {
+      if (p.find_first_not_of("0123456789") != std::string::npos || p.size() > 6 || std::stoul(p) >= cur->size()) {
+        *error = "override path '" + path + "': '" + p + "' is not an index of the array there";
+        return false;
+      }
+      next = &(*cur)[std::stoul(p)];
+    } else {
+      if (cur->is_null()) *cur = json::object();
+      if (!cur->is_object()) {
+        *error = "override path '" + path + "': '" + p + "' is below a value that is not an object";
+        return false;
+      }
+      next = &(*cur)[p];
+    }
+    cur = next;
+  }
+  *cur = value;
+  return true;
+}
+
+bool parse_texture_case_spec(const json& j, TextureCaseSpec* out, std::string* error) {
+  if (!j.is_object()) {
+    *error = "texture_case must be an object";
+    return false;
+  }
+  static const char* known[] = {"description", "sampler", "target", "lookup", "lookups", "softpipe_differs"};
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool ok = false;
+    for (const char* k : known) ok |= it.key() == k;
+    if (!ok) {
+      *error = "texture_case: unknown field '" + it.key() + "'";
+      return false;
+    }
+  }
+  try {
+    out->description = j.value("description", "");
+    if (!j.contains("sampler") || !j["sampler"].is_string()) {
+      *error = "texture_case.sampler must name the sampler uniform";
+      return false;
+    }
+    out->sampler = j["sampler"].get<std::string>();
+    std::string target = j.value("target", "2d");
+    if (!interp::parse_texture_target(target, &out->target)) {
+      *error = "texture_case.target: unknown target '" + target + "' (2d, 3d, cube, 2d_array)";
+      return false;
+    }
+    out->softpipe_differs = j.value("softpipe_differs", "");
+    out->lookups.clear();
+    if (j.contains("lookup") == j.contains("lookups")) {
+      *error = "texture_case needs exactly one of \"lookup\" and \"lookups\"";
+      return false;
+    }
+    if (j.contains("lookup")) {
+      TextureLookup l;
+      if (!parse_lookup(j["lookup"], "texture_case.lookup", &l, error)) return false;
+      out->lookups.push_back(l);
+    } else {
+      if (!j["lookups"].is_array() || j["lookups"].empty()) {
+        *error = "texture_case.lookups must be a non-empty array";
+        return false;
+      }
+      for (size_t i = 0; i < j["lookups"].size(); ++i) {
+        TextureLookup l;
+        if (!parse_lookup(j["lookups"][i], "texture_case.lookups[" + std::to_string(i) + "]", &l, error)) return false;
+        out->lookups.push_back(l);
+      }
+    }
+  } catch (const json::exception& e) {
+    *error = std::string("texture_case: ") + e.what();
+    return false;
+  }
+  return true;
+}
+
+bool expand_texture_case_file(const std::string& path, std::vector<TextureCase>* out, std::string* error) {
+  std::string text;
+  if (!scene_detail::read_file(path, &text)) {
+    *error = path + ": error: cannot read texture case file";
+    return false;
+  }
+  ordered_json root;
+  try {
+    root = ordered_json::parse(text, nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::exception& e) {
+    *error = path + ": error: invalid JSON: " + e.what();
+    return false;
+  }
+  auto fail = [&](const std::string& m) {
+    *error = path + ": error: " + m;
+    return false;
+  };
+  if (!root.is_object() || !root.contains("texture_case") || !root.contains("scene"))
+    return fail("a texture case file is an object with \"texture_case\" and \"scene\" (and optional \"variants\")");
+  for (auto it = root.begin(); it != root.end(); ++it)
+    if (it.key() != "texture_case" && it.key() != "scene" && it.key() != "variants" && it.key() != "exclude" &&
+        it.key() != "comment")
+      return fail("unknown top-level field '" + it.key() + "'");
+  std::vector<Dimension> dims;
+  if (root.contains("variants")) {
+    const ordered_json& v = root["variants"];
+    if (!v.is_object()) return fail("variants must map dimension names to {value name: overrides}");
+    for (auto d = v.begin(); d != v.end(); ++d) {
+      Dimension dim{d.key(), {}};
+      if (!d.value().is_object() || d.value().empty())
+        return fail("variants." + d.key() + " must map value names to override objects");
+      for (auto val = d.value().begin(); val != d.value().end(); ++val) {
+        if (!val.value().is_object()) return fail("variants." + d.key() + "." + val.key() + " must be an object of overrides");
+        if (val.key().find_first_of(".= ") != std::string::npos)
+          return fail("variants." + d.key() + ": value name '" + val.key() + "' may not contain '.', '=' or spaces");
+        dim.values.push_back({val.key(), val.value()});
+      }
+      dims.push_back(std::move(dim));
+    }
+  }
+  ordered_json exclude = root.value("exclude", ordered_json::array());
+  if (!exclude.is_array()) return fail("exclude must be an array of {dimension: value} objects");
+
+  // Odometer over the dimensions, the last one fastest, as the names read.
+  std::vector<size_t> idx(dims.size(), 0);
+  const std::string stem = stem_of(path);
+  while (true) {
+    std::vector<std::pair<std::string, std::string>> picks;
+    for (size_t d = 0; d < dims.size(); ++d) picks.push_back({dims[d].name, dims[d].values[idx[d]].first});
+    if (!excluded(exclude, picks)) {
+      json whole = json::parse(root.dump());  // ordered -> plain json for the scene loader
+      std::string name = stem;
+      for (size_t d = 0; d < dims.size(); ++d) {
+        name += "." + picks[d].first + "=" + picks[d].second;
+        const ordered_json& ov = dims[d].values[idx[d]].second;
+        for (auto o = ov.begin(); o != ov.end(); ++o) {
+          std::string p = o.key(), why;
+          std::string full = p.rfind("texture_case.", 0) == 0 ? p : "scene." + p;
+          if (!set_dotted(&whole, full, json::parse(o.value().dump()), &why))
+            return fail("variants." + dims[d].name + "." + picks[d].second + ": " + why);
+        }
+      }
+      TextureCase c;
+      c.name = name;
+      c.file = path;
+      c.scene = whole["scene"];
+      std::string why;
+      if (!parse_texture_case_spec(whole["texture_case"], &c.spec, &why)) return fail(why + " (case " + name + ")");
+      out->push_back(std::move(c));
+    }
+    size_t d = dims.size();
+    while (d > 0) {
+      --d;
+      if (++idx[d] < dims[d].values.size()) break;
+      idx[d] = 0;
+      if (d == 0) return true;
+    }
+    if (dims.empty()) return true;
+  }
+}
+
+namespace {
+
+/// One Mesa engine for the whole run: with the persistent worker its process lives across
+/// cases; without it, at least the renderer is not rebuilt per case.
+struct MesaEngine {
+  std::string name;
+  std::unique_ptr<reference::GlRenderer> renderer;
+  int failed = 0, ran = 0;
+  std::string first_error;
+};
+
+std::vector<MesaEngine> make_mesa_engines(const TextureRunOptions& opts) {
+  std::vector<MesaEngine> out;
+  if (!opts.mesa) return out;
+  for (const char* name : {"mesa-softpipe", "mesa-llvmpipe", "mesa-llvmpipe-exact"}) {
+    reference::OsmesaOptions o;
+    std::string n = name;
+    o.driver = n == "mesa-softpipe" ? reference::OsmesaOptions::Driver::kSoftpipe : reference::OsmesaOptions::Driver::kLlvmpipe;
+    o.exact = n == "mesa-llvmpipe-exact";
+    o.timeout_seconds = opts.mesa_timeout_s;
+    // One rasterizer thread: the machine's cores run the interpreter and the other engines.
+    o.llvmpipe_threads = 0;
+    MesaEngine m;
+    m.name = n;
+    m.renderer = reference::make_osmesa_renderer(o);
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::string diag_text(const Diagnostics& d) {
+  std::string s;
+  for (const Diagnostic& x : d)
+    if (x.severity == Severity::kError) s += (s.empty() ? "" : "\n") + x.str();
+  return s.empty() ? "scene could not be prepared" : s;
+}
+
+TextureCaseRow run_case(const TextureCase& c, const TextureRunOptions& opts, std::vector<MesaEngine>& mesa) {
+  TextureCaseRow row;
+  row.name = c.name;
+  row.softpipe_judged = c.spec.softpipe_differs.empty();
+  auto fail = [&](const std::string& why) {
+    row.outcome = Outcome::kFail;
+    row.reason = why;
+    return row;
+  };
+  Scene scene;
+  Diagnostics diags;
+  std::string text;
+  scene_detail::read_file(c.file, &text);
+  if (!load_scene_json(c.file, text, c.scene, &scene, &diags)) return fail(diag_text(diags));
+  PreparedScene prepared;
+  if (!prepare_scene(scene, &prepared, &diags)) return fail(diag_text(diags));
+
+  interp::FragmentCapture capture;
+  capture.inputs = texture_capture_inputs(c.spec);
+  EngineRun interp_run = run_interpreter(scene, prepared, opts.threads, &capture);
+  if (!interp_run.ok) return fail("interp: " + interp_run.error);
+  if (capture.covered.empty()) return fail("interp: capturing the lookup's inputs failed");
+  EngineRun ref = run_texture_reference(scene, prepared, c.spec, capture);
+  if (!ref.ok) return fail("texture-reference: " + ref.error);
+  try {
+    row.reference = judge_against_reference(scene, prepared, c.spec, capture, interp_run.image, ref.image);
+  } catch (const std::exception& e) {
+    return fail(std::string("texture-reference: ") + e.what());
+  }
+  if (row.reference.compared == 0) return fail("no pixel compared with the reference (nothing drawn?)");
+
+  Tolerance tol;  // one RGBA8 step, all four channels
+  for (MesaEngine& m : mesa) {
+    EngineAgreement a;
+    a.engine = m.name;
+    EngineRun r = run_gl(*m.renderer, scene, prepared);
+    ++m.ran;
+    if (!r.ok) {
+      ++m.failed;
+      if (m.first_error.empty()) m.first_error = r.error;
+      a.error = r.error.substr(0, r.error.find('\n'));
+    } else {
+      CompareReport rep = compare_images(r.image, interp_run.image, tol);
+      a.ran = true;
+      a.compared = rep.compared;
+      a.within = rep.compared - rep.over_tolerance;
+      a.max_steps = rep.max_rgba8_steps;
+    }
+    row.engines.push_back(a);
+  }
+
+  std::vector<std::string> why;
+  if (row.reference.rejected > 0)
+    why.push_back("interp vs texture-reference: " + std::to_string(row.reference.rejected) + " of " +
+                  std::to_string(row.reference.compared) + " pixels beyond 1 step and not admissible (max " +
+                  std::to_string(row.reference.max_steps) + " steps; first " + row.reference.first_rejected + ")");
+  for (const EngineAgreement& a : row.engines)
+    if (a.engine == "mesa-softpipe" && a.ran && row.softpipe_judged && a.fraction() < kSoftpipeFraction)
+      why.push_back("interp vs mesa-softpipe: " + percent(a.fraction()) + " of " + std::to_string(a.compared) +
+                    " pixels within 1 step (needs 99.9%; max " + std::to_string(a.max_steps) + " steps)");
+  if (!why.empty()) {
+    row.outcome = Outcome::kFail;
+    for (const std::string& w : why) row.reason += (row.reason.empty() ? "" : "; ") + w;
+  }
+  return row;
+}
+
+}  // namespace
+
+std::vector<CaseResult> run_texture_case_files(const std::vector<std::string>& files, const TextureRunOptions& opts,
+                                               std::vector<TextureCaseRow>* rows) {
+  std::vector<CaseResult> results;
+  std::vector<MesaEngine> mesa = make_mesa_engines(opts);
+  for (const std::string& f : files) {
+    std::vector<TextureCase> cases;
+    std::string error;
+    if (!expand_texture_case_file(f, &cases, &error)) {
+      CaseResult r;
+      r.suite = "texture";
+      r.file = f;
+      r.name = f;
+      r.outcome = Outcome::kFail;
+      r.reason = error;
+      results.push_back(r);
+      continue;
+    }
+    for (const TextureCase& c : cases) {
+      auto t0 = Clock::now();
+      TextureCaseRow row;
+      try {
+        row = run_case(c, opts, mesa);
+      } catch (const std::exception& e) {
+        row.name = c.name;
+        row.outcome = Outcome::kFail;
+        row.reason = std::string("error: ") + e.what();
+      }
+      row.ms = ms_since(t0);
+      CaseResult r;
+      r.suite = "texture";
+      r.file = f;
+      r.name = c.name;
+      r.outcome = row.outcome;
+      r.reason = row.reason;
+      r.ms = row.ms;
+      results.push_back(r);
+      if (rows) rows->push_back(std::move(row));
+    }
+  }
+  for (const MesaEngine& m : mesa) {
+    if (m.failed == 0) continue;
+    // Reported, not failed: an engine that cannot run leaves its criterion unchecked.
+    if (m.failed == m.ran)
+      std::printf("%s unavailable: did not run on any of %d cases (%s)\n", m.name.c_str(), m.ran,
+                  m.first_error.substr(0, m.first_error.find('\n')).c_str());
+    else
+      std::printf("%s: did not run on %d of %d cases (first: %s)\n", m.name.c_str(), m.failed, m.ran,
+                  m.first_error.substr(0, m.first_error.find('\n')).c_str());
+  }
+  return results;
+}
+
+bool write_texture_results(const std::string& path, const std::vector<TextureCaseRow>& rows, std::string* error) {
+  std::ofstream out(path);
+  if (!out) {
+    *error = path + ": error: cannot write the results table";
+    return false;
+  }
+  const bool md = path.size() > 3 && path.substr(path.size() - 3) == ".md";
+  auto agreement = [](const TextureCaseRow& r, const std::string& engine) -> const EngineAgreement* {
+    for (const EngineAgreement& a : r.engines)
+      if (a.engine == engine) return &a;
+    return nullptr;
+  };
+  static const char* engines[] = {"mesa-softpipe", "mesa-llvmpipe", "mesa-llvmpipe-exact"};
+  if (md) {
+    out << "| case | result | vs reference: within 1 / boundary / rejected (max steps) | softpipe | llvmpipe | "
+           "llvmpipe-exact |\n|---|---|---|---|---|---|\n";
+    for (const TextureCaseRow& r : rows) {
+      out << "| " << r.name << " | " << conformance::outcome_name(r.outcome) << " | " << r.reference.within << " / "
+          << r.reference.boundary << " / " << r.reference.rejected << " (" << r.reference.max_steps << ") |";
+      for (const char* e : engines) {
+        const EngineAgreement* a = agreement(r, e);
+        if (!a) out << " - |";
+        else if (!a->ran) out << " not run |";
+        else
+          out << " " << percent(a->fraction()) << " (" << a->max_steps << ")"
+              << (std::string(e) == "mesa-softpipe" && !r.softpipe_judged ? " †" : "") << " |";
+      }
+      out << "\n";
+    }
+    out << "\nPercentages: covered pixels within one RGBA8 step of the interpreter (max step difference). "
+           "† softpipe follows another rule in this case (texture_case.softpipe_differs): recorded, not judged.\n";
+  } else {
+    json arr = json::array();
+    for (const TextureCaseRow& r : rows) {
+      json o;
+      o["case"] = r.name;
+      o["result"] = conformance::outcome_name(r.outcome);
+      if (!r.reason.empty()) o["reason"] = r.reason;
+      o["reference"] = {{"compared", r.reference.compared}, {"within_1_step", r.reference.within},
+                        {"boundary_accepted", r.reference.boundary}, {"rejected", r.reference.rejected},
+                        {"max_steps", r.reference.max_steps}};
+      o["softpipe_judged"] = r.softpipe_judged;
+      for (const EngineAgreement& a : r.engines) {
+        json e;
+        e["ran"] = a.ran;
+        if (!a.ran) e["error"] = a.error;
+        else {
+          e["compared"] = a.compared;
+          e["within_1_step"] = a.within;
+          e["fraction"] = a.fraction();
+          e["max_steps"] = a.max_steps;
+        }
+        o[a.engine] = e;
+      }
+      o["ms"] = r.ms;
+      arr.push_back(o);
+    }
+    out << arr.dump(1) << "\n";
+  }
+  if (!out) {
+    *error = path + ": error: writing the results table failed";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace fragcheck::harness
