@@ -63,6 +63,9 @@ struct GlRenderRequest {
   std::array<float, 4> clear_color{0, 0, 0, 1};
   bool depth_test = false;                     // GL_LESS, depth cleared to 1
   enum class Cull : uint8_t { kNone, kBack, kFront } cull = Cull::kNone;  // CCW is front
+  // ES 3.0 filters across cube faces (§3.8.9.1); ES 2.0 leaves it undefined and desktop GL's
+  // GL_TEXTURE_CUBE_MAP_SEAMLESS is off by default, so the scene says which it wants.
+  bool seamless_cube = false;
   uint32_t topology = 0x0004;                  // GL_TRIANGLES, GL_TRIANGLE_STRIP or GL_TRIANGLE_FAN
   uint32_t vertex_count = 0;
   std::vector<uint32_t> indices;               // empty: glDrawArrays(0, vertex_count)
@@ -80,8 +83,10 @@ struct GlRenderResult {
   std::vector<float> rgba_float;   // width*height*4, unclamped float target, row 0 = bottom
   std::vector<uint8_t> rgba8;      // width*height*4, RGBA8 target, row 0 = bottom
   std::vector<uint8_t> covered;    // width*height, 1 = a fragment was written; empty = unknown
-  // Wall times in milliseconds. setup = process start + context; render = `repeat` draws on
-  // the RGBA8 target divided by `repeat`, finished with glFinish; readback = both glReadPixels.
+  // Wall times in milliseconds. setup = the render's framebuffers, plus process start + context
+  // when this render had to start the backend's process (the first one, or after a failure);
+  // render = `repeat` draws on the RGBA8 target divided by `repeat`, finished with glFinish;
+  // readback = both glReadPixels.
   double setup_ms = 0, compile_ms = 0, upload_ms = 0, render_ms = 0, readback_ms = 0;
   double total_ms = 0;             // as seen by the caller, process creation included
 };

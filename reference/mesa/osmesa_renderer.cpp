@@ -10,6 +10,8 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <mutex>
+#include <optional>
 
 #include "reference/mesa/child_process.h"
 #include "reference/mesa/protocol.h"
@@ -19,7 +21,8 @@ extern char** environ;
 namespace fragcheck::reference {
 namespace {
 
-using mesa::ChildOutcome;
+using mesa::PersistentChild;
+using Clock = std::chrono::steady_clock;
 
 constexpr size_t kStderrTailBytes = 2048;
 
@@ -78,17 +81,17 @@ class OsmesaRenderer final : public GlRenderer {
   std::string name() const override { return name_; }
 
   GlRenderResult render(const GlRenderRequest& request) override {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     GlRenderResult result;
     try {
-      result = run_worker(request);
+      result = run_worker(request, start);
     } catch (const std::exception& e) {
       result = failure(std::string("internal error: ") + e.what(), {});
     } catch (...) {
       result = failure("internal error: unknown exception", {});
     }
     result.total_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     return result;
   }
 
@@ -116,7 +119,74 @@ class OsmesaRenderer final : public GlRenderer {
     return mesa::environment_with(environ, set, env_unset_);
   }
 
-  GlRenderResult run_worker(const GlRenderRequest& request) const {
+  // The failure for an exchange that did not bring a frame; the worker is gone by then.
+  GlRenderResult exchange_failure(const PersistentChild::Exchange& ex, size_t max_output) const {
+    using Status = PersistentChild::Exchange::Status;
+    switch (ex.status) {
+      case Status::kFrame: break;
+      case Status::kError:
+        return failure("cannot talk to worker " + worker_.path + ": " + ex.error, ex.stderr_tail);
+      case Status::kTimedOut:
+        return failure("timed out after " + format_seconds(options_.timeout_seconds),
+                       ex.stderr_tail);
+      case Status::kOutputTooLarge:
+        return failure("worker wrote more than " + std::to_string(max_output) +
+                           " bytes, more than any result can take",
+                       ex.stderr_tail);
+      case Status::kBadFrame:
+        return failure("garbled result from worker: " + ex.error, ex.stderr_tail);
+      case Status::kSignaled:
+        return failure("worker killed by " + mesa::signal_name(ex.signal) + " (" +
+                           ::strsignal(ex.signal) + ")",
+                       ex.stderr_tail);
+      case Status::kExited: {
+        if (ex.exit_code != 0) {
+          return failure("worker exited with status " + std::to_string(ex.exit_code),
+                         ex.stderr_tail);
+        }
+        if (ex.output.empty()) return failure("worker exited without a result", ex.stderr_tail);
+        // It ended cleanly in the middle of a frame: say what is wrong with what it sent.
+        GlRenderResult partial;
+        std::string problem = mesa::decode_result(ex.output, partial);
+        if (problem.empty()) problem = "the result is incomplete";
+        return failure("garbled result from worker: " + problem, ex.stderr_tail);
+      }
+    }
+    return failure("internal error: exchange_failure on a complete frame", {});
+  }
+
+  static PersistentChild::FrameLength result_frames(size_t max_bytes) {
+    return [max_bytes](std::span<const uint8_t> bytes, std::string& error) {
+      return mesa::frame_length(bytes, mesa::kResultMagic, max_bytes, error);
+    };
+  }
+
+  // Starts a worker and takes its greeting; empty on success, else the failure to report.
+  std::optional<GlRenderResult> start_worker(Clock::time_point deadline) {
+    if (std::string error = child_.start(worker_.path, child_environment()); !error.empty()) {
+      return failure("cannot run worker " + worker_.path + ": " + error, {});
+    }
+    const size_t max_greeting = mesa::max_result_bytes(GlRenderRequest{});
+    const PersistentChild::Exchange ex = child_.exchange(
+        {}, result_frames(max_greeting), max_greeting, kStderrTailBytes, deadline);
+    if (ex.status != PersistentChild::Exchange::Status::kFrame) {
+      return exchange_failure(ex, max_greeting);
+    }
+    GlRenderResult greeting;
+    if (std::string problem = mesa::decode_result(ex.output, greeting); !problem.empty()) {
+      child_.stop();
+      return failure("garbled greeting from worker: " + problem, ex.stderr_tail);
+    }
+    if (!greeting.ok) {
+      child_.stop();
+      GlRenderResult result = failure(greeting.error, ex.stderr_tail);
+      result.renderer = greeting.renderer;
+      return result;
+    }
+    return std::nullopt;
+  }
+
+  GlRenderResult run_worker(const GlRenderRequest& request, Clock::time_point start) {
     if (const std::string problem = mesa::validate_request(request); !problem.empty()) {
       return failure("invalid request: " + problem, {});
     }
@@ -126,59 +196,51 @@ class OsmesaRenderer final : public GlRenderer {
                          "; build the fragcheck-mesa-worker target or set FRAGCHECK_MESA_WORKER)",
                      {});
     }
-
     const std::vector<uint8_t> input = mesa::encode_request(request);
-    mesa::ChildSpec spec;
-    spec.program = worker_.path;
-    spec.environment = child_environment();
-    spec.input = input;
-    spec.max_output_bytes = mesa::max_result_bytes(request);
-    spec.stderr_tail_bytes = kStderrTailBytes;
-    spec.timeout_seconds = options_.timeout_seconds;
-    const ChildOutcome child = mesa::run_child(spec);
 
-    switch (child.status) {
-      case ChildOutcome::Status::kError:
-        return failure("cannot run worker " + worker_.path + ": " + child.error, child.stderr_tail);
-      case ChildOutcome::Status::kTimedOut:
-        return failure("timed out after " + format_seconds(options_.timeout_seconds),
-                       child.stderr_tail);
-      case ChildOutcome::Status::kOutputTooLarge:
-        return failure("worker wrote more than " + std::to_string(spec.max_output_bytes) +
-                           " bytes, more than any result can take",
-                       child.stderr_tail);
-      case ChildOutcome::Status::kSignaled:
-        return failure("worker killed by " + mesa::signal_name(child.signal) + " (" +
-                           ::strsignal(child.signal) + ")",
-                       child.stderr_tail);
-      case ChildOutcome::Status::kExited:
-        break;
+    // One request at a time per worker; the deadline covers waiting for the worker too.
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto deadline =
+        start + std::chrono::duration_cast<Clock::duration>(
+                    std::chrono::duration<double>(std::max(0.0, options_.timeout_seconds)));
+    double start_ms = 0;  // process start, library loading, context: only when started here
+    if (!child_.alive()) {
+      const auto spawn = Clock::now();
+      if (std::optional<GlRenderResult> failed = start_worker(deadline)) return *failed;
+      start_ms = std::chrono::duration<double, std::milli>(Clock::now() - spawn).count();
     }
-    if (child.exit_code != 0) {
-      return failure("worker exited with status " + std::to_string(child.exit_code),
-                     child.stderr_tail);
+
+    const size_t max_output = mesa::max_result_bytes(request);
+    const PersistentChild::Exchange ex =
+        child_.exchange(input, result_frames(max_output), max_output, kStderrTailBytes, deadline);
+    if (ex.status != PersistentChild::Exchange::Status::kFrame) {
+      return exchange_failure(ex, max_output);
     }
-    if (child.output.empty()) return failure("worker exited without a result", child.stderr_tail);
 
     GlRenderResult result;
-    if (const std::string problem = mesa::decode_result(child.output, result); !problem.empty()) {
-      return failure("garbled result from worker: " + problem, child.stderr_tail);
+    if (const std::string problem = mesa::decode_result(ex.output, result); !problem.empty()) {
+      child_.stop();  // it speaks the protocol wrongly: do not trust it with the next request
+      return failure("garbled result from worker: " + problem, ex.stderr_tail);
     }
     if (result.ok && (result.width != request.width || result.height != request.height)) {
+      child_.stop();
       return failure("garbled result from worker: image is " + std::to_string(result.width) + "x" +
                          std::to_string(result.height) + ", requested " +
                          std::to_string(request.width) + "x" + std::to_string(request.height),
-                     child.stderr_tail);
+                     ex.stderr_tail);
     }
+    result.setup_ms += start_ms;
     if (!result.ok) {
       // Keep the worker's renderer string and phase times: they say how far it got.
-      result.error = failure(result.error, child.stderr_tail).error;
+      result.error = failure(result.error, ex.stderr_tail).error;
     }
     return result;
   }
 
   OsmesaOptions options_;
   WorkerLocation worker_;
+  std::mutex mutex_;         // guards child_
+  PersistentChild child_;    // the worker, kept between renders
   std::string name_;
   std::vector<std::pair<std::string, std::string>> env_set_;
   std::vector<std::string> env_unset_;

@@ -1,7 +1,9 @@
-// The Mesa oracle: OSMesa with llvmpipe or softpipe, one child process (fragcheck-mesa-worker)
-// per render. Mesa picks its driver from GALLIUM_DRIVER once per process (MESA-NOTES C.2), and a
-// crash or hang in Mesa must come back as a failed result rather than take the harness down.
-// This side only spawns and talks to the worker; it does not link OSMesa.
+// The Mesa oracle: OSMesa with llvmpipe or softpipe in a child process (fragcheck-mesa-worker)
+// that each renderer keeps between renders. Mesa picks its driver from GALLIUM_DRIVER once per
+// process (MESA-NOTES C.2), and a crash or hang in Mesa must come back as a failed result
+// rather than take the harness down. A worker that crashed, hung, exited or spoke garbage is
+// gone, and the next render starts a new one. This side only spawns and talks to the worker;
+// it does not link OSMesa.
 #pragma once
 
 #include <memory>
@@ -24,7 +26,8 @@ struct OsmesaOptions {
   /// When false, both variables are removed from the inherited environment, so a stray shell
   /// setting cannot change what the oracle computes.
   bool exact = false;
-  /// Wall-clock limit per render, process start to reaping; the worker is SIGKILLed after it.
+  /// Wall-clock limit per render, from render() to its result (including starting a worker
+  /// when one is needed); the worker is SIGKILLed after it and replaced at the next render.
   double timeout_seconds = 60;
   /// Empty: $FRAGCHECK_MESA_WORKER, else fragcheck-mesa-worker beside /proc/self/exe.
   std::string worker_path;
@@ -33,7 +36,9 @@ struct OsmesaOptions {
 };
 
 /// name() is "mesa-llvmpipe" or "mesa-softpipe", plus "-exact" when `exact`. render() is
-/// thread-safe: each call has its own process and descriptors.
+/// thread-safe: calls on one renderer take turns on its worker (and the waiting counts against
+/// the timeout); renderers of their own render in parallel. A result's setup_ms includes the
+/// worker's start (process, libraries, context) only in the render that started it.
 std::unique_ptr<GlRenderer> make_osmesa_renderer(const OsmesaOptions& options);
 
 }  // namespace fragcheck::reference

@@ -18,12 +18,32 @@ constexpr uint32_t kGlNearest = 0x2600, kGlLinear = 0x2601;
 constexpr uint32_t kGlNearestMipmapNearest = 0x2700, kGlLinearMipmapNearest = 0x2701,
                    kGlNearestMipmapLinear = 0x2702, kGlLinearMipmapLinear = 0x2703;
 constexpr uint32_t kGlRepeat = 0x2901, kGlClampToEdge = 0x812F, kGlMirroredRepeat = 0x8370;
+constexpr uint32_t kGlTexture2D = 0x0DE1, kGlTexture3D = 0x806F, kGlTextureCubeMap = 0x8513,
+                   kGlTexture2DArray = 0x8C1A;
+constexpr uint32_t kGlNone = 0, kGlCompareRefToTexture = 0x884E;
+constexpr uint32_t kGlNever = 0x0200, kGlAlways = 0x0207;  // the 8 functions are 0x0200..0x0207
+// Pixel formats and types (ES 3.0 §3.7.1 tables 3.2, 3.3).
+constexpr uint32_t kGlRgba = 0x1908, kGlRgb = 0x1907, kGlLuminance = 0x1909,
+                   kGlLuminanceAlpha = 0x190A, kGlAlpha = 0x1906, kGlRgbaInteger = 0x8D99,
+                   kGlDepthComponent = 0x1902;
+constexpr uint32_t kGlUnsignedByte = 0x1401, kGlByte = 0x1400, kGlHalfFloat = 0x140B,
+                   kGlFloat = 0x1406, kGlInt = 0x1404, kGlUnsignedInt = 0x1405;
+// Sized internal formats (ES 3.0 table 3.13).
+constexpr uint32_t kGlRgba8 = 0x8058, kGlRgb8 = 0x8051, kGlSrgb8Alpha8 = 0x8C43,
+                   kGlRgba16f = 0x881A, kGlRgba32f = 0x8814, kGlRgba8i = 0x8D8E,
+                   kGlRgba8ui = 0x8D7C, kGlRgba32i = 0x8D82, kGlRgba32ui = 0x8D70,
+                   kGlDepthComponent32f = 0x8CAC;
 
 constexpr uint64_t kMaxPixels = uint64_t{1} << 24;  // 4096 x 4096
 constexpr uint64_t kMaxVertices = uint64_t{1} << 24;
 constexpr int kMaxTextureUnits = 32;  // GL ES 3.0 minimum is 32 combined
 constexpr int kMaxRepeat = 1'000'000;
 constexpr size_t kStringAllowance = size_t{4} << 20;  // renderer string, error and info logs
+constexpr int kMaxTextureLevels = 15;                 // a full chain of a 16384 side
+// 3D depth / array layers: desktop GL 4.5 and ES 3.0 require at least 2048 / 256; the worker
+// checks the driver's own limits (GL_MAX_3D_TEXTURE_SIZE, GL_MAX_ARRAY_TEXTURE_LAYERS).
+constexpr int kMaxTextureDepth = 2048;
+constexpr uint64_t kMaxTextureBytes = uint64_t{1} << 30;  // per texture, all levels
 
 class Writer {
  public:
@@ -232,6 +252,137 @@ std::string hex(uint32_t v) {
   return buf;
 }
 
+std::string name_or_hex(uint32_t v) {
+  const char* name = texture_enum_name(v);
+  return name ? std::string(name) : hex(v);
+}
+
+// The (internal format, format, type) triples the worker uploads: ES 2.0's unsized formats with
+// UNSIGNED_BYTE (ES 3.0 table 3.3), and the sized formats of interp/texture_format.h with the
+// format/type pairs ES 3.0 table 3.2 allows for them.
+struct FormatTriple {
+  uint32_t internal_format, format, type;
+};
+constexpr FormatTriple kFormatTriples[] = {
+    {kGlRgba, kGlRgba, kGlUnsignedByte},
+    {kGlRgb, kGlRgb, kGlUnsignedByte},
+    {kGlLuminance, kGlLuminance, kGlUnsignedByte},
+    {kGlLuminanceAlpha, kGlLuminanceAlpha, kGlUnsignedByte},
+    {kGlAlpha, kGlAlpha, kGlUnsignedByte},
+    {kGlRgba8, kGlRgba, kGlUnsignedByte},
+    {kGlRgb8, kGlRgb, kGlUnsignedByte},
+    {kGlSrgb8Alpha8, kGlRgba, kGlUnsignedByte},
+    {kGlRgba16f, kGlRgba, kGlHalfFloat},
+    {kGlRgba16f, kGlRgba, kGlFloat},
+    {kGlRgba32f, kGlRgba, kGlFloat},
+    {kGlRgba8i, kGlRgbaInteger, kGlByte},
+    {kGlRgba8ui, kGlRgbaInteger, kGlUnsignedByte},
+    {kGlRgba32i, kGlRgbaInteger, kGlInt},
+    {kGlRgba32ui, kGlRgbaInteger, kGlUnsignedInt},
+    {kGlDepthComponent32f, kGlDepthComponent, kGlFloat},
+};
+
+bool is_known_internal_format(uint32_t f) {
+  return std::ranges::any_of(kFormatTriples,
+                             [f](const FormatTriple& t) { return t.internal_format == f; });
+}
+
+bool is_compare_func(uint32_t f) { return f >= kGlNever && f <= kGlAlways; }
+
+// Everything the worker assumes about one texture; `what` names it in the message.
+std::string texture_problem(const GlTexture& t, const std::string& what) {
+  const bool cube = t.target == kGlTextureCubeMap;
+  const bool layered = t.target == kGlTexture3D || t.target == kGlTexture2DArray;
+  if (t.target != kGlTexture2D && !cube && !layered) {
+    return what + ": unknown target " + hex(t.target) +
+           " (GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP or GL_TEXTURE_2D_ARRAY)";
+  }
+  if (!is_known_internal_format(t.internal_format)) {
+    return what + ": unknown internal format " + hex(t.internal_format);
+  }
+  const bool triple_ok = std::ranges::any_of(kFormatTriples, [&t](const FormatTriple& f) {
+    return f.internal_format == t.internal_format && f.format == t.format && f.type == t.type;
+  });
+  if (!triple_ok) {
+    return what + ": internal format " + name_or_hex(t.internal_format) + " cannot be given as " +
+           name_or_hex(t.format) + " / " + name_or_hex(t.type) + " (ES 3.0 tables 3.2, 3.3)";
+  }
+  const int texel = texel_bytes(t.format, t.type);  // > 0: every triple above has a size
+  if (t.levels.empty()) return what + ": no levels";
+  if (t.levels.size() > size_t{kMaxTextureLevels}) {
+    return what + ": " + std::to_string(t.levels.size()) + " levels, at most " +
+           std::to_string(kMaxTextureLevels);
+  }
+  uint64_t total = 0;
+  for (size_t l = 0; l < t.levels.size(); ++l) {
+    const GlTexture::Level& level = t.levels[l];
+    const std::string where = what + ": level " + std::to_string(l);
+    if (level.width < 1 || level.height < 1 || level.width > kMaxImageSide ||
+        level.height > kMaxImageSide) {
+      return where + " size " + std::to_string(level.width) + "x" + std::to_string(level.height) +
+             " out of range (1.." + std::to_string(kMaxImageSide) + ")";
+    }
+    if (cube) {
+      if (level.depth != 6) {
+        return where + " has depth " + std::to_string(level.depth) +
+               ", a cube map level has 6 faces";
+      }
+      if (level.width != level.height) {
+        return where + " faces are " + std::to_string(level.width) + "x" +
+               std::to_string(level.height) + ", cube map faces are square";
+      }
+    } else if (layered) {
+      if (level.depth < 1 || level.depth > kMaxTextureDepth) {
+        return where + " depth " + std::to_string(level.depth) + " out of range (1.." +
+               std::to_string(kMaxTextureDepth) + ")";
+      }
+    } else if (level.depth != 1) {
+      return where + " has depth " + std::to_string(level.depth) + ", a 2D texture has 1";
+    }
+    const uint64_t expected =
+        uint64_t(level.width) * uint64_t(level.height) * uint64_t(level.depth) * uint64_t(texel);
+    if (level.data.size() != expected) {
+      return where + " has " + std::to_string(level.data.size()) + " bytes, expected " +
+             std::to_string(expected) + " (" + std::to_string(level.width) + "x" +
+             std::to_string(level.height) + "x" + std::to_string(level.depth) + " texels of " +
+             std::to_string(texel) + " bytes, " + name_or_hex(t.format) + " / " +
+             name_or_hex(t.type) + ")";
+    }
+    total += expected;
+  }
+  if (total > kMaxTextureBytes) {
+    return what + ": " + std::to_string(total) + " bytes of texels, more than the limit of " +
+           std::to_string(kMaxTextureBytes);
+  }
+  if (!is_min_filter(t.min_filter)) return what + ": bad min filter " + hex(t.min_filter);
+  if (t.mag_filter != kGlNearest && t.mag_filter != kGlLinear) {
+    return what + ": bad mag filter " + hex(t.mag_filter);
+  }
+  for (const uint32_t wrap : {t.wrap_s, t.wrap_t, t.wrap_r}) {
+    if (!is_wrap(wrap)) return what + ": bad wrap mode " + hex(wrap);
+  }
+  // GL takes any float for the LOD clamps (ES 3.0 §3.8.7); NaN would make the clamp undefined.
+  if (std::isnan(t.min_lod) || std::isnan(t.max_lod)) return what + ": min/max lod is NaN";
+  // Negative levels are GL_INVALID_VALUE (ES 3.0 §3.8.7); a base above the last level given
+  // is legal and makes the texture incomplete, which scenes may want to test.
+  if (t.base_level < 0 || t.max_level < 0) {
+    return what + ": base level " + std::to_string(t.base_level) + " / max level " +
+           std::to_string(t.max_level) + " must not be negative";
+  }
+  if (t.compare_mode != kGlNone && t.compare_mode != kGlCompareRefToTexture) {
+    return what + ": bad compare mode " + hex(t.compare_mode) +
+           " (GL_NONE or GL_COMPARE_REF_TO_TEXTURE)";
+  }
+  if (!is_compare_func(t.compare_func)) return what + ": bad compare func " + hex(t.compare_func);
+  // ES 3.0 §3.8.16: a comparison only exists for depth formats; on others a shadow sampler's
+  // result is undefined, which is nothing an oracle should be asked for.
+  if (t.compare_mode == kGlCompareRefToTexture && t.format != kGlDepthComponent) {
+    return what + ": compare mode on " + name_or_hex(t.internal_format) +
+           ", which is not a depth format";
+  }
+  return {};
+}
+
 }  // namespace
 
 std::vector<uint8_t> encode_request(const GlRenderRequest& r) {
@@ -245,6 +396,7 @@ std::vector<uint8_t> encode_request(const GlRenderRequest& r) {
   for (float c : r.clear_color) out.f32(c);
   out.boolean(r.depth_test);
   out.u8(static_cast<uint8_t>(r.cull));
+  out.boolean(r.seamless_cube);
   out.u32(r.topology);
   out.u32(r.vertex_count);
   out.array(r.indices);
@@ -262,14 +414,26 @@ std::vector<uint8_t> encode_request(const GlRenderRequest& r) {
   out.u32(static_cast<uint32_t>(r.textures.size()));
   for (const GlTexture& t : r.textures) {
     out.i32(t.unit);
+    out.u32(t.target);
+    out.u32(t.internal_format);
+    out.u32(t.format);
+    out.u32(t.type);
     out.u32(t.min_filter);
     out.u32(t.mag_filter);
     out.u32(t.wrap_s);
     out.u32(t.wrap_t);
+    out.u32(t.wrap_r);
+    out.f32(t.min_lod);
+    out.f32(t.max_lod);
+    out.i32(t.base_level);
+    out.i32(t.max_level);
+    out.u32(t.compare_mode);
+    out.u32(t.compare_func);
     out.u32(static_cast<uint32_t>(t.levels.size()));
     for (const GlTexture::Level& level : t.levels) {
       out.i32(level.width);
       out.i32(level.height);
+      out.i32(level.depth);
       out.array(level.data);
     }
   }
@@ -291,6 +455,7 @@ std::string decode_request(std::span<const uint8_t> bytes, GlRenderRequest& r) {
   const uint8_t cull = in.u8("cull");
   if (cull > static_cast<uint8_t>(GlRenderRequest::Cull::kFront)) in.fail("bad cull mode");
   r.cull = static_cast<GlRenderRequest::Cull>(cull);
+  r.seamless_cube = in.boolean("seamless cube");
   r.topology = in.u32("topology");
   r.vertex_count = in.u32("vertex count");
   r.indices = in.array<uint32_t>("indices");
@@ -307,17 +472,29 @@ std::string decode_request(std::span<const uint8_t> bytes, GlRenderRequest& r) {
     u.name = in.string("uniform name");
     u.values = in.array<double>("uniform values");
   }
-  r.textures.resize(in.count("textures", 4 * 6));
+  r.textures.resize(in.count("textures", 4 * 17));
   for (GlTexture& t : r.textures) {
     t.unit = in.i32("texture unit");
+    t.target = in.u32("texture target");
+    t.internal_format = in.u32("internal format");
+    t.format = in.u32("texel format");
+    t.type = in.u32("texel type");
     t.min_filter = in.u32("min filter");
     t.mag_filter = in.u32("mag filter");
     t.wrap_s = in.u32("wrap s");
     t.wrap_t = in.u32("wrap t");
-    t.levels.resize(in.count("texture levels", 4 * 3));
+    t.wrap_r = in.u32("wrap r");
+    t.min_lod = in.f32("min lod");
+    t.max_lod = in.f32("max lod");
+    t.base_level = in.i32("base level");
+    t.max_level = in.i32("max level");
+    t.compare_mode = in.u32("compare mode");
+    t.compare_func = in.u32("compare func");
+    t.levels.resize(in.count("texture levels", 4 * 4));
     for (GlTexture::Level& level : t.levels) {
       level.width = in.i32("level width");
       level.height = in.i32("level height");
+      level.depth = in.i32("level depth");
       level.data = in.array<uint8_t>("level texels");
     }
   }
@@ -426,31 +603,92 @@ std::string validate_request(const GlRenderRequest& r) {
     if (t.unit < 0 || t.unit >= kMaxTextureUnits) {
       return what + ": unit out of range (0.." + std::to_string(kMaxTextureUnits - 1) + ")";
     }
+    // One texture per unit: GL would allow one per target on a unit, but a program may not
+    // sample two targets through one unit (ES 3.0 §2.11.7), so a second one is a scene error.
     if (!units.insert(t.unit).second) return what + ": unit used twice";
-    if (t.levels.empty()) return what + ": no levels";
-    if (t.levels.size() > 15) return what + ": more than 15 levels";
-    for (size_t l = 0; l < t.levels.size(); ++l) {
-      const GlTexture::Level& level = t.levels[l];
-      if (level.width < 1 || level.height < 1 || level.width > kMaxImageSide ||
-          level.height > kMaxImageSide) {
-        return what + ": level " + std::to_string(l) + " size " + std::to_string(level.width) +
-               "x" + std::to_string(level.height) + " out of range";
-      }
-      const uint64_t expected = uint64_t(level.width) * uint64_t(level.height) * 4;
-      if (level.data.size() != expected) {
-        return what + ": level " + std::to_string(l) + " has " +
-               std::to_string(level.data.size()) + " bytes, expected " + std::to_string(expected);
-      }
-    }
-    if (!is_min_filter(t.min_filter)) return what + ": bad min filter " + hex(t.min_filter);
-    if (t.mag_filter != kGlNearest && t.mag_filter != kGlLinear) {
-      return what + ": bad mag filter " + hex(t.mag_filter);
-    }
-    if (!is_wrap(t.wrap_s) || !is_wrap(t.wrap_t)) {
-      return what + ": bad wrap mode " + hex(is_wrap(t.wrap_s) ? t.wrap_t : t.wrap_s);
+    if (std::string problem = texture_problem(t, what + " (" + name_or_hex(t.target) + ")");
+        !problem.empty()) {
+      return problem;
     }
   }
   return {};
+}
+
+int texel_bytes(uint32_t format, uint32_t type) {
+  int components = 0;
+  switch (format) {
+    case kGlRgba:
+    case kGlRgbaInteger: components = 4; break;
+    case kGlRgb: components = 3; break;
+    case kGlLuminanceAlpha: components = 2; break;
+    case kGlLuminance:
+    case kGlAlpha:
+    case kGlDepthComponent: components = 1; break;
+    default: return 0;
+  }
+  switch (type) {
+    case kGlUnsignedByte:
+    case kGlByte: return components;
+    case kGlHalfFloat: return components * 2;
+    case kGlFloat:
+    case kGlInt:
+    case kGlUnsignedInt: return components * 4;
+    default: return 0;
+  }
+}
+
+const char* texture_enum_name(uint32_t value) {
+  switch (value) {
+    case kGlTexture2D: return "GL_TEXTURE_2D";
+    case kGlTexture3D: return "GL_TEXTURE_3D";
+    case kGlTextureCubeMap: return "GL_TEXTURE_CUBE_MAP";
+    case kGlTexture2DArray: return "GL_TEXTURE_2D_ARRAY";
+    case kGlRgba: return "GL_RGBA";
+    case kGlRgb: return "GL_RGB";
+    case kGlLuminance: return "GL_LUMINANCE";
+    case kGlLuminanceAlpha: return "GL_LUMINANCE_ALPHA";
+    case kGlAlpha: return "GL_ALPHA";
+    case kGlRgbaInteger: return "GL_RGBA_INTEGER";
+    case kGlDepthComponent: return "GL_DEPTH_COMPONENT";
+    case kGlUnsignedByte: return "GL_UNSIGNED_BYTE";
+    case kGlByte: return "GL_BYTE";
+    case kGlHalfFloat: return "GL_HALF_FLOAT";
+    case kGlFloat: return "GL_FLOAT";
+    case kGlInt: return "GL_INT";
+    case kGlUnsignedInt: return "GL_UNSIGNED_INT";
+    case kGlRgba8: return "GL_RGBA8";
+    case kGlRgb8: return "GL_RGB8";
+    case kGlSrgb8Alpha8: return "GL_SRGB8_ALPHA8";
+    case kGlRgba16f: return "GL_RGBA16F";
+    case kGlRgba32f: return "GL_RGBA32F";
+    case kGlRgba8i: return "GL_RGBA8I";
+    case kGlRgba8ui: return "GL_RGBA8UI";
+    case kGlRgba32i: return "GL_RGBA32I";
+    case kGlRgba32ui: return "GL_RGBA32UI";
+    case kGlDepthComponent32f: return "GL_DEPTH_COMPONENT32F";
+    default: return nullptr;
+  }
+}
+
+size_t frame_length(std::span<const uint8_t> received, uint32_t magic, uint64_t max_bytes,
+                    std::string& error) {
+  if (received.size() < kHeaderBytes) return 0;
+  Reader in(received.first(kHeaderBytes));
+  const uint32_t got_magic = in.u32("magic");
+  const uint32_t version = in.u32("version");
+  const uint64_t payload = in.u64("payload size");
+  if (got_magic != magic) {
+    error = "bad magic " + hex(got_magic);
+  } else if (version != kProtocolVersion) {
+    error = "protocol version " + std::to_string(version) + ", expected " +
+            std::to_string(kProtocolVersion);
+  } else if (payload > max_bytes - std::min<uint64_t>(max_bytes, kHeaderBytes)) {
+    error = "header announces " + std::to_string(payload) + " payload bytes, more than the " +
+            std::to_string(max_bytes) + " allowed";
+  } else {
+    return kHeaderBytes + static_cast<size_t>(payload);
+  }
+  return 0;
 }
 
 size_t max_result_bytes(const GlRenderRequest& request) {

@@ -87,6 +87,16 @@ std::string build_program(const GlRenderRequest& request, GLuint& program) {
   const std::string fs_name =
       request.fragment_name.empty() ? "<fragment shader>" : request.fragment_name;
   GLuint vs = 0, fs = 0;
+  // The worker serves many requests in one context: the shaders go when this returns (once
+  // attached, GL keeps them until the program is deleted; glDeleteShader(0) is ignored).
+  struct DeleteShaders {
+    GLuint& vs;
+    GLuint& fs;
+    ~DeleteShaders() {
+      glDeleteShader(vs);
+      glDeleteShader(fs);
+    }
+  } delete_shaders{vs, fs};
   // Both stages are compiled before reporting, so one message covers both broken files.
   std::string error = compile(GL_VERTEX_SHADER, request.vertex_source, vs_name, vs);
   const std::string fs_error = compile(GL_FRAGMENT_SHADER, request.fragment_source, fs_name, fs);

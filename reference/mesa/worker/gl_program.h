@@ -15,8 +15,9 @@ namespace fragcheck::reference::mesa {
 /// 1.00 too, and the #line keeps Mesa's line numbers equal to the user's.
 std::string with_version_line(const std::string& source);
 
-/// Compiles both stages and links them into `program`. On failure returns the message: Mesa's
-/// info log with each line prefixed by the shader's file name.
+/// Compiles both stages and links them into `program` (set whenever a program was created, also
+/// when linking failed: the caller deletes it). The shader objects are deleted before returning.
+/// On failure returns the message: Mesa's info log with each line prefixed by the file name.
 std::string build_program(const GlRenderRequest& request, GLuint& program);
 
 /// Sets each request uniform on the current program, converted to the type GL reports for it.
