@@ -307,6 +307,10 @@ std::string texture_problem(const GlTexture& t, const std::string& what) {
     return what + ": internal format " + name_or_hex(t.internal_format) + " cannot be given as " +
            name_or_hex(t.format) + " / " + name_or_hex(t.type) + " (ES 3.0 tables 3.2, 3.3)";
   }
+  // ES 3.0 §3.8.3: depth formats exist for 2D, 2D array and cube map textures only.
+  if (t.format == kGlDepthComponent && t.target == kGlTexture3D) {
+    return what + ": a depth format cannot be a GL_TEXTURE_3D (ES 3.0 §3.8.3)";
+  }
   const int texel = texel_bytes(t.format, t.type);  // > 0: every triple above has a size
   if (t.levels.empty()) return what + ": no levels";
   if (t.levels.size() > size_t{kMaxTextureLevels}) {
