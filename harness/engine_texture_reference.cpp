@@ -6,6 +6,7 @@
 // coordinates and differ only in sampling arithmetic; pixels on an exact filter, level or texel
 // boundary can still round to the other side, and judge_against_reference asks the lookup
 // verifier about them.
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -267,6 +268,11 @@ class Evaluator {
         if (r.when_slot < 0 || uint32_t(l.when->component) >= slots_.sizes[size_t(r.when_slot)])
           throw std::invalid_argument("condition input '" + l.when->input + "' was not captured");
       }
+      if (l.has_coord_add) {
+        const size_t n = l.proj ? size_t(l.proj) : size_t(dims);
+        std::vector<double> add = resolve(prepared, l.coord_add, n, "coord_add");
+        for (size_t k = 0; k < n; ++k) r.add[k] = float(add[k]);
+      }
       if (l.lod == TextureLookup::Lod::kBias) r.bias = resolve(prepared, l.bias, 1, "bias")[0];
       if (l.lod == TextureLookup::Lod::kLod) r.lod = resolve(prepared, l.lod_value, 1, "lod")[0];
       if (l.lod == TextureLookup::Lod::kGrad) {
@@ -297,8 +303,11 @@ class Evaluator {
 
   /// The coordinate lookup `i` uses at a pixel (projected in double when proj).
   glm::dvec3 coord(size_t i, int x, int y) const {
-    const float* c = capture_.at(x, y) + capture_.offsets[size_t(resolved_[i].coord_slot)];
+    const float* in = capture_.at(x, y) + capture_.offsets[size_t(resolved_[i].coord_slot)];
     const TextureLookup& l = spec_.lookups[i];
+    float c[4] = {0, 0, 0, 0};
+    for (uint32_t k = 0; k < std::min<uint32_t>(4, slots_.sizes[size_t(resolved_[i].coord_slot)]); ++k)
+      c[k] = in[k] + resolved_[i].add[k];  // fp32, as the shader adds
     glm::dvec3 p(c[0], c[1], spec_.target == interp::TextureTarget::k2D ? 0.0 : double(c[2]));
     if (l.proj) {
       double q = c[l.proj - 1];
@@ -397,6 +406,7 @@ class Evaluator {
  private:
   struct Resolved {
     int coord_slot = -1, when_slot = -1;
+    std::array<float, 4> add{0, 0, 0, 0};
     double bias = 0, lod = 0;
     glm::dvec3 dx{0.0}, dy{0.0};
   };

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -72,7 +73,7 @@ bool parse_lookup(const json& j, const std::string& field, TextureLookup* out, s
     *error = field + " must be an object";
     return false;
   }
-  static const char* known[] = {"coord", "proj", "function", "bias", "lod", "dPdx", "dPdy", "offset", "when"};
+  static const char* known[] = {"coord", "coord_add", "proj", "function", "bias", "lod", "dPdx", "dPdy", "offset", "when"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : known) ok |= it.key() == k;
@@ -92,6 +93,10 @@ bool parse_lookup(const json& j, const std::string& field, TextureLookup* out, s
       return false;
     }
     out->proj = j["proj"].get<int>();
+  }
+  if (j.contains("coord_add")) {
+    out->has_coord_add = true;
+    if (!parse_value(j["coord_add"], field + ".coord_add", &out->coord_add, error)) return false;
   }
   std::string fn = j.value("function", "implicit");
   if (fn == "implicit") out->lod = TextureLookup::Lod::kImplicit;
@@ -287,7 +292,7 @@ bool expand_texture_case_file(const std::string& path, std::vector<TextureCase>*
     return fail("a texture case file is an object with \"texture_case\" and \"scene\" (and optional \"variants\")");
   for (auto it = root.begin(); it != root.end(); ++it)
     if (it.key() != "texture_case" && it.key() != "scene" && it.key() != "variants" && it.key() != "exclude" &&
-        it.key() != "comment")
+        it.key() != "rules" && it.key() != "comment")
       return fail("unknown top-level field '" + it.key() + "'");
   std::vector<Dimension> dims;
   if (root.contains("variants")) {
@@ -308,6 +313,13 @@ bool expand_texture_case_file(const std::string& path, std::vector<TextureCase>*
   }
   ordered_json exclude = root.value("exclude", ordered_json::array());
   if (!exclude.is_array()) return fail("exclude must be an array of {dimension: value} objects");
+  // Overrides for some combinations only: [{"match": {dimension: value or [values]}, "set": {...}}],
+  // applied after the dimensions' own overrides, in order.
+  ordered_json rules = root.value("rules", ordered_json::array());
+  if (!rules.is_array()) return fail("rules must be an array of {\"match\": {...}, \"set\": {...}}");
+  for (const ordered_json& r : rules)
+    if (!r.is_object() || !r.contains("match") || !r["match"].is_object() || !r.contains("set") || !r["set"].is_object())
+      return fail("each rule needs \"match\" ({dimension: value or [values]}) and \"set\" (overrides)");
 
   // Odometer over the dimensions, the last one fastest, as the names read.
   std::vector<size_t> idx(dims.size(), 0);
@@ -326,6 +338,14 @@ bool expand_texture_case_file(const std::string& path, std::vector<TextureCase>*
           std::string full = p.rfind("texture_case.", 0) == 0 ? p : "scene." + p;
           if (!set_dotted(&whole, full, json::parse(o.value().dump()), &why))
             return fail("variants." + dims[d].name + "." + picks[d].second + ": " + why);
+        }
+      }
+      for (const ordered_json& r : rules) {
+        if (!excluded(ordered_json::array({r["match"]}), picks)) continue;
+        for (auto o = r["set"].begin(); o != r["set"].end(); ++o) {
+          std::string p = o.key(), why;
+          std::string full = p.rfind("texture_case.", 0) == 0 ? p : "scene." + p;
+          if (!set_dotted(&whole, full, json::parse(o.value().dump()), &why)) return fail("rules: " + why);
         }
       }
       TextureCase c;
@@ -416,10 +436,15 @@ TextureCaseRow run_case(const TextureCase& c, const TextureRunOptions& opts, std
   if (row.reference.compared == 0) return fail("no pixel compared with the reference (nothing drawn?)");
 
   Tolerance tol;  // one RGBA8 step, all four channels
-  for (MesaEngine& m : mesa) {
+  // The Mesa engines render at the same time, each in its own worker process.
+  std::vector<std::future<EngineRun>> runs;
+  for (MesaEngine& m : mesa)
+    runs.push_back(std::async(std::launch::async, [&m, &scene, &prepared] { return run_gl(*m.renderer, scene, prepared); }));
+  for (size_t e = 0; e < mesa.size(); ++e) {
+    MesaEngine& m = mesa[e];
     EngineAgreement a;
     a.engine = m.name;
-    EngineRun r = run_gl(*m.renderer, scene, prepared);
+    EngineRun r = runs[e].get();
     ++m.ran;
     if (!r.ok) {
       ++m.failed;

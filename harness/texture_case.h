@@ -45,6 +45,8 @@ struct TextureLookup {
   enum class Lod { kImplicit, kBias, kLod, kGrad };
   std::string coord;  // fragment input holding the coordinate
   int proj = 0;       // 0, or 3 / 4: a projective lookup dividing by the 3rd / 4th component
+  bool has_coord_add = false;
+  LookupValue coord_add;  // the shader passes coord + this (added in fp32, as the shader does)
   Lod lod = Lod::kImplicit;
   LookupValue bias, lod_value, dpdx, dpdy;
   bool has_offset = false;
