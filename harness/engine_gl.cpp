@@ -27,6 +27,62 @@ uint32_t gl_wrap(interp::Wrap w) {
   return 0x2901;
 }
 
+uint32_t gl_target(interp::TextureTarget t) {
+  switch (t) {
+    case interp::TextureTarget::k2D: return 0x0DE1;       // GL_TEXTURE_2D
+    case interp::TextureTarget::k3D: return 0x806F;       // GL_TEXTURE_3D
+    case interp::TextureTarget::kCube: return 0x8513;     // GL_TEXTURE_CUBE_MAP
+    case interp::TextureTarget::k2DArray: return 0x8C1A;  // GL_TEXTURE_2D_ARRAY
+  }
+  return 0x0DE1;
+}
+
+uint32_t gl_compare_func(interp::CompareFunc f) {
+  switch (f) {
+    case interp::CompareFunc::kLequal: return 0x0203;
+    case interp::CompareFunc::kGequal: return 0x0206;
+    case interp::CompareFunc::kLess: return 0x0201;
+    case interp::CompareFunc::kGreater: return 0x0204;
+    case interp::CompareFunc::kEqual: return 0x0202;
+    case interp::CompareFunc::kNotequal: return 0x0205;
+    case interp::CompareFunc::kAlways: return 0x0207;
+    case interp::CompareFunc::kNever: return 0x0200;
+  }
+  return 0x0203;
+}
+
+/// internal_format / format / type for glTexImage*. An ES 2.0 scene uses ES 2.0's unsized
+/// internal formats for the 8-bit formats (ES 2.0 §3.7.1 table 3.3: internal format = format);
+/// otherwise the ES 3.0 sized ones (ES 3.0 §3.8.3 table 3.2). LUMINANCE, LUMINANCE_ALPHA and
+/// ALPHA have no sized form in ES 3.0 and stay unsized (the worker's context is desktop GL,
+/// where LUMINANCE8 and friends exist only in the compatibility profile).
+void gl_format(interp::TexelFormat f, interp::Api api, reference::GlTexture* g) {
+  constexpr uint32_t kRgba = 0x1908, kRgb = 0x1907, kLum = 0x1909, kLumAlpha = 0x190A, kAlpha = 0x1906;
+  constexpr uint32_t kUByte = 0x1401, kByte = 0x1400, kHalf = 0x140B, kFloat = 0x1406, kInt = 0x1404, kUInt = 0x1405;
+  constexpr uint32_t kRgbaInteger = 0x8D99, kDepth = 0x1902;
+  const bool es2 = api == interp::Api::kGles2;
+  auto set = [&](uint32_t internal, uint32_t format, uint32_t type) {
+    g->internal_format = internal;
+    g->format = format;
+    g->type = type;
+  };
+  switch (f) {
+    case interp::TexelFormat::kRgba8: set(es2 ? kRgba : 0x8058 /*GL_RGBA8*/, kRgba, kUByte); break;
+    case interp::TexelFormat::kRgb8: set(es2 ? kRgb : 0x8051 /*GL_RGB8*/, kRgb, kUByte); break;
+    case interp::TexelFormat::kLuminance8: set(kLum, kLum, kUByte); break;
+    case interp::TexelFormat::kLuminanceAlpha8: set(kLumAlpha, kLumAlpha, kUByte); break;
+    case interp::TexelFormat::kAlpha8: set(kAlpha, kAlpha, kUByte); break;
+    case interp::TexelFormat::kSrgb8Alpha8: set(0x8C43 /*GL_SRGB8_ALPHA8*/, kRgba, kUByte); break;
+    case interp::TexelFormat::kRgba16f: set(0x881A /*GL_RGBA16F*/, kRgba, kHalf); break;
+    case interp::TexelFormat::kRgba32f: set(0x8814 /*GL_RGBA32F*/, kRgba, kFloat); break;
+    case interp::TexelFormat::kRgba8i: set(0x8D8E /*GL_RGBA8I*/, kRgbaInteger, kByte); break;
+    case interp::TexelFormat::kRgba8ui: set(0x8D7C /*GL_RGBA8UI*/, kRgbaInteger, kUByte); break;
+    case interp::TexelFormat::kRgba32i: set(0x8D82 /*GL_RGBA32I*/, kRgbaInteger, kInt); break;
+    case interp::TexelFormat::kRgba32ui: set(0x8D70 /*GL_RGBA32UI*/, kRgbaInteger, kUInt); break;
+    case interp::TexelFormat::kDepth32f: set(0x8CAC /*GL_DEPTH_COMPONENT32F*/, kDepth, kFloat); break;
+  }
+}
+
 }  // namespace
 
 reference::GlRenderRequest gl_request(const Scene& scene, const PreparedScene& prepared) {
@@ -53,14 +109,21 @@ reference::GlRenderRequest gl_request(const Scene& scene, const PreparedScene& p
   for (const PreparedTexture& t : prepared.textures) {
     reference::GlTexture g;
     g.unit = t.unit;
-    // Every level explicitly: a full chain down to 1x1 is complete with GL's default
-    // BASE_LEVEL 0 / MAX_LEVEL 1000, so the worker needs no other texture state.
-    g.levels.push_back({t.image.width, t.image.height, t.image.rgba8, 1});
-    for (const Image8& m : t.mips) g.levels.push_back({m.width, m.height, m.rgba8});
+    g.target = gl_target(t.target);
+    gl_format(t.format, prepared.api, &g);
+    // Every level explicitly, exactly the texels the interpreter samples; GL never generates.
+    for (const PreparedLevel& l : t.levels) g.levels.push_back({l.width, l.height, l.data, l.depth});
     g.min_filter = gl_filter(t.state.min_filter);
     g.mag_filter = gl_filter(t.state.mag_filter);
     g.wrap_s = gl_wrap(t.state.wrap_s);
     g.wrap_t = gl_wrap(t.state.wrap_t);
+    g.wrap_r = gl_wrap(t.state.wrap_r);
+    g.min_lod = t.state.min_lod;
+    g.max_lod = t.state.max_lod;
+    g.base_level = t.state.base_level;
+    g.max_level = t.state.max_level;
+    g.compare_mode = t.state.compare ? 0x884E /*GL_COMPARE_REF_TO_TEXTURE*/ : 0 /*GL_NONE*/;
+    g.compare_func = gl_compare_func(t.state.compare_func);
     r.textures.push_back(std::move(g));
     r.uniforms.push_back({t.sampler, {double(t.unit)}});
   }
@@ -70,18 +133,6 @@ reference::GlRenderRequest gl_request(const Scene& scene, const PreparedScene& p
 EngineRun run_gl(reference::GlRenderer& renderer, const Scene& scene, const PreparedScene& prepared) {
   EngineRun run;
   run.name = renderer.name();
-  // The GL request (reference/gl_renderer.h) has no LOD range or base/max level yet: rather
-  // than compare against a GL that samples other levels, refuse such scenes here.
-  for (const PreparedTexture& t : prepared.textures) {
-    const interp::SamplerState d;
-    if (t.state.min_lod != d.min_lod || t.state.max_lod != d.max_lod || t.state.base_level != d.base_level ||
-        t.state.max_level != d.max_level) {
-      run.error = "sampler '" + t.sampler +
-                  "': min_lod/max_lod/base_level/max_level are not passed to GL engines yet; only the "
-                  "interpreter draws this scene";
-      return run;
-    }
-  }
   reference::GlRenderResult res = renderer.render(gl_request(scene, prepared));
   run.detail = res.renderer;
   run.setup_ms = res.setup_ms;

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "harness/engines.h"
+#include "interp/texture_mipmap.h"
 #include "reference/phong/phong.h"
 #include "reference/phong/raycast.h"
 
@@ -35,6 +36,20 @@ reference::Wrap ref_wrap(interp::Wrap w) {
   return reference::Wrap::kRepeat;
 }
 
+/// The oracle's name for a colour format (texture_needs_lod has refused the others).
+reference::Format ref_format(interp::TexelFormat f) {
+  switch (f) {
+    case interp::TexelFormat::kRgb8: return reference::Format::kRgb8;
+    case interp::TexelFormat::kLuminance8: return reference::Format::kLuminance8;
+    case interp::TexelFormat::kLuminanceAlpha8: return reference::Format::kLuminanceAlpha8;
+    case interp::TexelFormat::kAlpha8: return reference::Format::kAlpha8;
+    case interp::TexelFormat::kSrgb8Alpha8: return reference::Format::kSrgb8Alpha8;
+    case interp::TexelFormat::kRgba16f: return reference::Format::kRgba16f;
+    case interp::TexelFormat::kRgba32f: return reference::Format::kRgba32f;
+    default: return reference::Format::kRgba8;
+  }
+}
+
 /// The scene's lighting as the oracle's model; `to_space` moves lights into the space the
 /// shader's inputs are in (the view matrix for eye space, the identity for world space).
 /// `texture` must outlive the model.
@@ -49,10 +64,24 @@ reference::PhongModel phong_model(const Scene& scene, const PreparedScene& prepa
   m.material.shininess = mat.shininess;
   m.material.alpha = mat.alpha;
   if (const PreparedTexture* t = mat.diffuse_texture.empty() ? nullptr : prepared.texture(mat.diffuse_texture)) {
+    // Level 0 only: texture_needs_lod refuses scenes whose lookups would need another level.
+    const PreparedLevel& l0 = t->levels.at(0);
     reference::TextureLevel level;
-    level.width = t->image.width;
-    level.height = t->image.height;
-    level.rgba8 = t->image.rgba8;
+    level.width = l0.width;
+    level.height = l0.height;
+    level.depth = l0.depth;
+    level.format = ref_format(t->format);
+    const interp::TexelFormatInfo& fi = interp::format_info(t->format);
+    if (fi.is_float_storage) {
+      // The oracle reads float formats as floats: binary16 decoded exactly.
+      size_t n = size_t(l0.width) * l0.height * l0.depth * size_t(fi.components);
+      level.floats.resize(n);
+      for (size_t i = 0; i < n; ++i)
+        level.floats[i] = float(interp::load_component(t->format, &l0.data[(i / size_t(fi.components)) * size_t(fi.bytes_per_texel())],
+                                                       int(i % size_t(fi.components))));
+    } else {
+      level.rgba8 = l0.data;
+    }
     texture->levels = {std::move(level)};
     m.material.diffuse_texture = texture;
     m.material.diffuse_sampler = {ref_filter(t->state.min_filter), ref_filter(t->state.mag_filter),
@@ -103,6 +132,13 @@ bool texture_needs_lod(const Scene& scene, const PreparedScene& prepared, std::s
   if (!scene.material || scene.material->diffuse_texture.empty()) return false;
   const PreparedTexture* t = prepared.texture(scene.material->diffuse_texture);
   if (!t) return false;
+  // The oracle's diffuse texture is a 2D colour map: kd times its rgb.
+  const interp::TexelFormatInfo& fi = interp::format_info(t->format);
+  if (t->target != interp::TextureTarget::k2D || fi.kind != interp::TexelKind::kFloat || fi.depth) {
+    *why = std::string("the diffuse texture is a ") + interp::target_name(t->target) + " " + fi.name +
+           " texture; the oracle reads 2D colour textures only";
+    return true;
+  }
   interp::Filter min = t->state.min_filter;
   bool min_is_mag = (min == interp::Filter::kLinear && t->state.mag_filter == interp::Filter::kLinear) ||
                     (min == interp::Filter::kNearest && t->state.mag_filter == interp::Filter::kNearest);

@@ -3,8 +3,182 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "interp/texture_mipmap.h"
 
 namespace fragcheck::harness {
+
+namespace {
+
+/// The file's channels as the format's components (docs/scene-format.md): RGBA-like formats
+/// take R, G, B, A (a grey file replicates into R, G, B; a missing alpha is 1); luminance takes
+/// the first channel; luminance_alpha the first and the alpha (1 when absent); alpha the
+/// file's alpha, or its only channel; depth32f the first channel.
+int source_channel(interp::TexelFormat f, int nch, int k, bool* one) {
+  using F = interp::TexelFormat;
+  *one = false;
+  bool has_alpha = nch == 2 || nch >= 4;
+  int alpha = nch == 2 ? 1 : 3;
+  switch (f) {
+    case F::kLuminance8:
+    case F::kDepth32f: return 0;
+    case F::kLuminanceAlpha8:
+      if (k == 0) return 0;
+      *one = !has_alpha;
+      return alpha;
+    case F::kAlpha8: return has_alpha ? alpha : 0;
+    default:
+      if (k == 3) {
+        *one = !has_alpha;
+        return alpha;
+      }
+      return nch <= 2 ? 0 : k;
+  }
+}
+
+/// The file's integers (unnormalized) for an integer format, from its native pixel type.
+bool native_integers(const OIIO::ImageSpec& spec, OIIO::TypeDesc* type) {
+  switch (spec.format.basetype) {
+    case OIIO::TypeDesc::UINT8:
+    case OIIO::TypeDesc::INT8:
+    case OIIO::TypeDesc::UINT16:
+    case OIIO::TypeDesc::INT16:
+    case OIIO::TypeDesc::UINT32:
+    case OIIO::TypeDesc::INT32:
+      *type = spec.format;
+      return true;
+    default: return false;
+  }
+}
+
+double native_value(const OIIO::TypeDesc& t, const uint8_t* p) {
+  switch (t.basetype) {
+    case OIIO::TypeDesc::UINT8: return *p;
+    case OIIO::TypeDesc::INT8: return int8_t(*p);
+    case OIIO::TypeDesc::UINT16: { uint16_t v; std::memcpy(&v, p, 2); return v; }
+    case OIIO::TypeDesc::INT16: { int16_t v; std::memcpy(&v, p, 2); return v; }
+    case OIIO::TypeDesc::UINT32: { uint32_t v; std::memcpy(&v, p, 4); return v; }
+    default: { int32_t v; std::memcpy(&v, p, 4); return v; }
+  }
+}
+
+}  // namespace
+
+bool load_image_levels(const std::string& path, interp::TexelFormat format, bool all_levels,
+                       std::vector<ImageLevel>* out, std::string* error) {
+  const interp::TexelFormatInfo& fi = interp::format_info(format);
+  // The file's own values: no premultiplication by alpha (GL receives unassociated texels).
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path, &config);
+  if (!in) {
+    *error = "cannot read image '" + path + "': " + OIIO::geterror();
+    return false;
+  }
+  // MIP levels of subimage 0, or else the subimages as levels.
+  std::vector<std::pair<int, int>> which;  // (subimage, miplevel)
+  for (int m = 0; in->seek_subimage(0, m); ++m) which.push_back({0, m});
+  if (which.size() <= 1)
+    for (int s = 1; in->seek_subimage(s, 0); ++s) which.push_back({s, 0});
+  if (which.empty()) which.push_back({0, 0});
+  if (!all_levels) which.resize(1);
+  out->clear();
+  for (size_t li = 0; li < which.size(); ++li) {
+    auto [sub, mip] = which[li];
+    OIIO::ImageSpec spec;
+    if (!in->seek_subimage(sub, mip, spec)) {
+      *error = "cannot read level " + std::to_string(li) + " of image '" + path + "': " + in->geterror();
+      return false;
+    }
+    std::string lv = li ? " (level " + std::to_string(li) + ")" : "";
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > interp::kMaxTextureSize ||
+        spec.height > interp::kMaxTextureSize || spec.depth > 1) {
+      *error = "image '" + path + "'" + lv + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+               (spec.depth > 1 ? "x" + std::to_string(spec.depth) : "") + "; textures are limited to " +
+               std::to_string(interp::kMaxTextureSize) + " per side (and one slice per file)";
+      return false;
+    }
+    const int nch = std::max(1, spec.nchannels);
+    OIIO::TypeDesc type = fi.normalized ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
+    // A float format from an 8- or 16-bit file: k / (2^n - 1) computed here in double and
+    // rounded once (OpenImageIO's own conversion may be an ulp off).
+    double unorm_scale = 0;
+    if (fi.kind == interp::TexelKind::kFloat && !fi.normalized) {
+      if (spec.format.basetype == OIIO::TypeDesc::UINT8) {
+        type = OIIO::TypeDesc::UINT8;
+        unorm_scale = 255.0;
+      } else if (spec.format.basetype == OIIO::TypeDesc::UINT16) {
+        type = OIIO::TypeDesc::UINT16;
+        unorm_scale = 65535.0;
+      }
+    }
+    if (fi.kind != interp::TexelKind::kFloat && !native_integers(spec, &type)) {
+      *error = "image '" + path + "' has " + spec.format.c_str() + " pixels; the integer format " + fi.name +
+               " needs an integer image (8, 16 or 32 bits)";
+      return false;
+    }
+    const size_t csize = type.size();
+    std::vector<uint8_t> raw(size_t(spec.width) * spec.height * size_t(nch) * csize);
+    if (!in->read_image(sub, mip, 0, nch, type, raw.data())) {
+      *error = "cannot decode image '" + path + "'" + lv + ": " + in->geterror();
+      return false;
+    }
+    // The range an integer format holds, for the range check.
+    double lo = 0, hi = 0;
+    if (fi.kind != interp::TexelKind::kFloat) {
+      bool i8 = fi.component_bytes == 1;
+      lo = fi.kind == interp::TexelKind::kInt ? (i8 ? -128.0 : -2147483648.0) : 0.0;
+      hi = fi.kind == interp::TexelKind::kInt ? (i8 ? 127.0 : 2147483647.0) : (i8 ? 255.0 : 4294967295.0);
+    }
+    ImageLevel level;
+    level.width = spec.width;
+    level.height = spec.height;
+    level.data.resize(size_t(spec.width) * spec.height * size_t(fi.bytes_per_texel()));
+    for (int y = 0; y < spec.height; ++y)
+      for (int x = 0; x < spec.width; ++x) {
+        // Images store the top row first; textures have row 0 at t near 0.
+        const uint8_t* s = &raw[(size_t(spec.height - 1 - y) * spec.width + size_t(x)) * size_t(nch) * csize];
+        uint8_t* d = &level.data[(size_t(y) * spec.width + size_t(x)) * size_t(fi.bytes_per_texel())];
+        for (int k = 0; k < fi.components; ++k) {
+          bool one = false;
+          int c = source_channel(format, nch, k, &one);
+          double v;
+          if (fi.normalized) {
+            v = one ? 255.0 : double(s[c]);
+          } else if (fi.kind == interp::TexelKind::kFloat) {
+            if (unorm_scale > 0) {
+              v = native_value(type, s + size_t(c) * csize) / unorm_scale;
+            } else {
+              float f;
+              std::memcpy(&f, s + size_t(c) * 4, 4);
+              v = double(f);
+            }
+            if (one) v = 1.0;
+            if (!std::isfinite(v) || (fi.depth && (v < 0 || v > 1))) {
+              *error = "image '" + path + "'" + lv + " has the value " + std::to_string(v) + " at (" +
+                       std::to_string(x) + ", " + std::to_string(spec.height - 1 - y) + "); " + fi.name +
+                       (fi.depth ? " depths must be in [0, 1]" : " texels must be finite");
+              return false;
+            }
+          } else {
+            v = one ? 1.0 : native_value(type, s + size_t(c) * csize);
+            if (v < lo || v > hi) {
+              *error = "image '" + path + "'" + lv + " has the value " + std::to_string(int64_t(v)) + " at (" +
+                       std::to_string(x) + ", " + std::to_string(spec.height - 1 - y) + "), outside " + fi.name +
+                       "'s range";
+              return false;
+            }
+          }
+          // rgba16f: rounded to binary16 here, nearest even (store_component).
+          interp::store_component(format, d, k, v);
+        }
+      }
+    out->push_back(std::move(level));
+  }
+  return true;
+}
 
 bool load_image_rgba8(const std::string& path, Image8* out, std::string* error) {
   auto in = OIIO::ImageInput::open(path);

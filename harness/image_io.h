@@ -7,6 +7,7 @@
 
 #include "interp/framebuffer.h"
 #include "interp/texture.h"
+#include "interp/texture_format.h"
 
 namespace fragcheck::harness {
 
@@ -19,6 +20,23 @@ struct Image8 {
 /// Load an image as RGBA8 (grey replicates into RGB, alpha 1 when absent), rows flipped so
 /// the image's top row is t = 1. Same errors as load_texture.
 bool load_image_rgba8(const std::string& path, Image8* out, std::string* error);
+
+/// One level of an image file in a texel format's storage layout (interp/texture_format.h),
+/// rows flipped so the image's top row is t = 1.
+struct ImageLevel {
+  int width = 0, height = 0;
+  std::vector<uint8_t> data;
+};
+
+/// Load an image file's texels in `format`'s layout: every MIP level the file holds (OpenImageIO
+/// miplevels; a file without MIP levels but with several subimages gives those as levels 0, 1,
+/// ...), or only the first when `all_levels` is false. The file's channels map to the format's
+/// components as docs/scene-format.md says; 8-bit formats read 8-bit values, float formats read
+/// float values (rgba16f rounded to binary16, nearest even), integer formats the file's own
+/// integers unnormalized (out-of-range values are errors), depth32f the first channel (in [0, 1]).
+/// Returns false with `error` for a missing, unreadable, oversized or unconvertible file.
+bool load_image_levels(const std::string& path, interp::TexelFormat format, bool all_levels,
+                       std::vector<ImageLevel>* out, std::string* error);
 
 /// Load an 8-bit image as a texture (rows flipped so the image's top is t = 1). Returns false
 /// with `error` set for a missing, unreadable or oversized file.

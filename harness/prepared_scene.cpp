@@ -5,7 +5,7 @@
 
 #include "frontend/frontend.h"
 #include "harness/scene_fields.h"
-#include "interp/texture_mipmap.h"
+#include "harness/scene_textures.h"
 
 namespace fragcheck::harness {
 
@@ -179,15 +179,7 @@ bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
     PreparedTexture t;
     t.sampler = name;
     t.unit = unit++;
-    t.state = b.state;
-    std::string why;
-    if (!load_image_rgba8(b.image, &t.image, &why)) {
-      err.error({"samplers", name}, b.field + ": " + why);
-      return false;
-    }
-    if (t.state.min_filter != interp::Filter::kNearest && t.state.min_filter != interp::Filter::kLinear)
-      for (interp::MipImage8& m : interp::generate_mipmaps(t.image.rgba8.data(), t.image.width, t.image.height))
-        t.mips.push_back({m.width, m.height, std::move(m.rgba8)});
+    if (!prepare_texture(err, b, u->type, &t)) return false;
     out->textures.push_back(std::move(t));
   }
   for (const interp::ProgramUniform& u : program.uniforms())

@@ -1,6 +1,6 @@
 // A scene made ready for any engine: shader texts read, the program compiled once (its types
 // and DCE decide which uniforms and textures matter), uniform values flattened, the textures
-// live samplers use loaded as RGBA8 and given units. The interpreter, the Mesa renderer and the
+// live samplers use loaded in their formats and given units. The interpreter, the Mesa renderer and the
 // oracles all start from this, so they receive the same numbers.
 #pragma once
 

@@ -131,58 +131,10 @@ bool load_scene_json(const std::string& path, const std::string& text, const jso
         return false;
       }
       for (auto it = j["samplers"].begin(); it != j["samplers"].end(); ++it) {
-        SamplerBinding b;
-        b.field = "samplers." + it.key();
         field = {"samplers", it.key()};
-        const json& s = it.value();
-        if (!s.is_object() || !s.contains("image") || !s["image"].is_string()) {
-          err.error(field, "sampler '" + it.key() + "' needs an \"image\" file");
-          return false;
-        }
-        b.image = resolve(path, s["image"]);
-        auto filt = [&](const char* key, interp::Filter* f) {
-          if (!s.contains(key)) return true;
-          if (s[key].is_string() && interp::parse_filter(s[key].get<std::string>(), f)) return true;
-          err.error({"samplers", it.key(), key}, "sampler '" + it.key() + "': unknown filter " + s[key].dump() +
-                                                     " (nearest, linear, nearest_mipmap_nearest, linear_mipmap_nearest, "
-                                                     "nearest_mipmap_linear, linear_mipmap_linear)");
-          return false;
-        };
-        auto wrap = [&](const char* key, interp::Wrap* w) {
-          if (!s.contains(key)) return true;
-          if (s[key].is_string() && interp::parse_wrap(s[key].get<std::string>(), w)) return true;
-          err.error({"samplers", it.key(), key}, "sampler '" + it.key() + "': unknown wrap mode " + s[key].dump() +
-                                                     " (repeat, clamp_to_edge, mirrored_repeat)");
-          return false;
-        };
-        // ES 3.0 texture/sampler state (§3.8.7): any finite LOD; levels 0..1000 (GL's default
-        // MAX_LEVEL is 1000; negative levels are INVALID_VALUE).
-        auto lod = [&](const char* key, float* v) {
-          if (!s.contains(key)) return true;
-          if (s[key].is_number() && std::isfinite(s[key].get<double>()) && std::fabs(s[key].get<double>()) <= 1000) {
-            *v = float(s[key].get<double>());
-            return true;
-          }
-          err.error({"samplers", it.key(), key},
-                    "sampler '" + it.key() + "': " + key + " must be a number in [-1000, 1000], not " + s[key].dump());
-          return false;
-        };
-        auto level = [&](const char* key, int* v) {
-          if (!s.contains(key)) return true;
-          if (s[key].is_number_integer() && s[key].get<int64_t>() >= 0 && s[key].get<int64_t>() <= 1000) {
-            *v = int(s[key].get<int64_t>());
-            return true;
-          }
-          err.error({"samplers", it.key(), key},
-                    "sampler '" + it.key() + "': " + key + " must be an integer in [0, 1000], not " + s[key].dump());
-          return false;
-        };
-        if (!filt("min_filter", &b.state.min_filter) || !filt("mag_filter", &b.state.mag_filter) ||
-            !wrap("wrap_s", &b.state.wrap_s) || !wrap("wrap_t", &b.state.wrap_t) ||
-            !lod("min_lod", &b.state.min_lod) || !lod("max_lod", &b.state.max_lod) ||
-            !level("base_level", &b.state.base_level) || !level("max_level", &b.state.max_level))
-          return false;
-        scene->samplers[it.key()] = b;
+        SamplerBinding b;
+        if (!parse_sampler(err, path, it.key(), it.value(), &b)) return false;
+        scene->samplers[it.key()] = std::move(b);
       }
     }
     field = {};

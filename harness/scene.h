@@ -12,14 +12,41 @@
 #include <nlohmann/json.hpp>
 
 #include "interp/renderer.h"
+#include "interp/texture_format.h"
 #include "ir/diagnostic.h"
 
 namespace fragcheck::harness {
 
+/// Generated texels (docs/scene-format.md "pattern"): deterministic, no file.
+struct TexturePattern {
+  enum class Kind : uint8_t { kChecker, kGradient, kNoise, kNumbered } kind = Kind::kChecker;
+  int width = 8, height = 8;
+  int depth = 1;       // 3d slices / 2d_array layers at level 0 (cube: 6 faces, 2d: 1)
+  uint32_t seed = 0;   // noise only
+  int levels = 1;      // levels the pattern gives itself (0 = the full chain down to 1x1)
+  bool levels_given = false;  // "levels" present: the chain is the pattern's, never generated
+};
+
+/// The files of one mip level: one (2d), six faces in GL's order (cube), or the slices/layers
+/// (3d, 2d_array); resolved paths. `field` is the scene field that names them.
+struct TextureLevelFiles {
+  std::vector<std::string> files;
+  std::string field;  // "samplers.s.image", "samplers.s.levels[2]", ...
+};
+
 struct SamplerBinding {
-  std::string image;  // resolved path
+  std::string image;  // resolved path of "image" (2d), empty for the other sources
+  interp::TextureTarget target = interp::TextureTarget::k2D;
+  interp::TexelFormat format = interp::TexelFormat::kRgba8;
+  /// Where the texels come from: exactly one of the scene's texel fields.
+  enum class Source : uint8_t { kImage, kFaces, kLayers, kLevels, kPattern } source = Source::kImage;
+  /// kImage/kFaces/kLayers: level 0 only (an image file may hold more levels); kLevels: every
+  /// level, level 0 first.
+  std::vector<TextureLevelFiles> levels;
+  TexturePattern pattern;  // kPattern
   interp::SamplerState state;
   std::string field;  // "samplers.s_tex0", for diagnostics
+  std::string name;   // "s_tex0"
 };
 
 /// The camera, in double so that the oracles see the exact matrices; the uniforms derived from

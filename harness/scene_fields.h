@@ -53,5 +53,11 @@ namespace fragcheck::harness::scene_detail {
 /// tolerance (scene_world.cpp) and geometry (scene_geometry.cpp).
 bool parse_world(SceneErrors& err, const nlohmann::json& j, Scene* scene);
 bool parse_geometry(SceneErrors& err, const nlohmann::json& g, Scene* scene);
+/// Most texels a texture's level 0 may hold in all its slices, faces or layers (hostile scene
+/// files: 4096 x 4096 float RGBA is 256 MiB in the interpreter).
+constexpr uint64_t kMaxTexels = uint64_t(4096) * 4096;
+/// One entry of "samplers" (scene_samplers.cpp): target, format, texel source, sampler state.
+bool parse_sampler(SceneErrors& err, const std::string& scene_path, const std::string& name,
+                   const nlohmann::json& s, SamplerBinding* b);
 
 }  // namespace fragcheck::harness::scene_detail

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+
+#include "ir/semantics.h"
 
 namespace fragcheck::interp {
 
@@ -25,42 +28,166 @@ std::vector<Tap> taps(int src, int dst) {
   return out;
 }
 
-MipImage8 halve(const MipImage8& src) {
-  MipImage8 d;
-  d.width = std::max(1, src.width / 2);
-  d.height = std::max(1, src.height / 2);
-  d.rgba8.resize(size_t(d.width) * d.height * 4);
-  std::vector<Tap> tx = taps(src.width, d.width), ty = taps(src.height, d.height);
-  auto at = [&](int x, int y, int k) { return float(src.rgba8[(size_t(y) * src.width + x) * 4 + k]) * (1.0f / 255.0f); };
-  for (int y = 0; y < d.height; ++y) {
-    const Tap& v = ty[size_t(y)];
-    for (int x = 0; x < d.width; ++x) {
-      const Tap& u = tx[size_t(x)];
-      for (int k = 0; k < 4; ++k) {
-        float a0 = at(u.i0, v.i0, k), a1 = at(u.i1, v.i0, k);
-        float b0 = at(u.i0, v.i1, k), b1 = at(u.i1, v.i1, k);
-        float top = a0 + u.a * (a1 - a0);  // x first ...
-        float bottom = b0 + u.a * (b1 - b0);
-        float val = top + v.a * (bottom - top);  // ... then y
-        float scaled = val * 255.0f;
+float lerp(float a, float b, float t) { return a + t * (b - a); }
+
+// ES 3.0 eq. 3.24 (sRGB to linear) and its inverse (eq. 4.? of §4.1.8, the framebuffer's
+// linear to sRGB), in float as a blit's sampler and render target apply them.
+float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+float linear_to_srgb(float l) {
+  if (!(l > 0.0f)) return 0.0f;
+  if (l >= 1.0f) return 1.0f;
+  return l < 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+}
+
+/// A level as floats, the values the blit's sampler reads: UNORM8 as x * (1.0f / 255.0f) (sRGB
+/// decoded to linear), float formats as stored.
+std::vector<float> decode(TexelFormat format, const MipLevel& l) {
+  const TexelFormatInfo& fi = format_info(format);
+  size_t n = size_t(l.width) * l.height * l.depth;
+  std::vector<float> out(n * size_t(fi.components));
+  for (size_t t = 0; t < n; ++t) {
+    const uint8_t* texel = &l.data[t * size_t(fi.bytes_per_texel())];
+    for (int k = 0; k < fi.components; ++k) {
+      float v = float(load_component(format, texel, k));
+      if (fi.normalized) v *= 1.0f / 255.0f;
+      if (fi.srgb && k < 3) v = srgb_to_linear(v);
+      out[t * size_t(fi.components) + size_t(k)] = v;
+    }
+  }
+  return out;
+}
+
+void encode(TexelFormat format, const std::vector<float>& v, MipLevel* l) {
+  const TexelFormatInfo& fi = format_info(format);
+  size_t n = size_t(l->width) * l->height * l->depth;
+  l->data.assign(n * size_t(fi.bytes_per_texel()), 0);
+  for (size_t t = 0; t < n; ++t) {
+    uint8_t* texel = &l->data[t * size_t(fi.bytes_per_texel())];
+    for (int k = 0; k < fi.components; ++k) {
+      float x = v[t * size_t(fi.components) + size_t(k)];
+      if (fi.srgb && k < 3) x = linear_to_srgb(x);
+      if (fi.normalized) {
         // nearbyint rounds half to even in the default rounding mode
-        d.rgba8[(size_t(y) * d.width + x) * 4 + k] = uint8_t(std::clamp(std::nearbyint(scaled), 0.0f, 255.0f));
+        texel[k] = uint8_t(std::clamp(std::nearbyint(x * 255.0f), 0.0f, 255.0f));
+      } else {
+        store_component(format, texel, k, double(x));
       }
     }
   }
-  return d;
+}
+
+/// One blit step: `src` (w x h x d floats of `comps` components) to the next level's size.
+std::vector<float> halve(const std::vector<float>& src, int comps, int w, int h, int d, bool is_3d, int nw, int nh,
+                         int nd) {
+  std::vector<Tap> tx = taps(w, nw), ty = taps(h, nh);
+  std::vector<Tap> tz;
+  if (is_3d) tz = taps(d, nd);
+  std::vector<float> out(size_t(nw) * nh * nd * size_t(comps));
+  auto at = [&](int x, int y, int z, int k) {
+    return src[((size_t(z) * h + size_t(y)) * w + size_t(x)) * size_t(comps) + size_t(k)];
+  };
+  for (int z = 0; z < nd; ++z)
+    for (int y = 0; y < nh; ++y) {
+      const Tap& v = ty[size_t(y)];
+      for (int x = 0; x < nw; ++x) {
+        const Tap& u = tx[size_t(x)];
+        for (int k = 0; k < comps; ++k) {
+          // x first (both rows), then y, within a slice; slices of a layered target stay apart
+          auto bilinear = [&](int zs) {
+            float a0 = at(u.i0, v.i0, zs, k), a1 = at(u.i1, v.i0, zs, k);
+            float b0 = at(u.i0, v.i1, zs, k), b1 = at(u.i1, v.i1, zs, k);
+            return lerp(lerp(a0, a1, u.a), lerp(b0, b1, u.a), v.a);
+          };
+          float val;
+          if (is_3d) {
+            const Tap& r = tz[size_t(z)];
+            val = lerp(bilinear(r.i0), bilinear(r.i1), r.a);  // ... then z
+          } else {
+            val = bilinear(z);
+          }
+          out[((size_t(z) * nh + size_t(y)) * nw + size_t(x)) * size_t(comps) + size_t(k)] = val;
+        }
+      }
+    }
+  return out;
 }
 
 }  // namespace
 
+double load_component(TexelFormat format, const uint8_t* texel, int k) {
+  const TexelFormatInfo& fi = format_info(format);
+  const uint8_t* p = texel + size_t(k) * size_t(fi.component_bytes);
+  if (fi.component_bytes == 1) return fi.kind == TexelKind::kInt ? double(int8_t(*p)) : double(*p);
+  if (fi.component_bytes == 2) {
+    uint16_t h;
+    std::memcpy(&h, p, 2);
+    return double(ir::sem::half2f(h));
+  }
+  if (fi.is_float_storage) {
+    float f;
+    std::memcpy(&f, p, 4);
+    return double(f);
+  }
+  if (fi.kind == TexelKind::kInt) {
+    int32_t i;
+    std::memcpy(&i, p, 4);
+    return double(i);
+  }
+  uint32_t u;
+  std::memcpy(&u, p, 4);
+  return double(u);
+}
+
+void store_component(TexelFormat format, uint8_t* texel, int k, double value) {
+  const TexelFormatInfo& fi = format_info(format);
+  uint8_t* p = texel + size_t(k) * size_t(fi.component_bytes);
+  auto saturate = [&](double lo, double hi) { return std::isnan(value) ? 0.0 : std::clamp(std::nearbyint(value), lo, hi); };
+  if (fi.component_bytes == 1) {
+    *p = fi.kind == TexelKind::kInt ? uint8_t(int8_t(saturate(-128, 127))) : uint8_t(saturate(0, 255));
+  } else if (fi.component_bytes == 2) {
+    uint16_t h = uint16_t(ir::sem::f2half(float(value)));
+    std::memcpy(p, &h, 2);
+  } else if (fi.is_float_storage) {
+    float f = float(value);
+    std::memcpy(p, &f, 4);
+  } else if (fi.kind == TexelKind::kInt) {
+    int32_t i = int32_t(saturate(-2147483648.0, 2147483647.0));
+    std::memcpy(p, &i, 4);
+  } else {
+    uint32_t u = uint32_t(saturate(0, 4294967295.0));
+    std::memcpy(p, &u, 4);
+  }
+}
+
+bool can_generate_mipmaps(TexelFormat format) { return format_info(format).kind == TexelKind::kFloat; }
+
+std::vector<MipLevel> generate_mipmaps(TexelFormat format, TextureTarget target, const MipLevel& level0) {
+  std::vector<MipLevel> out;
+  const bool is_3d = target == TextureTarget::k3D;
+  if (!can_generate_mipmaps(format) || level0.width <= 0 || level0.height <= 0 || level0.depth <= 0) return out;
+  const int comps = format_info(format).components;
+  MipLevel prev = level0;
+  while (prev.width > 1 || prev.height > 1 || (is_3d && prev.depth > 1)) {
+    MipLevel next;
+    next.width = std::max(1, prev.width / 2);
+    next.height = std::max(1, prev.height / 2);
+    next.depth = is_3d ? std::max(1, prev.depth / 2) : prev.depth;
+    // Each level from the previous level's stored (rounded) texels, as repeated blits do.
+    std::vector<float> v = halve(decode(format, prev), comps, prev.width, prev.height, prev.depth, is_3d, next.width,
+                                 next.height, next.depth);
+    encode(format, v, &next);
+    out.push_back(next);
+    prev = std::move(next);
+  }
+  return out;
+}
+
 std::vector<MipImage8> generate_mipmaps(const uint8_t* rgba8, int w, int h) {
   std::vector<MipImage8> out;
-  if (w <= 0 || h <= 0 || (w == 1 && h == 1)) return out;
-  MipImage8 prev{w, h, std::vector<uint8_t>(rgba8, rgba8 + size_t(w) * h * 4)};
-  while (prev.width > 1 || prev.height > 1) {
-    out.push_back(halve(prev));
-    prev = out.back();
-  }
+  if (w <= 0 || h <= 0) return out;
+  MipLevel l0{w, h, 1, std::vector<uint8_t>(rgba8, rgba8 + size_t(w) * h * 4)};
+  for (MipLevel& l : generate_mipmaps(TexelFormat::kRgba8, TextureTarget::k2D, l0))
+    out.push_back({l.width, l.height, std::move(l.data)});
   return out;
 }
 

@@ -1,7 +1,8 @@
 // Mip chain generation with the arithmetic of Mesa's glGenerateMipmap (MESA-NOTES C.9), so a
 // chain built here and uploaded level by level gives Mesa and the interpreter the same texels.
 //
-// Rule, measured on softpipe and on llvmpipe with GALLIVM_PERF=no_aos_sampling (bit-exact):
+// Rule, measured on softpipe and on llvmpipe with GALLIVM_PERF=no_aos_sampling (bit-exact) for
+// 2D RGBA8:
 // - level L+1 has size max(1, floor(w_L / 2)) x max(1, floor(h_L / 2)), down to 1x1;
 // - each level is a bilinear blit of the previous one (not of level 0), CLAMP_TO_EDGE, sampled
 //   at the new level's texel centres: s = (i + 0.5f) / w_new, u = s * w_prev - 0.5f,
@@ -10,10 +11,26 @@
 // - bytes become floats as x * (1.0f / 255.0f); lerp(a, b, t) = a + t * (b - a), along x first
 //   (both rows), then along y; stored as round_half_even(float(v * 255)), saturated.
 // Default llvmpipe (8-bit fixed-point AoS filtering) differs by up to 1 in ~40 % of channels.
+//
+// The other formats and targets follow the same geometry (not measured on Mesa; every engine
+// receives the levels built here, so only the documentation depends on Mesa agreeing):
+// - every UNORM8 format (rgb8, luminance, luminance_alpha, alpha) per stored component as above;
+//   srgb8_alpha8 decodes R, G, B to linear (ES 3.0 eq. 3.24) before filtering and encodes the
+//   result back (eq. 3.25 inverted, rounded to nearest), as Mesa's blit does with sRGB views;
+// - rgba16f, rgba32f and depth32f filter in float and round to the storage precision (binary16
+//   to nearest even); GL's own GenerateMipmap refuses these in ES 3.0 (§3.8.9: not
+//   color-renderable, or not filterable), but these levels are uploaded one by one;
+// - integer formats cannot be generated (ES 3.0 §3.8.9: INVALID_OPERATION): see can_generate;
+// - cube maps per face, 2D arrays per layer (the layer count stays);
+// - 3D textures halve the depth too, max(1, floor(d / 2)), with the same taps along r: each
+//   new texel is the bilinear value of its two source slices z0, z1 (x then y, as above), then
+//   lerp(slice z0, slice z1, c) along z (trilinear, the blit's LINEAR filter in 3D).
 #pragma once
 
 #include <cstdint>
 #include <vector>
+
+#include "interp/texture_format.h"
 
 namespace fragcheck::interp {
 
@@ -25,5 +42,27 @@ struct MipImage8 {
 /// Levels 1..n of the chain whose level 0 is `rgba8` (w x h RGBA8), in order, the last 1x1.
 /// Empty for a 1x1 (or empty) level 0.
 std::vector<MipImage8> generate_mipmaps(const uint8_t* rgba8, int w, int h);
+
+/// A level in a format's storage layout (texture_format.h): `depth` slices / layers / 6 faces.
+struct MipLevel {
+  int width = 0, height = 0, depth = 1;
+  std::vector<uint8_t> data;
+};
+
+/// Whether levels of `format` may be generated: not for the integer formats.
+bool can_generate_mipmaps(TexelFormat format);
+
+/// Levels 1..n of any format and target (the rules above), the last 1x1 (x1 for 3D). Empty
+/// for a 1x1 level 0 or an integer format. `level0.depth` is the slice count (3D), the layer
+/// count (2D array) or 6 (cube).
+std::vector<MipLevel> generate_mipmaps(TexelFormat format, TextureTarget target, const MipLevel& level0);
+
+/// A stored component as a number: the byte of a UNORM8 format (0..255, not normalized), the
+/// integer of an integer format, the float of a float format (binary16 decoded exactly).
+double load_component(TexelFormat format, const uint8_t* texel, int k);
+/// The reverse: UNORM8 bytes and integers are saturated to the component's range (values are
+/// rounded to nearest first), binary16 is rounded to nearest even, binary32 from double to
+/// nearest. Native byte order (little-endian on every host fragcheck builds on).
+void store_component(TexelFormat format, uint8_t* texel, int k, double value);
 
 }  // namespace fragcheck::interp

@@ -434,7 +434,7 @@ TEST(SceneRender, MissingTextureImage) {
   Outcome o = run(p);
   EXPECT_TRUE(o.loaded);
   EXPECT_FALSE(o.rendered);
-  expect_error(o, p, 6, "samplers.s_tex0: cannot read image '" + d.path("nowhere.png") + "'");
+  expect_error(o, p, 6, "samplers.s_tex0.image: cannot read image '" + d.path("nowhere.png") + "'");
 }
 
 TEST(SceneRender, ImageThatIsNotAnImage) {
@@ -445,7 +445,7 @@ TEST(SceneRender, ImageThatIsNotAnImage) {
   std::string p = d.write("scene.json", texture_scene("{ \"image\": \"fake.png\" }"));
   Outcome o = run(p);
   EXPECT_FALSE(o.rendered);
-  expect_error(o, p, 6, "samplers.s_tex0: cannot");
+  expect_error(o, p, 6, "samplers.s_tex0.image: cannot");
 }
 
 TEST(SceneRender, UnusedSamplerImageIsNotLoaded) {
@@ -464,13 +464,13 @@ TEST(SceneLoad, UnknownFilterAndWrapNames) {
     int line;
     const char* text;
   } cases[] = {
-      {"{ \"image\": \"a.png\",\n      \"min_filter\": \"bilinear\" }", 7, "sampler 's_tex0': unknown filter \"bilinear\""},
+      {"{ \"image\": \"a.png\",\n      \"min_filter\": \"bilinear\" }", 7, "samplers.s_tex0.min_filter: unknown filter \"bilinear\""},
       {"{ \"image\": \"a.png\",\n\n      \"mag_filter\": \"trilinear\" }", 8, "unknown filter \"trilinear\""},
       {"{ \"image\": \"a.png\",\n      \"wrap_s\": \"clamp\" }", 7, "unknown wrap mode \"clamp\" (repeat, clamp_to_edge, mirrored_repeat)"},
       {"{ \"image\": \"a.png\",\n      \"wrap_t\": 3 }", 7, "unknown wrap mode 3"},
       {"{ \"image\": \"a.png\",\n      \"min_filter\": null }", 7, "unknown filter null"},
-      {"{ \"min_filter\": \"linear\" }", 6, "needs an \"image\" file"},
-      {"\"checker.png\"", 6, "needs an \"image\" file"},
+      {"{ \"min_filter\": \"linear\" }", 6, "samplers.s_tex0: needs a texel source: one of image, faces, layers, levels or pattern"},
+      {"\"checker.png\"", 6, "samplers.s_tex0: needs an object with one texel source"},
   };
   for (const Case& c : cases) {
     std::string p = d.write("scene.json", texture_scene(c.sampler));
@@ -491,7 +491,7 @@ TEST(SceneLoad, FilterErrorPointsAtTheRightSampler) {
                           "  }\n}\n");
   Outcome o = run(p);
   EXPECT_FALSE(o.loaded);
-  expect_error(o, p, 5, "sampler 'b': unknown filter \"fuzzy\"");
+  expect_error(o, p, 5, "samplers.b.min_filter: unknown filter \"fuzzy\"");
 }
 
 TEST(SceneRender, MoreSamplersThanTextureUnits) {

@@ -493,28 +493,5 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv * 1.5); }
   EXPECT_LT(c.max_abs, 1e-4) << harness::summary_line(c);
 }
 
-TEST(TextureMip, GlEnginesRefuseLodStateTheyCannotReceive) {
-  MipDir d;
-  d.noise_png("noise.png", 8);
-  d.write("q.vert", kQuadVS);
-  d.write("q.frag", R"(#version 100
-precision highp float;
-varying vec2 v_uv;
-uniform sampler2D u_tex;
-void main() { gl_FragColor = texture2D(u_tex, v_uv); }
-)");
-  harness::Scene scene;
-  harness::PreparedScene prepared;
-  std::string log;
-  ASSERT_TRUE(load(d, mip_scene("linear_mipmap_linear", 8, R"(, "max_level": 1)"), &scene, &prepared, &log)) << log;
-  reference::OsmesaOptions o;
-  o.driver = reference::OsmesaOptions::Driver::kSoftpipe;
-  o.worker_path = FRAGCHECK_MESA_WORKER;
-  auto softpipe = reference::make_osmesa_renderer(o);
-  harness::EngineRun mesa = harness::run_gl(*softpipe, scene, prepared);
-  EXPECT_FALSE(mesa.ok);
-  EXPECT_NE(mesa.error.find("max_level"), std::string::npos) << mesa.error;
-}
-
 }  // namespace
 }  // namespace fragcheck
