@@ -15,9 +15,9 @@ namespace {
 
 using namespace fragcheck;
 
-interp::Texture2D make_texture(const char* fs_name) {
+interp::Texture make_texture(const char* fs_name) {
   std::vector<uint8_t> texels = bench::bench_texels();
-  interp::Texture2D t = interp::Texture2D::from_unorm8(256, 256, 4, texels.data());
+  interp::Texture t = interp::Texture::from_unorm8(256, 256, 4, texels.data());
   t.sampler.min_filter = interp::Filter::kLinear;
   if (bench::bench_mipmapped(fs_name)) {
     for (const interp::MipImage8& m : interp::generate_mipmaps(texels.data(), 256, 256))
@@ -39,7 +39,7 @@ void run(benchmark::State& state, const char* fs_name, int threads) {
   interp::Program prog(std::move(b.vertex), std::move(b.fragment));
   interp::UniformStore u(prog);
   for (const bench::BenchUniform& x : bench::bench_uniforms()) u.set(x.name, x.values);
-  interp::Texture2D tex = make_texture(fs_name);
+  interp::Texture tex = make_texture(fs_name);
   interp::DrawCall call;
   call.uniforms = &u;
   call.textures[0] = &tex;

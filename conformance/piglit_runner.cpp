@@ -13,7 +13,7 @@
 //
 // Approximations (the first two are also noted in the result):
 // - The desktop checkerboard texture uses CLAMP_TO_BORDER with a red border upstream;
-//   interp::Texture2D has no border mode, so CLAMP_TO_EDGE stands in (they differ only for
+//   interp::Texture has no border mode, so CLAMP_TO_EDGE stands in (they differ only for
 //   coordinates outside [0,1), e.g. s == 1.0 exactly with NEAREST).
 // - A file without [vertex shader] on desktop uses the fixed-function vertex stage; it is
 //   emulated by a generated shader (gl_ModelViewProjectionMatrix * gl_Vertex, plus the
@@ -135,7 +135,7 @@ class Runner {
   std::array<float, 4> tolerance_{0.01f, 0.01f, 0.01f, 0.01f};
   bool depth_test_ = false;
   Mat4 projection_ = identity4(), modelview_ = identity4();
-  std::array<std::unique_ptr<interp::Texture2D>, kEmulatedTextureUnits> textures_;
+  std::array<std::unique_ptr<interp::Texture>, kEmulatedTextureUnits> textures_;
   int active_unit_ = 0;
 
   // Where draw rect's positions and texcoords go (A.3), decided once after the link.
@@ -379,14 +379,14 @@ LineResult Runner::draw(interp::Topology topo, uint32_t first, uint32_t count,
   call.attribs = std::move(attribs);
   call.uniforms = &*uniforms_;
   for (int u = 0; u < kEmulatedTextureUnits; ++u) {
-    const interp::Texture2D* tex = textures_[u].get();
+    const interp::Texture* tex = textures_[u].get();
     // Every texture here has level 0 only, so a mipmap min filter makes it incomplete
     // (unless it is 1x1), and an incomplete texture samples (0,0,0,1), which is what the
     // renderer returns for an empty unit.
     if (tex) {
       const auto f = tex->sampler.min_filter;
       if (f != interp::Filter::kNearest && f != interp::Filter::kLinear &&
-          (tex->width > 1 || tex->height > 1))
+          (tex->levels[0].width > 1 || tex->levels[0].height > 1))
         tex = nullptr;
     }
     call.textures[u] = tex;
@@ -561,7 +561,7 @@ LineResult Runner::texture_rgbw(const Command& c) {
   }
   const std::vector<uint8_t> bytes = rgbw_image(w, h, keep_g, keep_b);
   auto tex =
-      std::make_unique<interp::Texture2D>(interp::Texture2D::from_unorm8(w, h, 4, bytes.data()));
+      std::make_unique<interp::Texture>(interp::Texture::from_unorm8(w, h, 4, bytes.data()));
   tex->sampler.min_filter = tex->sampler.mag_filter = interp::Filter::kNearest;
   tex->sampler.wrap_s = tex->sampler.wrap_t = interp::Wrap::kClampToEdge;
   textures_[unit] = std::move(tex);
@@ -591,7 +591,7 @@ LineResult Runner::texture_checkerboard(const Command& c) {
   }
   const std::vector<uint8_t> bytes = checkerboard_image(w, h, c1, c2);
   auto tex =
-      std::make_unique<interp::Texture2D>(interp::Texture2D::from_unorm8(w, h, 4, bytes.data()));
+      std::make_unique<interp::Texture>(interp::Texture::from_unorm8(w, h, 4, bytes.data()));
   tex->sampler.min_filter = tex->sampler.mag_filter = interp::Filter::kNearest;
   tex->sampler.wrap_s = tex->sampler.wrap_t = interp::Wrap::kClampToEdge;
   if (!cfg_.es)
@@ -604,7 +604,7 @@ LineResult Runner::texture_checkerboard(const Command& c) {
 
 LineResult Runner::tex_parameter(const Command& c) {
   if (c.word != "2D") return skip("texparameter on target " + c.word + " (only 2D is emulated)");
-  interp::Texture2D* tex = textures_[active_unit_].get();
+  interp::Texture* tex = textures_[active_unit_].get();
   const std::string& param = c.word2;
   const std::string& value = c.word3;
   if (param == "min" || param == "mag") {

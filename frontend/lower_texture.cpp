@@ -71,9 +71,10 @@ Value Lowerer::texture(TOperator op, TIntermTyped* node, const std::vector<TInte
     for (size_t k = 0; k < cs.size(); ++k) t.coord[k] = cs[k];
     if (fetch) {
       t.kind = ir::TexKind::kFetch;
-      if (next < args.size() && t.dim != ir::SamplerDim::k2DArray && !(offset && next + 1 == args.size()))
-        t.lod_or_bias = convert_scalar(rvalue(args[next++]).regs[0], ScalarType::kInt, p);
-      else if (next < args.size() && !offset)
+      // texelFetch(s, P, lod) and texelFetchOffset(s, P, lod, offset) on every sampler type
+      // (GLSL ES 3.00 §8.8): the argument after P is the lod unless it is the last one of an
+      // offset form (desktop forms without a lod).
+      if (next < args.size() && !(offset && next + 1 == args.size()))
         t.lod_or_bias = convert_scalar(rvalue(args[next++]).regs[0], ScalarType::kInt, p);
     } else if (lod) {
       t.kind = ir::TexKind::kLod;

@@ -2,6 +2,7 @@
 #include <chrono>
 
 #include "harness/engines.h"
+#include "interp/texture_convert.h"
 #include "interp/uniforms.h"
 
 namespace fragcheck::harness {
@@ -9,6 +10,32 @@ namespace fragcheck::harness {
 namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+/// The interpreter's texture for a prepared one: the levels converted from their upload bytes
+/// (interp/texture_convert.h). False with a message naming the level for malformed data.
+bool interp_texture(const PreparedTexture& t, interp::Texture* out, std::string* error) {
+  out->target = t.target;
+  out->format = t.format;
+  out->sampler = t.state;
+  out->levels.clear();
+  if (t.levels.empty()) {
+    // The legacy RGBA8 2D fields, while the scene preparation still fills only them.
+    *out = interp::Texture::from_unorm8(t.image.width, t.image.height, 4, t.image.rgba8.data());
+    for (const Image8& m : t.mips) out->add_level_unorm8(m.width, m.height, m.rgba8.data());
+    out->sampler = t.state;
+    return true;
+  }
+  for (size_t n = 0; n < t.levels.size(); ++n) {
+    const PreparedLevel& l = t.levels[n];
+    std::string why;
+    if (!interp::convert_level(t.format, l.width, l.height, l.depth, l.data.data(), l.data.size(),
+                               &out->levels.emplace_back(), &why)) {
+      *error = "level " + std::to_string(n) + ": " + why;
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 InterpDraw draw_with_interpreter(const Scene& scene, const PreparedScene& prepared, int threads,
@@ -16,13 +43,19 @@ InterpDraw draw_with_interpreter(const Scene& scene, const PreparedScene& prepar
   const interp::Program& program = *prepared.program;
   interp::UniformStore store(program);
   for (const PreparedUniform& u : prepared.uniforms) store.set(u.name, u.values);
-  std::vector<interp::Texture2D> textures(prepared.textures.size());
+  std::vector<interp::Texture> textures(prepared.textures.size());
   interp::DrawCall call;
   for (size_t i = 0; i < prepared.textures.size(); ++i) {
     const PreparedTexture& t = prepared.textures[i];
-    textures[i] = interp::Texture2D::from_unorm8(t.image.width, t.image.height, 4, t.image.rgba8.data());
-    for (const Image8& m : t.mips) textures[i].add_level_unorm8(m.width, m.height, m.rgba8.data());
-    textures[i].sampler = t.state;
+    std::string why;
+    if (!interp_texture(t, &textures[i], &why)) {
+      InterpDraw out;
+      out.result.ok = false;
+      Diagnostic d;
+      d.message = "samplers." + t.sampler + ": " + why;
+      out.result.diagnostics.push_back(d);
+      return out;
+    }
     store.set(t.sampler, {double(t.unit)});
     call.textures[size_t(t.unit)] = &textures[i];
   }

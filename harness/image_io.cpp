@@ -47,13 +47,6 @@ bool load_image_rgba8(const std::string& path, Image8* out, std::string* error) 
   return true;
 }
 
-bool load_texture(const std::string& path, interp::Texture2D* out, std::string* error) {
-  Image8 image;
-  if (!load_image_rgba8(path, &image, error)) return false;
-  *out = interp::Texture2D::from_unorm8(image.width, image.height, 4, image.rgba8.data());
-  return true;
-}
-
 bool write_image(const std::string& path, const interp::Framebuffer& fb, std::string* error) {
   bool exr = path.size() > 4 && path.substr(path.size() - 4) == ".exr";
   auto out = OIIO::ImageOutput::create(path);

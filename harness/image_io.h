@@ -17,12 +17,9 @@ struct Image8 {
 };
 
 /// Load an image as RGBA8 (grey replicates into RGB, alpha 1 when absent), rows flipped so
-/// the image's top row is t = 1. Same errors as load_texture.
+/// the image's top row is t = 1. Returns false with `error` set for a missing, unreadable or
+/// oversized file.
 bool load_image_rgba8(const std::string& path, Image8* out, std::string* error);
-
-/// Load an 8-bit image as a texture (rows flipped so the image's top is t = 1). Returns false
-/// with `error` set for a missing, unreadable or oversized file.
-bool load_texture(const std::string& path, interp::Texture2D* out, std::string* error);
 
 /// Write draw buffer 0: .exr keeps float values, any other extension gets RGBA8.
 bool write_image(const std::string& path, const interp::Framebuffer& fb, std::string* error);

@@ -23,6 +23,7 @@ Executor<P>::Executor(const CompiledStage& stage, const Budget& budget)
   file_.assign(size_t(stage.slot_count) * kLanes, 0u);
   scratch_.assign(kLanes * 4, 0u);
   for (const auto& [s, bits] : stage.constants) std::fill_n(slot(s), kLanes, bits);
+  vertex_stage_ = stage.module && stage.module->stage == ir::Stage::kVertex;
 }
 
 template <class P>
@@ -345,93 +346,154 @@ FRAGCHECK_KERNEL_CLONES void Executor<P>::inst(const ir::Inst& i) {
   }
 }
 
+namespace {
+
+TextureTarget target_of(ir::SamplerDim d) {
+  switch (d) {
+    case ir::SamplerDim::k2D: return TextureTarget::k2D;
+    case ir::SamplerDim::k3D: return TextureTarget::k3D;
+    case ir::SamplerDim::kCube: return TextureTarget::kCube;
+    case ir::SamplerDim::k2DArray: return TextureTarget::k2DArray;
+  }
+  return TextureTarget::k2D;
+}
+
+TexelKind kind_of(ir::ScalarType t) {
+  return t == ir::ScalarType::kInt ? TexelKind::kInt : t == ir::ScalarType::kUint ? TexelKind::kUint : TexelKind::kFloat;
+}
+
+/// Whether a lookup of this sampler type reads `tex` at all. GL binds a texture per target on
+/// each unit, so a samplerCube on a unit holding only a 2D texture reads the unit's (empty,
+/// incomplete) cube binding: (0, 0, 0, 1). A sampler of the wrong kind (isampler on a float
+/// texture, a shadow sampler on a colour texture) is undefined in GLSL ES 3.00 §8.8; it gets
+/// the same value.
+bool reads(const Texture& tex, const ir::TexOp& t) {
+  if (tex.target != target_of(t.dim) || tex.kind() != kind_of(t.result)) return false;
+  return !t.shadow || format_info(tex.format).depth;
+}
+
+}  // namespace
+
 template <class P>
 void Executor<P>::sample(const ir::Inst& i) {
   const ir::TexOp& t = stage_.tex_ops[i.imm];
   const uint32_t* unit = slot(t.sampler);
   float* out[4];
   for (int k = 0; k < 4; ++k) out[k] = fslot(i.dst + Reg(k));
+  auto texture_of = [&](int l) -> const Texture* {
+    return unit[l] < kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
+  };
   if (t.kind == ir::TexKind::kSize) {
     const int32_t* lod = reinterpret_cast<const int32_t*>(slot(t.lod_or_bias));
     for (int l = 0; l < kLanes; ++l) {
-      const Texture2D* tex = unit[l] < kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
+      const Texture* tex = texture_of(l);
+      int size[3] = {0, 0, 0};
       // ES 3.0 §3.8.12 textureSize: the size of level_base + lod, from level_base's size
-      LevelView b = tex ? tex->level(std::clamp(tex->sampler.base_level, 0, tex->level_count() - 1)) : LevelView{};
-      int32_t w = tex ? std::max(1, b.width >> std::clamp(lod[l], 0, 30)) : 0;
-      int32_t h = tex ? std::max(1, b.height >> std::clamp(lod[l], 0, 30)) : 0;
-      reinterpret_cast<int32_t*>(out[0])[l] = w;
-      reinterpret_cast<int32_t*>(out[1])[l] = h;
-      reinterpret_cast<int32_t*>(out[2])[l] = 0;
+      if (tex && tex->target == target_of(t.dim)) texture_size(*tex, lod[l], size);
+      for (int k = 0; k < 3; ++k) reinterpret_cast<int32_t*>(out[k])[l] = size[k];
       reinterpret_cast<int32_t*>(out[3])[l] = 0;
     }
     return;
   }
-  if (t.dim != ir::SamplerDim::k2D || t.shadow)
-    throw RuntimeError(std::string("unsupported: lookups on ") +
-                           (t.shadow ? "shadow samplers" : "samplers other than sampler2D") +
-                           " (texturing issue)",
-                       t.loc);
-  const float* s = fslot(t.coord[0]);
-  const float* tc = fslot(t.coord[1]);
-  // Fast paths: every lane reads one texture, so its completeness, filters and levels are
-  // resolved once for the batch.
-  if (t.kind != ir::TexKind::kFetch && textures_) {
+  // Fast path: a 2D float lookup where every lane reads one texture, so its completeness,
+  // filters and levels are resolved once for the batch.
+  if (t.kind != ir::TexKind::kFetch && textures_ && t.dim == ir::SamplerDim::k2D && !t.shadow &&
+      t.result == ir::ScalarType::kFloat) {
     bool uniform_unit = true;
     for (int l = 1; l < kLanes; ++l) uniform_unit = uniform_unit && unit[l] == unit[0];
-    const Texture2D* tex = uniform_unit && unit[0] < kMaxTextureUnits ? (*textures_)[unit[0]] : nullptr;
-    if (tex) {
-      SamplePlan p = plan_sampling(*tex, es2_npot_rule_);
+    const Texture* tex = uniform_unit ? texture_of(0) : nullptr;
+    if (tex && reads(*tex, t)) {
+      const float* s = fslot(t.coord[0]);
+      const float* tc = fslot(t.coord[1]);
+      SamplePlan p = plan_sampling(*tex, rules_);
       if (p.incomplete) {
         for (int l = 0; l < kLanes; ++l) out[0][l] = out[1][l] = out[2][l] = 0, out[3][l] = 1;
       } else if (!p.needs_lod) {
         sample_2d_lanes(*tex, s, tc, t.offset[0], t.offset[1], out);
       } else {
         float lod[kLanes];
-        for (int l = 0; l < kLanes; ++l) lod[l] = lane_lod(t, p, s, tc, l);
+        for (int l = 0; l < kLanes; ++l) lod[l] = lane_lod(t, p, l);
         sample_2d_lod_lanes(p, s, tc, lod, t.offset[0], t.offset[1], out);
       }
       return;
     }
   }
+  // The general path, lane by lane: any target, shadow and integer lookups, texelFetch, and
+  // lanes reading different units (planned again only when the texture changes).
+  const int dims = t.dim == ir::SamplerDim::k2D ? 2 : 3;
+  const uint32_t* c[3] = {nullptr, nullptr, nullptr};
+  for (int k = 0; k < dims && k < t.coord_count; ++k) c[k] = slot(t.coord[k]);
+  const float* dref = t.shadow && t.coord_count > dims ? fslot(t.coord[dims]) : nullptr;
+  const int32_t* fetch_lod =
+      t.kind == ir::TexKind::kFetch && t.lod_or_bias != ir::kNoReg ? reinterpret_cast<const int32_t*>(slot(t.lod_or_bias)) : nullptr;
+  const TexelKind result_kind = kind_of(t.result);
+  const Texture* planned = nullptr;
+  SamplePlan plan;
+  bool usable = false;
   SampleRequest req;
   req.offset_x = t.offset[0];
   req.offset_y = t.offset[1];
-  const Texture2D* planned = nullptr;  // lanes usually share one texture: plan it once
-  SamplePlan plan;
+  req.offset_z = t.offset[2];
   for (int l = 0; l < kLanes; ++l) {
-    const Texture2D* tex = unit[l] < kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
-    float rgba[4] = {0, 0, 0, 1};  // an unbound unit samples like an incomplete texture
+    const Texture* tex = texture_of(l);
     if (tex && tex != planned) {
-      plan = plan_sampling(*tex, es2_npot_rule_);
+      plan = plan_sampling(*tex, rules_);
+      plan.compare = plan.compare && t.shadow;  // a non-shadow sampler reads D itself
+      usable = reads(*tex, t);
       planned = tex;
     }
-    if (!tex || plan.incomplete) {
-      // (0, 0, 0, 1)
+    float rgba[4];
+    if (!tex || !usable || plan.incomplete) {
+      incomplete_value(result_kind, rgba);  // an unbound unit samples like an incomplete texture
     } else if (t.kind == ir::TexKind::kFetch) {
-      const int32_t* x = reinterpret_cast<const int32_t*>(s);
-      const int32_t* y = reinterpret_cast<const int32_t*>(tc);
-      fetch_texel(*tex, x[l] + t.offset[0], y[l] + t.offset[1], rgba);
+      auto coord = [&](int k) { return c[k] ? int32_t(c[k][l]) + t.offset[k] : 0; };
+      fetch_texel(plan, coord(0), coord(1), coord(2), fetch_lod ? fetch_lod[l] : 0, rgba);
     } else {
-      req.s = s[l];
-      req.t = tc[l];
-      req.lod = plan.needs_lod ? lane_lod(t, plan, s, tc, l) : 0.0f;  // else the LOD cannot change the result
-      sample_2d(plan, req, rgba);
+      req.s = c[0] ? std::bit_cast<float>(c[0][l]) : 0.0f;
+      req.t = c[1] ? std::bit_cast<float>(c[1][l]) : 0.0f;
+      req.r = c[2] ? std::bit_cast<float>(c[2][l]) : 0.0f;
+      req.dref = dref ? dref[l] : 0.0f;
+      req.lod = plan.needs_lod ? lane_lod(t, plan, l) : 0.0f;  // else the LOD cannot change the result
+      interp::sample(plan, req, rgba);
     }
     for (int k = 0; k < 4; ++k) out[k][l] = rgba[k];
   }
 }
 
 template <class P>
-float Executor<P>::lane_lod(const ir::TexOp& t, const SamplePlan& plan, const float* s, const float* tc, int l) {
+float Executor<P>::lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l) {
   if (t.kind == ir::TexKind::kLod) return fslot(t.lod_or_bias)[l];
-  if (t.kind == ir::TexKind::kGrad)
-    return lod_from_gradients(plan, fslot(t.ddx[0])[l], fslot(t.ddx[1])[l], fslot(t.ddy[0])[l], fslot(t.ddy[1])[l]);
-  // implicit: fine differences within the quad, in texel units of level_base
-  int q = l & ~3, row = (l - q) >> 1, col = (l - q) & 1;
-  float dsdx = s[q + 2 * row + 1] - s[q + 2 * row], dtdx = tc[q + 2 * row + 1] - tc[q + 2 * row];
-  float dsdy = s[q + 2 + col] - s[q + col], dtdy = tc[q + 2 + col] - tc[q + col];
-  float lod = lod_from_gradients(plan, dsdx, dtdx, dsdy, dtdy);
-  if (t.kind == ir::TexKind::kBias) lod += fslot(t.lod_or_bias)[l];
+  const int dims = t.dim == ir::SamplerDim::k2D ? 2 : 3;
+  float dx[3] = {0, 0, 0}, dy[3] = {0, 0, 0};
+  if (t.kind == ir::TexKind::kGrad) {
+    for (int k = 0; k < dims; ++k) {
+      if (t.ddx[k] != ir::kNoReg) dx[k] = fslot(t.ddx[k])[l];
+      if (t.ddy[k] != ir::kNoReg) dy[k] = fslot(t.ddy[k])[l];
+    }
+  } else if (vertex_stage_) {
+    // GLSL ES 3.00 §8.8 / ES 1.00 §8.7: without derivatives a vertex shader's implicit lookup
+    // uses the base level: λ_base = 0 (any bias still adds).
+    return t.kind == ir::TexKind::kBias ? biased_lod(plan, 0.0f, fslot(t.lod_or_bias)[l]) : 0.0f;
+  } else {
+    // fine differences within the quad (lane 4q + x + 2y)
+    int q = l & ~3, row = (l - q) >> 1, col = (l - q) & 1;
+    for (int k = 0; k < dims; ++k) {
+      const float* c = fslot(t.coord[k]);
+      dx[k] = c[q + 2 * row + 1] - c[q + 2 * row];
+      dy[k] = c[q + 2 + col] - c[q + col];
+    }
+  }
+  float lod;
+  switch (t.dim) {
+    case ir::SamplerDim::k3D: lod = lod_from_gradients_3d(plan, dx, dy); break;
+    case ir::SamplerDim::kCube: {
+      float dir[3] = {fslot(t.coord[0])[l], fslot(t.coord[1])[l], fslot(t.coord[2])[l]};
+      lod = lod_from_gradients_cube(plan, dir, dx, dy);
+      break;
+    }
+    default: lod = lod_from_gradients(plan, dx[0], dx[1], dy[0], dy[1]); break;  // 2D, 2D array: s, t
+  }
+  if (t.kind == ir::TexKind::kBias) lod = biased_lod(plan, lod, fslot(t.lod_or_bias)[l]);
   return lod;
 }
 

@@ -33,9 +33,10 @@ class Executor {
 
   /// Copy uniform values (one word per register) into the file, broadcast to all lanes.
   void set_uniform_words(ir::Reg first, const std::vector<uint32_t>& words);
-  void set_textures(const std::array<const Texture2D*, kMaxTextureUnits>* t, bool es2_npot_rule) {
+  /// The textures by unit and the API whose sampling rules apply (texture_sample.h TextureRules).
+  void set_textures(const std::array<const Texture*, kMaxTextureUnits>* t, Api api) {
     textures_ = t;
-    es2_npot_rule_ = es2_npot_rule;
+    rules_ = api == Api::kGles2 ? es2_rules() : api == Api::kGles3 ? es3_rules() : desktop_rules();
   }
 
   /// Zero the variables and run the stage for the lanes in `active`. Returns the lanes that
@@ -51,9 +52,9 @@ class Executor {
   void stmt(const ir::Stmt& s);
   void inst(const ir::Inst& i);
   void sample(const ir::Inst& i);
-  /// Lane l's λ' for a lookup: the explicit lod, or λ_base from the gradients (given or the
-  /// quad's fine differences) plus the bias.
-  float lane_lod(const ir::TexOp& t, const SamplePlan& plan, const float* s, const float* tc, int l);
+  /// Lane l's λ' for a lookup: the explicit lod, or λ_base from the gradients (given, or the
+  /// quad's fine differences; 0 in a vertex shader) plus the clamped bias.
+  float lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l);
   uint64_t mask_of(ir::Reg cond) const;
   uint32_t* slot(uint32_t s) { return &file_[size_t(s) * kLanes]; }
   float* fslot(uint32_t s) { return reinterpret_cast<float*>(slot(s)); }
@@ -63,8 +64,9 @@ class Executor {
   Budget budget_;
   std::vector<uint32_t> file_;
   std::vector<uint32_t> scratch_;
-  const std::array<const Texture2D*, kMaxTextureUnits>* textures_ = nullptr;
-  bool es2_npot_rule_ = true;
+  const std::array<const Texture*, kMaxTextureUnits>* textures_ = nullptr;
+  TextureRules rules_ = es2_rules();
+  bool vertex_stage_ = false;
   uint64_t exec_ = 0, batch_ = 0, killed_ = 0;
   std::vector<Breakable> breakables_;
   std::vector<uint64_t> returns_;

@@ -71,7 +71,7 @@ bool run_vertices(const Program& prog, const DrawCall& call, const RenderState& 
   const ir::Module& vs = prog.vertex();
   Executor<Fp32Policy> ex(prog.compiled_vertex(), state.budget);
   bind_uniforms(ex, vs, call.uniforms);
-  ex.set_textures(&call.textures, state.api == Api::kGles2);
+  ex.set_textures(&call.textures, state.api);
   for (const ir::InterfaceVar& o : vs.outputs) {
     if (o.builtin == ir::Builtin::kPosition) {
       io.position = o.first;
@@ -559,7 +559,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     if (!executors[size_t(tid)]) {
       auto e = std::make_unique<Executor<Fp32Policy>>(prog.compiled_fragment(), state.budget);
       bind_uniforms(*e, fs, call.uniforms);
-      e->set_textures(&call.textures, state.api == Api::kGles2);
+      e->set_textures(&call.textures, state.api);
       for (ir::Reg r : unwritten) std::fill_n(e->reg(r), kLanes, 0u);
       if (point_coord != ir::kNoReg) std::fill_n(e->reg(point_coord), 2 * kLanes, 0u);
       executors[size_t(tid)] = std::move(e);

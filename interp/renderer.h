@@ -47,7 +47,7 @@ struct DrawCall {
   std::vector<uint32_t> indices;
   std::vector<VertexAttrib> attribs;
   const UniformStore* uniforms = nullptr;
-  std::array<const Texture2D*, kMaxTextureUnits> textures{};  // by texture unit
+  std::array<const Texture*, kMaxTextureUnits> textures{};  // by texture unit
   FragmentCapture* capture = nullptr;  // optional; its inputs must be read by the shader
 };
 

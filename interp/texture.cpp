@@ -63,27 +63,28 @@ const char* wrap_name(Wrap w) {
   return "?";
 }
 
-Texture2D Texture2D::from_unorm8(int w, int h, int channels, const uint8_t* data) {
-  Texture2D t;
-  t.width = w;
-  t.height = h;
-  t.texels.resize(size_t(w) * h * 4);
+Texture Texture::from_unorm8(int w, int h, int channels, const uint8_t* data) {
+  Texture t;
+  t.format = channels == 3 ? TexelFormat::kRgb8 : TexelFormat::kRgba8;
+  TextureLevel& l = t.levels.emplace_back();
+  l.width = w;
+  l.height = h;
+  l.texels.resize(size_t(w) * h * 4);
   for (size_t p = 0; p < size_t(w) * h; ++p) {
     for (int k = 0; k < 4; ++k) {
       // UNORM8 k/255 exactly as the spec converts it (ES 3.0 eq. 2.1)
-      t.texels[p * 4 + k] = k < channels ? float(data[p * channels + k]) / 255.0f : 1.0f;
+      l.texels[p * 4 + k] = k < channels ? float(data[p * channels + k]) / 255.0f : 1.0f;
     }
   }
   return t;
 }
 
-void Texture2D::add_level_unorm8(int w, int h, const uint8_t* rgba8) {
-  TextureLevel l;
+void Texture::add_level_unorm8(int w, int h, const uint8_t* rgba8) {
+  TextureLevel& l = levels.emplace_back();
   l.width = w;
   l.height = h;
   l.texels.resize(size_t(w) * h * 4);
   for (size_t k = 0; k < l.texels.size(); ++k) l.texels[k] = float(rgba8[k]) / 255.0f;  // as from_unorm8
-  mips.push_back(std::move(l));
 }
 
 }  // namespace fragcheck::interp

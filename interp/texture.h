@@ -1,13 +1,14 @@
 // Textures and sampler state as the interpreter samples them. Texels are stored as float RGBA
-// (UNORM8 sources converted exactly to k/255), row 0 at t = 0 as in GL. A texture is a mip
-// chain: level 0 in Texture2D's own width/height/texels (so code that only knows level 0 stays
-// as it was) and levels 1..n in `mips`, given explicitly (texture_mipmap.h builds them the way
-// Mesa's glGenerateMipmap does).
+// (UNORM8 sources converted exactly to k/255; integer formats as their bit patterns), row 0 at
+// t = 0 as in GL. A texture is a target (2D, 3D, cube, 2D array) with a chain of levels given
+// explicitly (texture_mipmap.h builds 2D chains the way Mesa's glGenerateMipmap does).
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "interp/texture_format.h"
 
 namespace fragcheck::interp {
 
@@ -46,36 +47,43 @@ struct SamplerState {
 /// Largest texture side accepted from any input (scene, piglit command, image file).
 constexpr int kMaxTextureSize = 4096;  // 4096^2 float RGBA texels = 256 MiB
 
-/// One mip level of a texture: its own size and texels (float RGBA, row 0 = t near 0).
+/// One mip level: `depth` images of width x height texels, float RGBA each, row 0 = t near 0.
+/// depth is the slice count of a 3D level, the layer count of a 2D array level, 6 for a cube
+/// level (faces in GL's order, texture_format.h kCubeFaces) and 1 for 2D. Integer formats keep
+/// each component's int32/uint32 bit pattern in the float's storage (never used as a float).
 struct TextureLevel {
-  int width = 0, height = 0;
-  std::vector<float> texels;  // width*height*4
+  int width = 0, height = 0, depth = 1;
+  std::vector<float> texels;  // width*height*depth*4, image k starting at texel k*width*height
 };
 
-/// A level as the sampler reads it, whichever storage it comes from.
+/// One image (a 2D level, a 3D slice, an array layer or a cube face) as the sampler reads it.
 struct LevelView {
   int width = 0, height = 0;
   const float* texels = nullptr;
   const float* texel(int x, int y) const { return texels + (size_t(y) * width + x) * 4; }
 };
 
-struct Texture2D {
-  int width = 0, height = 0;  // level 0
-  std::vector<float> texels;  // level 0: width*height*4, row-major, row 0 = t near 0
-  std::vector<TextureLevel> mips;  // levels 1, 2, ... in order; empty = level 0 only
+/// A texture as the interpreter samples it: its target, the format its texels came from (which
+/// decides completeness and what kind of sampler may read it), the levels, and the sampler
+/// state. Texel values are already expanded to RGBA (ES 3.0 table 3.15) and, for sRGB, decoded
+/// (texture_convert.h builds them from glTexImage bytes).
+struct Texture {
+  TextureTarget target = TextureTarget::k2D;
+  TexelFormat format = TexelFormat::kRgba8;
+  std::vector<TextureLevel> levels;  // level 0 first
   SamplerState sampler;
 
-  const float* texel(int x, int y) const { return &texels[(size_t(y) * width + x) * 4]; }
-  int level_count() const { return 1 + int(mips.size()); }
-  /// Level `i` (0 <= i < level_count()).
-  LevelView level(int i) const {
-    if (i == 0) return {width, height, texels.data()};
-    const TextureLevel& l = mips[size_t(i - 1)];
-    return {l.width, l.height, l.texels.data()};
+  int level_count() const { return int(levels.size()); }
+  TexelKind kind() const { return format_info(format).kind; }
+  /// Image `slice` of level `i` (0 <= i < level_count(), 0 <= slice < that level's depth).
+  LevelView level(int i, int slice = 0) const {
+    const TextureLevel& l = levels[size_t(i)];
+    return {l.width, l.height, l.texels.data() + size_t(slice) * size_t(l.width) * size_t(l.height) * 4};
   }
-  /// Build from 8-bit RGBA/RGB data (channels 3 or 4, alpha 1 for RGB), rows bottom-up.
-  static Texture2D from_unorm8(int w, int h, int channels, const uint8_t* data);
-  /// Append the next level from RGBA8 data (rows bottom-up), converted as level 0 is.
+  /// A 2D RGBA8 texture from 8-bit RGBA/RGB data (channels 3 or 4, alpha 1 for RGB), rows
+  /// bottom-up: level 0 only.
+  static Texture from_unorm8(int w, int h, int channels, const uint8_t* data);
+  /// Append the next 2D level from RGBA8 data (rows bottom-up), converted as level 0 is.
   void add_level_unorm8(int w, int h, const uint8_t* rgba8);
 };
 

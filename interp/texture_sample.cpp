@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace fragcheck::interp {
 
@@ -116,7 +117,7 @@ inline Pick pick_levels(const SamplePlan& p, float lod) {
 
 template <Wrap WS, Wrap WT>
 inline void sample_picked(const SamplePlan& p, const Pick& k, float s, float t, int ox, int oy, float* out) {
-  const Texture2D& tex = *p.tex;
+  const Texture& tex = *p.tex;
   LevelView l1 = tex.level(k.d1);
   if (k.linear) linear_at_level<WS, WT>(l1, s, t, ox, oy, out);
   else nearest_at<WS, WT>(l1, s, t, ox, oy, out);
@@ -166,59 +167,333 @@ void with_wraps(const SamplerState& st, F&& f) {
   }
 }
 
-int clamped_base(const Texture2D& tex) { return std::clamp(tex.sampler.base_level, 0, tex.level_count() - 1); }
+
+// ---- the general path: every target, shadow and integer textures, one lane at a time ----
+
+/// ES 3.0 §3.8.16 table 3.20: 1 when `dref OP D_t` holds.
+inline float compare_depth(CompareFunc f, float dref, float d) {
+  bool r = false;
+  switch (f) {
+    case CompareFunc::kLequal: r = dref <= d; break;
+    case CompareFunc::kGequal: r = dref >= d; break;
+    case CompareFunc::kLess: r = dref < d; break;
+    case CompareFunc::kGreater: r = dref > d; break;
+    case CompareFunc::kEqual: r = dref == d; break;
+    case CompareFunc::kNotequal: r = dref != d; break;
+    case CompareFunc::kAlways: r = true; break;
+    case CompareFunc::kNever: r = false; break;
+  }
+  return r ? 1.0f : 0.0f;
+}
+
+/// A texel as the filter sees it: the comparison result (R; G = B = 0, A = 1) when comparing,
+/// else the stored words unchanged (bit patterns for integer formats: copied, never converted).
+inline void texel_value(const SamplePlan& p, const float* texel, float dref, float out[4]) {
+  if (p.compare) {
+    out[0] = compare_depth(p.compare_func, dref, texel[0]);
+    out[1] = out[2] = 0.0f;
+    out[3] = 1.0f;
+  } else {
+    std::memcpy(out, texel, 4 * sizeof(float));
+  }
+}
+
+/// Bilinear weights and the four texels: the same arithmetic (and order) as linear_at_level.
+inline void blend4(float a, float b, const float* t00, const float* t10, const float* t01, const float* t11,
+                   float* out) {
+  for (int k = 0; k < 4; ++k)
+    out[k] = (1 - a) * (1 - b) * t00[k] + a * (1 - b) * t10[k] + (1 - a) * b * t01[k] + a * b * t11[k];
+}
+
+/// NEAREST or LINEAR on one image with the sampler's s/t wraps (2D, array layers, ES2 cube faces).
+void filter_2d(const SamplePlan& p, const LevelView& lv, bool linear, float s, float t, int ox, int oy, float dref,
+               float* out) {
+  const SamplerState& st = p.tex->sampler;
+  if (!linear) {
+    int i = wrap_index(st.wrap_s, floor_int(s * float(lv.width)) + ox, lv.width);
+    int j = wrap_index(st.wrap_t, floor_int(t * float(lv.height)) + oy, lv.height);
+    texel_value(p, lv.texel(i, j), dref, out);
+    return;
+  }
+  float u = s * float(lv.width) - 0.5f, v = t * float(lv.height) - 0.5f;
+  int iu = floor_int(u), iv = floor_int(v);
+  float a = u - float(iu), b = v - float(iv);
+  int i0 = iu + ox, j0 = iv + oy;
+  int i1 = wrap_index(st.wrap_s, i0 + 1, lv.width), j1 = wrap_index(st.wrap_t, j0 + 1, lv.height);
+  i0 = wrap_index(st.wrap_s, i0, lv.width);
+  j0 = wrap_index(st.wrap_t, j0, lv.height);
+  float t00[4], t10[4], t01[4], t11[4];
+  texel_value(p, lv.texel(i0, j0), dref, t00);
+  texel_value(p, lv.texel(i1, j0), dref, t10);
+  texel_value(p, lv.texel(i0, j1), dref, t01);
+  texel_value(p, lv.texel(i1, j1), dref, t11);
+  blend4(a, b, t00, t10, t01, t11, out);
+}
+
+/// NEAREST or LINEAR within one 3D level (ES 3.0 §3.8.10.2, eq. 3.23), wraps s, t, r.
+void filter_3d(const SamplePlan& p, const TextureLevel& l, bool linear, float s, float t, float r, int ox, int oy,
+               int oz, float* out) {
+  const SamplerState& st = p.tex->sampler;
+  auto at = [&](int i, int j, int k) { return l.texels.data() + ((size_t(k) * l.height + j) * l.width + i) * 4; };
+  if (!linear) {
+    int i = wrap_index(st.wrap_s, floor_int(s * float(l.width)) + ox, l.width);
+    int j = wrap_index(st.wrap_t, floor_int(t * float(l.height)) + oy, l.height);
+    int k = wrap_index(st.wrap_r, floor_int(r * float(l.depth)) + oz, l.depth);
+    std::memcpy(out, at(i, j, k), 4 * sizeof(float));
+    return;
+  }
+  float u = s * float(l.width) - 0.5f, v = t * float(l.height) - 0.5f, w = r * float(l.depth) - 0.5f;
+  int iu = floor_int(u), iv = floor_int(v), iw = floor_int(w);
+  float a = u - float(iu), b = v - float(iv), c = w - float(iw);
+  int i[2] = {wrap_index(st.wrap_s, iu + ox, l.width), wrap_index(st.wrap_s, iu + ox + 1, l.width)};
+  int j[2] = {wrap_index(st.wrap_t, iv + oy, l.height), wrap_index(st.wrap_t, iv + oy + 1, l.height)};
+  int k[2] = {wrap_index(st.wrap_r, iw + oz, l.depth), wrap_index(st.wrap_r, iw + oz + 1, l.depth)};
+  float lo[4], hi[4];
+  blend4(a, b, at(i[0], j[0], k[0]), at(i[1], j[0], k[0]), at(i[0], j[1], k[0]), at(i[1], j[1], k[0]), lo);
+  blend4(a, b, at(i[0], j[0], k[1]), at(i[1], j[0], k[1]), at(i[0], j[1], k[1]), at(i[1], j[1], k[1]), hi);
+  for (int n = 0; n < 4; ++n) out[n] = (1 - c) * lo[n] + c * hi[n];
+}
+
+// Table 3.21 as linear maps: (sc, tc, m) of a vector for a face, m the major-axis component
+// with the face's sign (|ma| for a direction on that face). Being linear, the same map gives
+// the derivatives of sc, tc and m.
+inline void face_axes(int face, const float v[3], float out[3]) {
+  switch (face) {
+    case 0: out[0] = -v[2], out[1] = -v[1], out[2] = v[0]; break;   // +X
+    case 1: out[0] = v[2], out[1] = -v[1], out[2] = -v[0]; break;   // -X
+    case 2: out[0] = v[0], out[1] = v[2], out[2] = v[1]; break;     // +Y
+    case 3: out[0] = v[0], out[1] = -v[2], out[2] = -v[1]; break;   // -Y
+    case 4: out[0] = v[0], out[1] = -v[1], out[2] = v[2]; break;    // +Z
+    default: out[0] = -v[0], out[1] = -v[1], out[2] = -v[2]; break; // -Z
+  }
+}
+
+// The inverse with |ma| = 1: the direction through (sc, tc) of a face.
+inline void face_direction(int face, float sc, float tc, float out[3]) {
+  switch (face) {
+    case 0: out[0] = 1, out[1] = -tc, out[2] = -sc; break;
+    case 1: out[0] = -1, out[1] = -tc, out[2] = sc; break;
+    case 2: out[0] = sc, out[1] = 1, out[2] = tc; break;
+    case 3: out[0] = sc, out[1] = -1, out[2] = -tc; break;
+    case 4: out[0] = sc, out[1] = -tc, out[2] = 1; break;
+    default: out[0] = -sc, out[1] = -tc, out[2] = -1; break;
+  }
+}
+
+int cube_face_of(float x, float y, float z) {
+  float ax = std::fabs(x), ay = std::fabs(y), az = std::fabs(z);
+  if (ax >= ay && ax >= az) return x >= 0 ? 0 : 1;
+  if (ay >= az) return y >= 0 ? 2 : 3;
+  return z >= 0 ? 4 : 5;
+}
+
+/// ES3 seamless: texel (i, j) of `face` on a level of side n, at most one of i, j one texel
+/// outside the face: such a texel comes from the adjacent face (the texel centre turned back
+/// into a direction and selected again).
+const float* seamless_texel(const Texture& tex, int level, int face, int n, int i, int j) {
+  if (i >= 0 && i < n && j >= 0 && j < n) return tex.level(level, face).texel(i, j);
+  float sc = 2.0f * (float(i) + 0.5f) / float(n) - 1.0f, tc = 2.0f * (float(j) + 0.5f) / float(n) - 1.0f;
+  float d[3];
+  face_direction(face, sc, tc, d);
+  CubeCoord o = select_cube_face(d[0], d[1], d[2]);
+  int oi = std::clamp(floor_int(o.s * float(n)), 0, n - 1), oj = std::clamp(floor_int(o.t * float(n)), 0, n - 1);
+  return tex.level(level, o.face).texel(oi, oj);
+}
+
+void filter_cube(const SamplePlan& p, int level, bool linear, const CubeCoord& c, float dref, float* out) {
+  LevelView face = p.tex->level(level, c.face);
+  if (!p.seamless) {
+    // ES 2.0 §3.7.5: the selected face is then sampled as a 2D texture, its wraps included.
+    filter_2d(p, face, linear, c.s, c.t, 0, 0, dref, out);
+    return;
+  }
+  // ES 3.0 §3.8.10.1: the wraps are ignored; NEAREST stays on the face.
+  int n = face.width;
+  if (!linear) {
+    int i = std::clamp(floor_int(c.s * float(n)), 0, n - 1), j = std::clamp(floor_int(c.t * float(n)), 0, n - 1);
+    texel_value(p, face.texel(i, j), dref, out);
+    return;
+  }
+  float u = c.s * float(n) - 0.5f, v = c.t * float(n) - 0.5f;
+  int iu = floor_int(u), iv = floor_int(v);
+  float a = u - float(iu), b = v - float(iv);
+  int is[2] = {iu, iu + 1}, js[2] = {iv, iv + 1};
+  auto outside = [n](int k) { return k < 0 || k >= n; };
+  float texels[2][2][4];
+  int cx = -1, cy = -1;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x) {
+      if (outside(is[x]) && outside(js[y])) {
+        cx = x, cy = y;
+        continue;
+      }
+      texel_value(p, seamless_texel(*p.tex, level, c.face, n, is[x], js[y]), dref, texels[y][x]);
+    }
+  if (cx >= 0) {
+    // The corner texel the spec recommends: the mean of the three that exist.
+    for (int k = 0; k < 4; ++k)
+      texels[cy][cx][k] = (texels[cy][1 - cx][k] + texels[1 - cy][cx][k] + texels[1 - cy][1 - cx][k]) / 3.0f;
+  }
+  blend4(a, b, texels[0][0], texels[0][1], texels[1][0], texels[1][1], out);
+}
+
+/// One level of any target at the lane's coordinates.
+void filter_level(const SamplePlan& p, int level, bool linear, const SampleRequest& r, const CubeCoord& cube,
+                  int layer, float* out) {
+  switch (p.target) {
+    case TextureTarget::k2D:
+      filter_2d(p, p.tex->level(level), linear, r.s, r.t, r.offset_x, r.offset_y, r.dref, out);
+      return;
+    case TextureTarget::k2DArray:
+      filter_2d(p, p.tex->level(level, layer), linear, r.s, r.t, r.offset_x, r.offset_y, r.dref, out);
+      return;
+    case TextureTarget::k3D:
+      filter_3d(p, p.tex->levels[size_t(level)], linear, r.s, r.t, r.r, r.offset_x, r.offset_y, r.offset_z, out);
+      return;
+    case TextureTarget::kCube: filter_cube(p, level, linear, cube, r.dref, out); return;
+  }
+}
+
+/// Completeness of one level chain (ES 2.0 §3.7.10, ES 3.0 §3.8.13): levels base..q exist and
+/// halve in width/height (and depth for 3D; 2D arrays keep their layer count, cube maps 6
+/// square faces). Also checks that each level holds its texels (a malformed texture is
+/// incomplete, never read out of bounds).
+bool level_ok(const TextureLevel& l, TextureTarget target) {
+  if (l.width <= 0 || l.height <= 0 || l.depth <= 0) return false;
+  if (l.texels.size() != size_t(l.width) * size_t(l.height) * size_t(l.depth) * 4) return false;
+  if (target == TextureTarget::k2D) return l.depth == 1;
+  if (target == TextureTarget::kCube) return l.depth == kCubeFaces && l.width == l.height;
+  return true;
+}
 
 }  // namespace
 
-float lod_from_gradients(const Texture2D& tex, float dsdx, float dtdx, float dsdy, float dtdy) {
-  LevelView b = tex.level(clamped_base(tex));
-  return lod_from_texel_gradients(dsdx * float(b.width), dtdx * float(b.height), dsdy * float(b.width),
-                                  dtdy * float(b.height));
+TextureRules es2_rules() {
+  TextureRules r;
+  r.es2_npot = true;
+  r.half_threshold = true;
+  return r;
 }
 
-SamplePlan plan_sampling(const Texture2D& tex, bool es2_npot_rule) {
+TextureRules es3_rules() {
+  TextureRules r;
+  r.half_threshold = false;
+  r.seamless_cube = true;
+  r.float_depth_unfilterable = true;
+  r.max_lod_bias = kMaxTextureLodBias;
+  return r;
+}
+
+TextureRules desktop_rules() {
+  TextureRules r;
+  r.max_lod_bias = kMaxTextureLodBias;  // GL 2.1 eq. 3.18 clamps the bias as well
+  return r;
+}
+
+CubeCoord select_cube_face(float rx, float ry, float rz) {
+  CubeCoord c;
+  c.face = cube_face_of(rx, ry, rz);
+  float v[3] = {rx, ry, rz}, a[3];
+  face_axes(c.face, v, a);
+  c.s = 0.5f * (a[0] / a[2] + 1.0f);
+  c.t = 0.5f * (a[1] / a[2] + 1.0f);
+  return c;
+}
+
+float lod_from_gradients(const Texture& tex, float dsdx, float dtdx, float dsdy, float dtdy) {
+  return lod_from_gradients(plan_sampling(tex, false), dsdx, dtdx, dsdy, dtdy);
+}
+
+float lod_from_gradients_3d(const SamplePlan& p, const float dx[3], const float dy[3]) {
+  float x0 = dx[0] * p.base_w, x1 = dx[1] * p.base_h, x2 = dx[2] * p.base_d;
+  float y0 = dy[0] * p.base_w, y1 = dy[1] * p.base_h, y2 = dy[2] * p.base_d;
+  return std::log2(std::max(std::sqrt(x0 * x0 + x1 * x1 + x2 * x2), std::sqrt(y0 * y0 + y1 * y1 + y2 * y2)));
+}
+
+float lod_from_gradients_cube(const SamplePlan& p, const float dir[3], const float dx[3], const float dy[3]) {
+  int face = cube_face_of(dir[0], dir[1], dir[2]);
+  float a[3], qx[3], qy[3];
+  face_axes(face, dir, a);
+  face_axes(face, dx, qx);
+  face_axes(face, dy, qy);
+  // s = ½(sc/m + 1): ∂s = ½(∂sc · m - sc · ∂m) / m², likewise t; in texels of the face side.
+  float m2 = a[2] * a[2], n = p.base_w;
+  float dsx = 0.5f * (qx[0] * a[2] - a[0] * qx[2]) / m2 * n, dtx = 0.5f * (qx[1] * a[2] - a[1] * qx[2]) / m2 * n;
+  float dsy = 0.5f * (qy[0] * a[2] - a[0] * qy[2]) / m2 * n, dty = 0.5f * (qy[1] * a[2] - a[1] * qy[2]) / m2 * n;
+  return lod_from_texel_gradients(dsx, dtx, dsy, dty);
+}
+
+SamplePlan plan_sampling(const Texture& tex, bool es2) { return plan_sampling(tex, es2 ? es2_rules() : desktop_rules()); }
+
+SamplePlan plan_sampling(const Texture& tex, const TextureRules& rules) {
   const SamplerState& s = tex.sampler;
+  const TexelFormatInfo& info = format_info(tex.format);
   SamplePlan p;
   p.tex = &tex;
+  p.target = tex.target;
+  p.kind = info.kind;
   p.mipmapped = is_mipmapped(s.min_filter);
   p.mag_linear = is_linear(s.mag_filter);
   p.min_linear = is_linear(s.min_filter);
   p.mip_linear = s.min_filter == Filter::kNearestMipmapLinear || s.min_filter == Filter::kLinearMipmapLinear;
   // ES 2.0 §3.7.8: c = 0.5 for MAG LINEAR with a NEAREST_MIPMAP_* min filter, so that
   // magnification and the first mipmap level do not both filter the same way at λ just above 0.
-  p.c = (s.mag_filter == Filter::kLinear &&
+  p.c = (rules.half_threshold && s.mag_filter == Filter::kLinear &&
          (s.min_filter == Filter::kNearestMipmapNearest || s.min_filter == Filter::kNearestMipmapLinear))
             ? 0.5f
             : 0.0f;
   p.min_lod = s.min_lod;
   p.max_lod = s.max_lod;
+  p.max_lod_bias = rules.max_lod_bias;
+  // §3.8.16: comparison applies to depth formats only (the scene rejects it on others).
+  p.compare = s.compare && info.depth;
+  p.compare_func = s.compare_func;
+  p.seamless = rules.seamless_cube && tex.target == TextureTarget::kCube;
   p.base = s.base_level;
   // level_base must exist and be positive (ES 3.0 §3.8.13); ES 2.0's level 0 likewise (§3.8.2 (b)).
-  if (p.base < 0 || p.base >= tex.level_count()) {
+  if (p.base < 0 || p.base >= tex.level_count() || !level_ok(tex.levels[size_t(p.base)], tex.target)) {
     p.incomplete = true;
     return p;
   }
-  LevelView b = tex.level(p.base);
+  const TextureLevel& b = tex.levels[size_t(p.base)];
   p.base_w = float(b.width);
   p.base_h = float(b.height);
+  p.base_d = float(b.depth);
   p.q = p.base;
-  p.incomplete = b.width <= 0 || b.height <= 0 ||
-                 // ES 2.0 §3.8.2 (c): an NPOT texture with a non-CLAMP_TO_EDGE wrap or a
-                 // mipmapped min filter samples (0, 0, 0, 1).
-                 (es2_npot_rule && (!is_pot(tex.width) || !is_pot(tex.height)) &&
+  // NEAREST / NEAREST_MIPMAP_NEAREST only: ES 3.0 §3.8.13 for formats that are not
+  // texture-filterable (table 3.13): integer formats always, RGBA32F and depth textures read
+  // without comparison under ES 3.0 rules.
+  bool nearest_only = s.mag_filter == Filter::kNearest &&
+                      (s.min_filter == Filter::kNearest || s.min_filter == Filter::kNearestMipmapNearest);
+  bool unfilterable = info.kind != TexelKind::kFloat ||
+                      (rules.float_depth_unfilterable && !info.filterable && !(info.depth && p.compare));
+  bool npot = !is_pot(b.width) || !is_pot(b.height) || (tex.target == TextureTarget::k3D && !is_pot(b.depth));
+  p.incomplete = (unfilterable && !nearest_only) ||
+                 // ES 2.0 §3.8.2 (c)/(e): an NPOT texture (or cube map) with a non-CLAMP_TO_EDGE wrap
+                 // or a mipmapped min filter samples (0, 0, 0, 1).
+                 (rules.es2_npot && npot &&
                   (s.wrap_s != Wrap::kClampToEdge || s.wrap_t != Wrap::kClampToEdge || p.mipmapped));
   if (!p.incomplete && p.mipmapped) {
     // Mipmap completeness (ES 2.0 §3.7.10, ES 3.0 §3.8.13): levels base..q with
-    // q = min(base + floor(log2(max(w_b, h_b))), max_level) exist with the halving sizes, and
-    // level_base <= level_max.
+    // q = min(base + floor(log2(max size)), max_level) exist with the halving sizes (3D: depth
+    // too), and level_base <= level_max.
     if (s.max_level < p.base) {
       p.incomplete = true;
     } else {
-      p.q = std::min(p.base + floor_log2(std::max(b.width, b.height)), s.max_level);
+      bool is3d = tex.target == TextureTarget::k3D;
+      int largest = std::max(b.width, b.height);
+      if (is3d) largest = std::max(largest, b.depth);
+      p.q = std::min(p.base + floor_log2(largest), s.max_level);
       for (int i = p.base + 1; i <= p.q && !p.incomplete; ++i) {
         int n = i - p.base;
-        p.incomplete = i >= tex.level_count() || tex.level(i).width != std::max(1, b.width >> n) ||
-                       tex.level(i).height != std::max(1, b.height >> n);
+        if (i >= tex.level_count()) {
+          p.incomplete = true;
+          break;
+        }
+        const TextureLevel& l = tex.levels[size_t(i)];
+        int want_depth = is3d ? std::max(1, b.depth >> n) : b.depth;
+        p.incomplete = !level_ok(l, tex.target) || l.width != std::max(1, b.width >> n) ||
+                       l.height != std::max(1, b.height >> n) || l.depth != want_depth;
       }
     }
   }
@@ -227,14 +502,21 @@ SamplePlan plan_sampling(const Texture2D& tex, bool es2_npot_rule) {
   return p;
 }
 
-bool linear_at(const Texture2D& tex, float lod) {
-  return pick_levels(plan_sampling(tex, false), lod).linear;
+bool linear_at(const Texture& tex, float lod) { return pick_levels(plan_sampling(tex, false), lod).linear; }
+
+void incomplete_value(TexelKind kind, float out[4]) {
+  if (kind == TexelKind::kFloat) {
+    out[0] = out[1] = out[2] = 0.0f;
+    out[3] = 1.0f;
+    return;
+  }
+  uint32_t bits[4] = {0, 0, 0, 1};
+  std::memcpy(out, bits, sizeof bits);
 }
 
 void sample_2d(const SamplePlan& plan, const SampleRequest& req, float out[4]) {
   if (plan.incomplete) {
-    out[0] = out[1] = out[2] = 0;
-    out[3] = 1;
+    incomplete_value(plan.kind, out);
     return;
   }
   Pick k = pick_levels(plan, req.lod);
@@ -243,14 +525,40 @@ void sample_2d(const SamplePlan& plan, const SampleRequest& req, float out[4]) {
   });
 }
 
-void sample_2d(const Texture2D& tex, const SampleRequest& req, float out[4]) {
+void sample_2d(const Texture& tex, const SampleRequest& req, float out[4]) {
   sample_2d(plan_sampling(tex, false), req, out);
 }
 
-void sample_2d_lanes(const Texture2D& tex, const float* s, const float* t, int offset_x, int offset_y,
+void sample(const SamplePlan& plan, const SampleRequest& req, float out[4]) {
+  if (plan.incomplete) {
+    incomplete_value(plan.kind, out);
+    return;
+  }
+  if (plan.target == TextureTarget::k2D && !plan.compare && plan.kind == TexelKind::kFloat) {
+    sample_2d(plan, req, out);  // the optimized 2D path: the same arithmetic
+    return;
+  }
+  Pick k = pick_levels(plan, req.lod);
+  CubeCoord cube;
+  int layer = 0;
+  if (plan.target == TextureTarget::kCube) cube = select_cube_face(req.s, req.t, req.r);
+  if (plan.target == TextureTarget::k2DArray) {
+    // ES 3.0 §3.8.10: l = clamp(⌊r + 1/2⌋, 0, d - 1); written so NaN picks layer 0.
+    float l = std::floor(req.r + 0.5f);
+    layer = l >= float(plan.base_d - 1) ? int(plan.base_d) - 1 : l > 0 ? int(l) : 0;
+  }
+  filter_level(plan, k.d1, k.linear, req, cube, layer, out);
+  if (k.f > 0) {
+    float second[4];
+    filter_level(plan, k.d2, k.linear, req, cube, layer, second);
+    for (int c = 0; c < 4; ++c) out[c] = (1 - k.f) * out[c] + k.f * second[c];
+  }
+}
+
+void sample_2d_lanes(const Texture& tex, const float* s, const float* t, int offset_x, int offset_y,
                      float* const out[4]) {
   // Only called when the mag and min filters agree and no mipmap is read: the LOD cannot matter.
-  LevelView lv = tex.level(clamped_base(tex));
+  LevelView lv = tex.level(std::clamp(tex.sampler.base_level, 0, tex.level_count() - 1));
   bool linear = is_linear(tex.sampler.mag_filter);
   with_wraps(tex.sampler, [&]<Wrap WS, Wrap WT>() {
     if (linear) lanes<WS, WT, true>(lv, s, t, offset_x, offset_y, out);
@@ -264,13 +572,41 @@ void sample_2d_lod_lanes(const SamplePlan& plan, const float* s, const float* t,
              [&]<Wrap WS, Wrap WT>() { lod_lanes<WS, WT>(plan, s, t, lod, offset_x, offset_y, out); });
 }
 
-void fetch_texel(const Texture2D& tex, int x, int y, float out[4]) {
-  if (x < 0 || y < 0 || x >= tex.width || y >= tex.height) {
-    out[0] = out[1] = out[2] = out[3] = 0;
+void fetch_texel(const SamplePlan& plan, int x, int y, int z, int lod, float out[4]) {
+  if (plan.incomplete) {
+    incomplete_value(plan.kind, out);
     return;
   }
-  const float* p = tex.texel(x, y);
-  for (int k = 0; k < 4; ++k) out[k] = p[k];
+  std::memset(out, 0, 4 * sizeof(float));
+  // Levels level_base..q with q = min(level_base + ⌊log2 max size⌋, level_max) (§3.8.10.4,
+  // whatever the min filter), and only a level present at its chain size: the rest is
+  // undefined in the spec and reads 0 here.
+  const Texture& tex = *plan.tex;
+  const TextureLevel& b = tex.levels[size_t(plan.base)];
+  bool is3d = plan.target == TextureTarget::k3D;
+  int largest = std::max(b.width, b.height);
+  if (is3d) largest = std::max(largest, b.depth);
+  int q = std::min(plan.base + floor_log2(largest), tex.sampler.max_level);
+  if (lod < 0 || lod > q - plan.base || plan.base + lod >= tex.level_count()) return;
+  const TextureLevel& l = tex.levels[size_t(plan.base + lod)];
+  if (!level_ok(l, plan.target) || l.width != std::max(1, b.width >> lod) || l.height != std::max(1, b.height >> lod) ||
+      l.depth != (is3d ? std::max(1, b.depth >> lod) : b.depth))
+    return;
+  int slices = plan.target == TextureTarget::k3D || plan.target == TextureTarget::k2DArray ? l.depth : 1;
+  if (x < 0 || y < 0 || z < 0 || x >= l.width || y >= l.height || z >= slices) return;
+  std::memcpy(out, l.texels.data() + ((size_t(z) * l.height + y) * l.width + x) * 4, 4 * sizeof(float));
+}
+
+void texture_size(const Texture& tex, int lod, int out[3]) {
+  out[0] = out[1] = out[2] = 0;
+  int base = tex.sampler.base_level;
+  if (base < 0 || base >= tex.level_count()) return;
+  const TextureLevel& b = tex.levels[size_t(base)];
+  int n = std::clamp(lod, 0, 30);
+  out[0] = std::max(1, b.width >> n);
+  out[1] = std::max(1, b.height >> n);
+  if (tex.target == TextureTarget::k3D) out[2] = std::max(1, b.depth >> n);
+  else if (tex.target == TextureTarget::k2DArray) out[2] = b.depth;  // layers do not shrink
 }
 
 }  // namespace fragcheck::interp

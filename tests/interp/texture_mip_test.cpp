@@ -24,7 +24,7 @@ namespace fragcheck {
 namespace {
 
 using interp::Filter;
-using interp::Texture2D;
+using interp::Texture;
 
 uint8_t channel(const interp::MipImage8& m, int x, int y, int k) { return m.rgba8[(size_t(y) * m.width + x) * 4 + k]; }
 
@@ -105,10 +105,10 @@ TEST(TextureMip, GenerateMipmapsSizesFloorDownToOne) {
 }
 
 /// side x side with level L a constant L*40/255 grey (alpha 1), so the level read shows.
-Texture2D numbered_levels(int side, Filter min, Filter mag = Filter::kLinear) {
+Texture numbered_levels(int side, Filter min, Filter mag = Filter::kLinear) {
   std::vector<uint8_t> bytes(size_t(side) * side * 4, 0);
   for (size_t i = 3; i < bytes.size(); i += 4) bytes[i] = 255;
-  Texture2D t = Texture2D::from_unorm8(side, side, 4, bytes.data());
+  Texture t = Texture::from_unorm8(side, side, 4, bytes.data());
   int level = 1;
   for (int s = side / 2; s >= 1; s /= 2, ++level) {
     std::vector<uint8_t> b(size_t(s) * s * 4, uint8_t(level * 40));
@@ -120,7 +120,7 @@ Texture2D numbered_levels(int side, Filter min, Filter mag = Filter::kLinear) {
   return t;
 }
 
-float sample_red(const Texture2D& t, float lod, bool es2 = true) {
+float sample_red(const Texture& t, float lod, bool es2 = true) {
   interp::SampleRequest r;
   r.s = 0.3f;
   r.t = 0.6f;
@@ -134,7 +134,7 @@ float grey(float level) { return level * 40.0f / 255.0f; }
 
 TEST(TextureMip, MipmapNearestPicksCeilLambdaPlusHalfMinusOne) {
   for (Filter f : {Filter::kNearestMipmapNearest, Filter::kLinearMipmapNearest}) {
-    Texture2D t = numbered_levels(8, f, Filter::kNearest);  // c = 0: q = 3
+    Texture t = numbered_levels(8, f, Filter::kNearest);  // c = 0: q = 3
     EXPECT_FLOAT_EQ(sample_red(t, 0.3f), grey(0)) << filter_name(f);   // λ <= 1/2: level_base
     EXPECT_FLOAT_EQ(sample_red(t, 0.7f), grey(1)) << filter_name(f);   // ceil(1.2) - 1
     EXPECT_FLOAT_EQ(sample_red(t, 1.5f), grey(1)) << filter_name(f);   // ceil(2.0) - 1
@@ -147,7 +147,7 @@ TEST(TextureMip, MipmapNearestPicksCeilLambdaPlusHalfMinusOne) {
 
 TEST(TextureMip, MipmapLinearBlendsFloorLambdaPairWithFrac) {
   for (Filter f : {Filter::kNearestMipmapLinear, Filter::kLinearMipmapLinear}) {
-    Texture2D t = numbered_levels(8, f, Filter::kNearest);
+    Texture t = numbered_levels(8, f, Filter::kNearest);
     EXPECT_NEAR(sample_red(t, 1.25f), 0.75f * grey(1) + 0.25f * grey(2), 1e-6) << filter_name(f);
     EXPECT_NEAR(sample_red(t, 0.5f), 0.5f * grey(0) + 0.5f * grey(1), 1e-6) << filter_name(f);
     EXPECT_NEAR(sample_red(t, 2.9f), 0.1f * grey(2) + 0.9f * grey(3), 1e-6) << filter_name(f);
@@ -158,7 +158,7 @@ TEST(TextureMip, MipmapLinearBlendsFloorLambdaPairWithFrac) {
 
 TEST(TextureMip, TrilinearWeightIsExactlyOneMinusFracAndFrac) {
   // NEAREST within a level reads the texel as stored, so the blend is visible bit for bit.
-  Texture2D t = numbered_levels(8, Filter::kNearestMipmapLinear, Filter::kNearest);
+  Texture t = numbered_levels(8, Filter::kNearestMipmapLinear, Filter::kNearest);
   for (float lod : {0.125f, 1.75f, 2.0625f}) {
     float f = lod - std::floor(lod);
     int d1 = int(std::floor(lod));
@@ -169,7 +169,7 @@ TEST(TextureMip, TrilinearWeightIsExactlyOneMinusFracAndFrac) {
 
 TEST(TextureMip, HalfThresholdForLinearMagWithNearestMipmapMin) {
   // MAG LINEAR with NEAREST_MIPMAP_LINEAR: c = 0.5, so λ = 0.4 is magnified (level 0 alone).
-  Texture2D t = numbered_levels(8, Filter::kNearestMipmapLinear, Filter::kLinear);
+  Texture t = numbered_levels(8, Filter::kNearestMipmapLinear, Filter::kLinear);
   EXPECT_FLOAT_EQ(sample_red(t, 0.4f), grey(0));
   EXPECT_NEAR(sample_red(t, 0.6f), 0.4f * grey(0) + 0.6f * grey(1), 1e-6);
   EXPECT_TRUE(interp::linear_at(t, 0.4f));
@@ -178,25 +178,25 @@ TEST(TextureMip, HalfThresholdForLinearMagWithNearestMipmapMin) {
   t.sampler.mag_filter = Filter::kNearest;
   EXPECT_NEAR(sample_red(t, 0.4f), 0.6f * grey(0) + 0.4f * grey(1), 1e-6);
   // LINEAR_MIPMAP_LINEAR with MAG LINEAR: c = 0.
-  Texture2D u = numbered_levels(8, Filter::kLinearMipmapLinear, Filter::kLinear);
+  Texture u = numbered_levels(8, Filter::kLinearMipmapLinear, Filter::kLinear);
   EXPECT_NEAR(sample_red(u, 0.4f), 0.6f * grey(0) + 0.4f * grey(1), 1e-6);
 }
 
 TEST(TextureMip, LodRangeClampsLambda) {
-  Texture2D t = numbered_levels(8, Filter::kLinearMipmapNearest, Filter::kNearest);
+  Texture t = numbered_levels(8, Filter::kLinearMipmapNearest, Filter::kNearest);
   t.sampler.min_lod = 2.0f;
   EXPECT_FLOAT_EQ(sample_red(t, 0.7f), grey(2));
   EXPECT_FLOAT_EQ(sample_red(t, -5.0f), grey(2));  // clamped up to 2: minified
   t.sampler.min_lod = -1000;
   t.sampler.max_lod = 1.2f;
   EXPECT_FLOAT_EQ(sample_red(t, 5.0f), grey(1));
-  Texture2D l = numbered_levels(8, Filter::kLinearMipmapLinear, Filter::kNearest);
+  Texture l = numbered_levels(8, Filter::kLinearMipmapLinear, Filter::kNearest);
   l.sampler.max_lod = 1.2f;
   EXPECT_NEAR(sample_red(l, 5.0f), 0.8f * grey(1) + 0.2f * grey(2), 1e-6);
 }
 
 TEST(TextureMip, BaseAndMaxLevelLimitTheChain) {
-  Texture2D t = numbered_levels(8, Filter::kLinearMipmapNearest, Filter::kNearest);
+  Texture t = numbered_levels(8, Filter::kLinearMipmapNearest, Filter::kNearest);
   t.sampler.base_level = 1;  // 4x4 base: q = 1 + 2 = 3
   EXPECT_FLOAT_EQ(sample_red(t, -1.0f), grey(1));  // magnified: level_base
   EXPECT_FLOAT_EQ(sample_red(t, 0.7f), grey(2));   // base + ceil(1.2) - 1
@@ -206,7 +206,7 @@ TEST(TextureMip, BaseAndMaxLevelLimitTheChain) {
   t.sampler.base_level = 0;
   t.sampler.max_level = 2;
   EXPECT_FLOAT_EQ(sample_red(t, 9.0f), grey(2));
-  Texture2D l = numbered_levels(8, Filter::kLinearMipmapLinear, Filter::kNearest);
+  Texture l = numbered_levels(8, Filter::kLinearMipmapLinear, Filter::kNearest);
   l.sampler.max_level = 1;
   EXPECT_FLOAT_EQ(sample_red(l, 1.5f), grey(1));  // λ >= q - base: level q only
   l.sampler.max_level = 0;
@@ -215,7 +215,7 @@ TEST(TextureMip, BaseAndMaxLevelLimitTheChain) {
 
 TEST(TextureMip, Es2NpotWithMipmapFilterIsIncomplete) {
   std::vector<uint8_t> bytes(6 * 6 * 4, 200);
-  Texture2D t = Texture2D::from_unorm8(6, 6, 4, bytes.data());
+  Texture t = Texture::from_unorm8(6, 6, 4, bytes.data());
   for (const interp::MipImage8& m : interp::generate_mipmaps(bytes.data(), 6, 6))
     t.add_level_unorm8(m.width, m.height, m.rgba8.data());  // 3x3, 1x1: a complete chain
   t.sampler.min_filter = Filter::kLinearMipmapLinear;
@@ -235,26 +235,26 @@ TEST(TextureMip, Es2NpotWithMipmapFilterIsIncomplete) {
 }
 
 TEST(TextureMip, MissingOrWrongSizedLevelIsIncomplete) {
-  Texture2D t = numbered_levels(8, Filter::kNearestMipmapNearest);
+  Texture t = numbered_levels(8, Filter::kNearestMipmapNearest);
   EXPECT_FALSE(interp::plan_sampling(t, true).incomplete);
-  Texture2D wrong = t;
+  Texture wrong = t;
   std::vector<uint8_t> b(3 * 3 * 4, 1);
-  wrong.mips.resize(1);
+  wrong.levels.resize(2);
   wrong.add_level_unorm8(3, 3, b.data());  // level 2 must be 2x2
   wrong.add_level_unorm8(1, 1, b.data());
   EXPECT_TRUE(interp::plan_sampling(wrong, true).incomplete);
   EXPECT_TRUE(interp::plan_sampling(wrong, false).incomplete);
   EXPECT_FLOAT_EQ(sample_red(wrong, 1.0f), 0.0f);
-  Texture2D missing = t;
-  missing.mips.resize(2);  // 8, 4, 2: no 1x1
+  Texture missing = t;
+  missing.levels.resize(3);  // 8, 4, 2: no 1x1
   EXPECT_TRUE(interp::plan_sampling(missing, false).incomplete);
   missing.sampler.max_level = 2;  // ... unless max_level stops before it
   EXPECT_FALSE(interp::plan_sampling(missing, false).incomplete);
   missing.sampler.min_filter = Filter::kLinear;  // non-mipmapped filters read level_base only
   missing.sampler.max_level = 1000;
   EXPECT_FALSE(interp::plan_sampling(missing, false).incomplete);
-  Texture2D level0_only = numbered_levels(8, Filter::kLinearMipmapLinear);
-  level0_only.mips.clear();
+  Texture level0_only = numbered_levels(8, Filter::kLinearMipmapLinear);
+  level0_only.levels.resize(1);
   EXPECT_TRUE(interp::plan_sampling(level0_only, false).incomplete);
   t.sampler.base_level = 7;  // no such level
   EXPECT_TRUE(interp::plan_sampling(t, false).incomplete);
@@ -271,7 +271,7 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv, u_bias); }
 TEST(TextureMip, MinifiedQuadPicksTheExpectedLevelsThroughTheRenderer) {
   // A 64x64 texture on a quad of side N pixels: s moves 1/N per pixel, 64/N texels, so
   // λ = log2(64 / N): N = 8 -> 3, N = 16 -> 2; the bias adds to it.
-  Texture2D tex = numbered_levels(64, Filter::kLinearMipmapNearest, Filter::kLinear);
+  Texture tex = numbered_levels(64, Filter::kLinearMipmapNearest, Filter::kLinear);
   struct Case {
     int side;
     float bias, level;
@@ -301,7 +301,7 @@ TEST(TextureMip, MinifiedQuadPicksTheExpectedLevelsThroughTheRenderer) {
 }
 
 TEST(TextureMip, TextureLodAndTextureGradUseTheSamePath) {
-  Texture2D tex = numbered_levels(64, Filter::kLinearMipmapLinear, Filter::kLinear);
+  Texture tex = numbered_levels(64, Filter::kLinearMipmapLinear, Filter::kLinear);
   tex.sampler.max_level = 1000;
   const char* fs = R"(#version 300 es
 precision highp float;

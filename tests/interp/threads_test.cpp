@@ -25,11 +25,11 @@ uint32_t lcg(uint32_t& s) {
   return s >> 8;
 }
 
-interp::Texture2D make_texture() {
+interp::Texture make_texture() {
   std::vector<uint8_t> data(16 * 16 * 4);
   uint32_t s = 7;
   for (uint8_t& b : data) b = uint8_t(lcg(s) & 0xff);
-  interp::Texture2D t = interp::Texture2D::from_unorm8(16, 16, 4, data.data());
+  interp::Texture t = interp::Texture::from_unorm8(16, 16, 4, data.data());
   t.sampler.min_filter = interp::Filter::kLinear;
   t.sampler.mag_filter = interp::Filter::kLinear;
   return t;
@@ -61,7 +61,7 @@ void main() {
 }
 )";
 
-testing::RenderOutput render_scene(int threads, const interp::Texture2D& tex, bool depth_test) {
+testing::RenderOutput render_scene(int threads, const interp::Texture& tex, bool depth_test) {
   testing::DrawSpec spec;
   spec.width = kW;
   spec.height = kH;
@@ -75,7 +75,7 @@ testing::RenderOutput render_scene(int threads, const interp::Texture2D& tex, bo
 }
 
 TEST(Threads, AnyThreadCountGivesBitIdenticalFramebuffers) {
-  interp::Texture2D tex = make_texture();
+  interp::Texture tex = make_texture();
   for (bool depth : {false, true}) {
     SCOPED_TRACE(depth ? "depth test on" : "depth test off");
     testing::RenderOutput ref = render_scene(1, tex, depth);
