@@ -564,6 +564,42 @@ TEST(TextureSceneErrors, EachNamesItsField) {
   EXPECT_EQ(ok.tex().levels.size(), 4u);
 }
 
+TEST(TextureSceneErrors, WrongJsonTypesAreErrorsNotExceptions) {
+  // Every new field with a value of the wrong JSON type: an error naming the field.
+  Dir d;
+  struct Case {
+    const char* sampler;
+    const char* text;
+  } cases[] = {
+      {R"({"target": 3, "pattern": {"kind": "noise"}})", "samplers.s.target: unknown texture target 3"},
+      {R"({"format": null, "pattern": {"kind": "noise"}})", "samplers.s.format: unknown texel format null"},
+      {R"({"image": 7})", "samplers.s.image: 'image' must be a file name"},
+      {R"({"target": "cube", "faces": "px.png"})", "samplers.s.faces: 'faces' must be a list of 6"},
+      {R"({"target": "3d", "layers": [1, 2]})", "samplers.s.layers: 'layers' must be a list of 1 to 256"},
+      {R"({"levels": "a.png"})", "samplers.s.levels: 'levels' must be a list of 1 to 13 levels"},
+      {R"({"levels": []})", "samplers.s.levels: 'levels' must be a list of 1 to 13 levels"},
+      {R"({"target": "cube", "levels": [{"faces": ["a.png"]}]})", "samplers.s.levels[0].faces: 'faces' must be a list of 6"},
+      {R"({"target": "2d_array", "levels": [{"layers": ["a.png"], "extra": 1}]})",
+       "samplers.s.levels[0]: a 2d_array level is an object {\"layers\""},
+      {R"({"pattern": "checker"})", "samplers.s.pattern: 'pattern' must be an object with a \"kind\""},
+      {R"({"pattern": {"kind": 1}})", "samplers.s.pattern: 'pattern' must be an object with a \"kind\""},
+      {R"({"pattern": {"kind": "noise", "seed": -1}})", "samplers.s.pattern.seed: must be an integer in 0..4294967295"},
+      {R"({"pattern": {"kind": "noise", "width": 2.5}})", "samplers.s.pattern.width: must be an integer"},
+      {R"({"pattern": {"kind": "noise", "levels": "most"}})", "samplers.s.pattern.levels: must be an integer in 1..13"},
+      {R"({"pattern": {"kind": "noise"}, "compare": 1})", "samplers.s.compare: unknown compare function 1"},
+      {R"({"pattern": {"kind": "noise"}, "wrap_r": ["repeat"]})", "samplers.s.wrap_r: unknown wrap mode"},
+      {R"({"pattern": {"kind": "noise"}, "base_level": 1.5})", "samplers.s.base_level: base_level must be an integer"},
+      {R"({"pattern": {"kind": "noise"}, "min_lod": "low"})", "samplers.s.min_lod: min_lod must be a number"},
+      {R"({"target": "3d", "pattern": {"kind": "noise", "width": 4096, "height": 4096, "depth": 2}})",
+       "samplers.s.pattern: a 4096x4096x2 texture has more than 16777216 texels"},
+  };
+  for (const Case& c : cases) {
+    Prepared r = prepare(d, c.sampler, fs_2d());
+    EXPECT_FALSE(r.loaded) << c.sampler;
+    expect_error(r, c.text);
+  }
+}
+
 TEST(TextureSceneErrors, LinesPointAtTheField) {
   Dir d;
   Prepared r = prepare(d, "{ \"pattern\": {\"kind\": \"noise\"},\n      \"wrap_r\": \"clamp\" }", fs_2d());
