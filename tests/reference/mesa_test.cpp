@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -114,6 +116,7 @@ GlRenderRequest full_request() {
   r.attributes.push_back({"uv", 3, std::vector<float>(18, 0.5f)});
   r.uniforms.push_back({"lights[1].color", {0.25, -1e300, 7}});
   r.uniforms.push_back({"n", {3}});
+  r.seamless_cube = true;
   GlTexture t;
   t.unit = 3;
   t.levels.push_back({2, 1, {1, 2, 3, 4, 5, 6, 7, 8}});
@@ -121,6 +124,31 @@ GlRenderRequest full_request() {
   t.min_filter = kGlNearest;
   t.wrap_t = kGlClampToEdge;
   r.textures.push_back(t);
+  // Every other field away from its default: a 2D array of RGBA16F with LOD and compare state.
+  GlTexture a;
+  a.unit = 5;
+  a.target = 0x8C1A;           // GL_TEXTURE_2D_ARRAY
+  a.internal_format = 0x881A;  // GL_RGBA16F
+  a.format = 0x1908;
+  a.type = 0x140B;             // GL_HALF_FLOAT
+  a.levels.push_back({1, 1, std::vector<uint8_t>(3 * 8, 0x3C), 3});
+  a.wrap_r = 0x8370;           // GL_MIRRORED_REPEAT
+  a.min_lod = -0.5f;
+  a.max_lod = 7.25f;
+  a.base_level = 2;
+  a.max_level = 9;
+  a.compare_func = 0x0206;     // GL_GEQUAL (the mode stays NONE: RGBA16F has no comparison)
+  r.textures.push_back(a);
+  // A depth cube map with comparison on.
+  GlTexture d;
+  d.unit = 0;
+  d.target = 0x8513;           // GL_TEXTURE_CUBE_MAP
+  d.internal_format = 0x8CAC;  // GL_DEPTH_COMPONENT32F
+  d.format = 0x1902;
+  d.type = 0x1406;
+  d.levels.push_back({2, 2, std::vector<uint8_t>(2 * 2 * 6 * 4, 0), 6});
+  d.compare_mode = 0x884E;
+  r.textures.push_back(d);
   r.repeat = 5;
   return r;
 }
@@ -149,7 +177,35 @@ TEST(MesaProtocolTest, RequestRoundTrips) {
   ASSERT_EQ(out.uniforms.size(), 2u);
   EXPECT_EQ(out.uniforms[0].name, "lights[1].color");
   EXPECT_EQ(out.uniforms[0].values, in.uniforms[0].values);
-  ASSERT_EQ(out.textures.size(), 1u);
+  EXPECT_TRUE(out.seamless_cube);
+  ASSERT_EQ(out.textures.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    const GlTexture& a = in.textures[i];
+    const GlTexture& b = out.textures[i];
+    EXPECT_EQ(b.unit, a.unit) << i;
+    EXPECT_EQ(b.target, a.target) << i;
+    EXPECT_EQ(b.internal_format, a.internal_format) << i;
+    EXPECT_EQ(b.format, a.format) << i;
+    EXPECT_EQ(b.type, a.type) << i;
+    EXPECT_EQ(b.min_filter, a.min_filter) << i;
+    EXPECT_EQ(b.mag_filter, a.mag_filter) << i;
+    EXPECT_EQ(b.wrap_s, a.wrap_s) << i;
+    EXPECT_EQ(b.wrap_t, a.wrap_t) << i;
+    EXPECT_EQ(b.wrap_r, a.wrap_r) << i;
+    EXPECT_EQ(b.min_lod, a.min_lod) << i;
+    EXPECT_EQ(b.max_lod, a.max_lod) << i;
+    EXPECT_EQ(b.base_level, a.base_level) << i;
+    EXPECT_EQ(b.max_level, a.max_level) << i;
+    EXPECT_EQ(b.compare_mode, a.compare_mode) << i;
+    EXPECT_EQ(b.compare_func, a.compare_func) << i;
+    ASSERT_EQ(b.levels.size(), a.levels.size()) << i;
+    for (size_t l = 0; l < a.levels.size(); ++l) {
+      EXPECT_EQ(b.levels[l].width, a.levels[l].width);
+      EXPECT_EQ(b.levels[l].height, a.levels[l].height);
+      EXPECT_EQ(b.levels[l].depth, a.levels[l].depth);
+      EXPECT_EQ(b.levels[l].data, a.levels[l].data);
+    }
+  }
   EXPECT_EQ(out.textures[0].unit, 3);
   EXPECT_EQ(out.textures[0].min_filter, kGlNearest);
   EXPECT_EQ(out.textures[0].mag_filter, in.textures[0].mag_filter);
@@ -286,6 +342,138 @@ TEST(MesaProtocolTest, ValidateNamesTheProblem) {
   EXPECT_THAT(mesa::validate_request(r), HasSubstr("no levels"));
 }
 
+// One texture that validate_request must reject, and the words its message must contain.
+struct BadTexture {
+  const char* what;
+  void (*spoil)(GlTexture&);
+  const char* message;
+};
+
+TEST(MesaProtocolTest, MalformedTexturesAreRejectedWithTheReason) {
+  const BadTexture cases[] = {
+      {"bytes of a half-float level", [](GlTexture& t) {
+         t.internal_format = 0x881A;  // GL_RGBA16F
+         t.type = 0x140B;
+         t.levels[0].data.resize(2 * 2 * 4);  // 4 bytes per texel instead of 8
+       },
+       "level 0 has 16 bytes, expected 32 (2x2x1 texels of 8 bytes, GL_RGBA / GL_HALF_FLOAT)"},
+      {"bytes of a luminance level", [](GlTexture& t) {
+         t.internal_format = t.format = 0x1909;  // GL_LUMINANCE, RGBA-sized data
+       },
+       "level 0 has 16 bytes, expected 4"},
+      {"cube depth", [](GlTexture& t) {
+         t.target = 0x8513;
+         t.levels[0].depth = 5;
+         t.levels[0].data.resize(2 * 2 * 5 * 4);
+       },
+       "level 0 has depth 5, a cube map level has 6 faces"},
+      {"cube not square", [](GlTexture& t) {
+         t.target = 0x8513;
+         t.levels[0] = {2, 1, std::vector<uint8_t>(2 * 6 * 4), 6};
+       },
+       "faces are 2x1, cube map faces are square"},
+      {"2D with depth", [](GlTexture& t) {
+         t.levels[0].depth = 2;
+         t.levels[0].data.resize(32);
+       },
+       "has depth 2, a 2D texture has 1"},
+      {"3D too deep", [](GlTexture& t) {
+         t.target = 0x806F;
+         t.levels[0] = {1, 1, std::vector<uint8_t>(4 * 4096), 4096};
+       },
+       "depth 4096 out of range (1..2048)"},
+      {"unknown target", [](GlTexture& t) { t.target = 0x0DE0; },  // GL_TEXTURE_1D
+       "unknown target 0x0DE0"},
+      {"unknown internal format", [](GlTexture& t) { t.internal_format = 0x8229; },  // GL_R8
+       "unknown internal format 0x8229"},
+      {"format and type that do not go together", [](GlTexture& t) {
+         t.internal_format = 0x8D7C;  // GL_RGBA8UI given as plain GL_RGBA
+       },
+       "internal format GL_RGBA8UI cannot be given as GL_RGBA / GL_UNSIGNED_BYTE"},
+      {"depth 3D", [](GlTexture& t) {
+         t.target = 0x806F;
+         t.internal_format = 0x8CAC;
+         t.format = 0x1902;
+         t.type = 0x1406;
+       },
+       "a depth format cannot be a GL_TEXTURE_3D"},
+      {"compare on colour", [](GlTexture& t) { t.compare_mode = 0x884E; },
+       "compare mode on GL_RGBA, which is not a depth format"},
+      {"compare mode", [](GlTexture& t) { t.compare_mode = 1; }, "bad compare mode 0x0001"},
+      {"compare func", [](GlTexture& t) { t.compare_func = 0x0208; }, "bad compare func 0x0208"},
+      {"wrap r", [](GlTexture& t) { t.wrap_r = 0x2900; }, "bad wrap mode 0x2900"},
+      {"NaN lod", [](GlTexture& t) { t.max_lod = NAN; }, "min/max lod is NaN"},
+      {"negative base level", [](GlTexture& t) { t.base_level = -1; },
+       "base level -1 / max level 1000 must not be negative"},
+      {"too many levels", [](GlTexture& t) { t.levels.resize(16, t.levels[0]); },
+       "16 levels, at most 15"},
+  };
+  for (const BadTexture& c : cases) {
+    GlRenderRequest r = quad_request("void main() {}");
+    GlTexture t;
+    t.unit = 2;
+    t.levels.push_back({2, 2, std::vector<uint8_t>(16)});
+    ASSERT_EQ(mesa::validate_request([&] {
+                GlRenderRequest ok = r;
+                ok.textures.push_back(t);
+                return ok;
+              }()),
+              "");
+    c.spoil(t);
+    r.textures.push_back(t);
+    const std::string problem = mesa::validate_request(r);
+    EXPECT_THAT(problem, HasSubstr(c.message)) << c.what;
+    EXPECT_THAT(problem, StartsWith("texture on unit 2")) << c.what;
+    // The worker decodes the same bytes and refuses them too, naming the same problem.
+    GlRenderRequest decoded;
+    ASSERT_EQ(mesa::decode_request(mesa::encode_request(r), decoded), "") << c.what;
+    EXPECT_EQ(mesa::validate_request(decoded), problem) << c.what;
+  }
+}
+
+TEST(MesaProtocolTest, EveryFormatTripleHasItsTexelSize) {
+  struct Triple {
+    uint32_t internal, format, type;
+    int bytes;
+  };
+  const Triple triples[] = {
+      {0x1908, 0x1908, 0x1401, 4},  {0x1907, 0x1907, 0x1401, 3},  {0x1909, 0x1909, 0x1401, 1},
+      {0x190A, 0x190A, 0x1401, 2},  {0x1906, 0x1906, 0x1401, 1},  {0x8058, 0x1908, 0x1401, 4},
+      {0x8051, 0x1907, 0x1401, 3},  {0x8C43, 0x1908, 0x1401, 4},  {0x881A, 0x1908, 0x140B, 8},
+      {0x881A, 0x1908, 0x1406, 16}, {0x8814, 0x1908, 0x1406, 16}, {0x8D8E, 0x8D99, 0x1400, 4},
+      {0x8D7C, 0x8D99, 0x1401, 4},  {0x8D82, 0x8D99, 0x1404, 16}, {0x8D70, 0x8D99, 0x1405, 16},
+      {0x8CAC, 0x1902, 0x1406, 4},
+  };
+  for (const Triple& t : triples) {
+    EXPECT_EQ(mesa::texel_bytes(t.format, t.type), t.bytes) << std::hex << t.internal;
+    GlRenderRequest r = quad_request("void main() {}");
+    GlTexture tex;
+    tex.internal_format = t.internal;
+    tex.format = t.format;
+    tex.type = t.type;
+    tex.min_filter = tex.mag_filter = kGlNearest;
+    tex.levels.push_back({3, 1, std::vector<uint8_t>(3 * size_t(t.bytes))});
+    r.textures.push_back(tex);
+    EXPECT_EQ(mesa::validate_request(r), "") << std::hex << t.internal;
+  }
+  EXPECT_EQ(mesa::texel_bytes(0x1908, 0x1403), 0);  // GL_UNSIGNED_SHORT: not in the protocol
+  EXPECT_EQ(mesa::texel_bytes(0x1903, 0x1401), 0);  // GL_RED
+}
+
+TEST(MesaProtocolTest, FrameLengthReadsOnlyTheHeader) {
+  const std::vector<uint8_t> bytes = mesa::encode_request(full_request());
+  std::string error;
+  EXPECT_EQ(mesa::frame_length(std::span(bytes.data(), 15), mesa::kRequestMagic, 1 << 30, error), 0u);
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(mesa::frame_length(bytes, mesa::kRequestMagic, 1 << 30, error), bytes.size());
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(mesa::frame_length(bytes, mesa::kResultMagic, 1 << 30, error), 0u);
+  EXPECT_THAT(error, HasSubstr("bad magic"));
+  error.clear();
+  EXPECT_EQ(mesa::frame_length(bytes, mesa::kRequestMagic, bytes.size() - 1, error), 0u);
+  EXPECT_THAT(error, HasSubstr("more than the"));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Child process
 
@@ -371,8 +559,13 @@ void main() { uv = pos * 0.5 + 0.5; gl_Position = vec4(pos, 0.0, 1.0); }
 
 class OsmesaDriverTest : public ::testing::TestWithParam<Driver> {
  protected:
+  // One renderer per driver, so the renders of a test (and of the tests in one process) share
+  // a worker, as a harness's would.
   GlRenderResult render(const GlRenderRequest& request) {
-    return make_osmesa_renderer(options_for(GetParam()))->render(request);
+    static std::map<Driver, std::unique_ptr<GlRenderer>> renderers;
+    auto& renderer = renderers[GetParam()];
+    if (!renderer) renderer = make_osmesa_renderer(options_for(GetParam()));
+    return renderer->render(request);
   }
 };
 
@@ -867,10 +1060,11 @@ TEST(MesaWorkerFailureTest, MesaCrashOnAnUnknownDriverIsContained) {
 
 TEST(MesaWorkerFailureTest, NoDescriptorsOrChildrenLeftBehind) {
   const size_t fds_before = open_fd_count();
+  const int children_before = child_process_count();  // other tests' renderers may be alive
   for (const char* fault : {"crash", "garbage", "exit", ""}) render_with_fault(fault);
   render_with_fault("hang", Driver::kLlvmpipe, 0.3);
   EXPECT_EQ(open_fd_count(), fds_before);
-  EXPECT_EQ(child_process_count(), 0);
+  EXPECT_EQ(child_process_count(), children_before);
 }
 
 }  // namespace

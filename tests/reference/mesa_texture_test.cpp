@@ -248,13 +248,13 @@ GlRenderRequest sweep_request(const TargetCase& t, const FormatCase& f) {
 struct SweepParam {
   Driver driver;
   TargetCase target;
-  FormatCase format;
 };
 
+// One test per driver and target, every format in it: ctest runs each test in a process of
+// its own, and a worker start costs more than the fifteen renders that follow it.
 class MesaTextureSweepTest : public ::testing::TestWithParam<SweepParam> {};
 
-TEST_P(MesaTextureSweepTest, EveryTexelReadsBack) {
-  const auto& [driver, t, f] = GetParam();
+void check_sweep(Driver driver, const TargetCase& t, const FormatCase& f) {
   const GlRenderResult r = renderer_for(driver).render(sweep_request(t, f));
   ASSERT_TRUE(r.ok) << r.error;
   const bool cube = t.target == kTexCube;
@@ -284,23 +284,26 @@ TEST_P(MesaTextureSweepTest, EveryTexelReadsBack) {
   }
 }
 
+TEST_P(MesaTextureSweepTest, EveryFormatReadsBackEveryTexel) {
+  const auto& [driver, t] = GetParam();
+  for (const FormatCase& f : kFormats) {
+    if (f.kind == FormatCase::Kind::kDepth && t.target == kTex3D) continue;  // ES 3.0 §3.8.3
+    SCOPED_TRACE(f.name);
+    check_sweep(driver, t, f);
+  }
+}
+
 std::vector<SweepParam> sweep_params() {
   std::vector<SweepParam> params;
   for (Driver d : {Driver::kLlvmpipe, Driver::kSoftpipe}) {
-    for (const TargetCase& t : kTargets) {
-      for (const FormatCase& f : kFormats) {
-        if (f.kind == FormatCase::Kind::kDepth && t.target == kTex3D) continue;  // ES 3.0 §3.8.3
-        params.push_back({d, t, f});
-      }
-    }
+    for (const TargetCase& t : kTargets) params.push_back({d, t});
   }
   return params;
 }
 
 INSTANTIATE_TEST_SUITE_P(Mesa, MesaTextureSweepTest, ::testing::ValuesIn(sweep_params()),
                          [](const auto& info) {
-                           return driver_name(info.param.driver) + "_" + info.param.target.name +
-                                  "_" + info.param.format.name;
+                           return driver_name(info.param.driver) + "_" + info.param.target.name;
                          });
 
 // ---------------------------------------------------------------------------------------------
