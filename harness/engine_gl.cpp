@@ -95,6 +95,9 @@ reference::GlRenderRequest gl_request(const Scene& scene, const PreparedScene& p
   r.height = scene.height;
   r.clear_color = scene.clear_color;
   r.depth_test = scene.depth_test;
+  // ES 3.0 cube maps are always seamless (§3.8.9.1), as the interpreter samples them; ES 2.0 and
+  // desktop GL sample the selected face alone.
+  r.seamless_cube = prepared.api == interp::Api::kGles3;
   r.cull = scene.cull == interp::RenderState::Cull::kBack    ? reference::GlRenderRequest::Cull::kBack
            : scene.cull == interp::RenderState::Cull::kFront ? reference::GlRenderRequest::Cull::kFront
                                                              : reference::GlRenderRequest::Cull::kNone;

@@ -282,6 +282,16 @@ class Evaluator {
       }
       resolved_.push_back(r);
     }
+    if (tex_.bound) {
+      switch (tex_.target) {
+        case interp::TextureTarget::k2D: complete_ = reference::is_complete_2d(tex_.tex2d, tex_.sampler, tex_.api); break;
+        case interp::TextureTarget::kCube: complete_ = reference::is_complete_cube(tex_.cube, tex_.sampler, tex_.api); break;
+        case interp::TextureTarget::k2DArray:
+          complete_ = reference::is_complete_2d_array(tex_.array, tex_.sampler, tex_.api);
+          break;
+        case interp::TextureTarget::k3D: complete_ = reference::is_complete_3d(tex_.tex3d, tex_.sampler, tex_.api); break;
+      }
+    }
     if (tex_.bound && spec.target == interp::TextureTarget::k2D) {
       // Offset lookups sample each level they read on its own (ES 3.0 §3.8.11: the offset is
       // in texels of that level), so keep every level as a one-level texture too.
@@ -367,8 +377,12 @@ class Evaluator {
     return reference::final_lambda(lambda_base(i, x, y, p) + lambda_shift, bias, tex_.sampler, tex_.api);
   }
 
+  /// Whether lookups read texels: a bound, complete texture (else they return (0,0,0,1)
+  /// without a λ, which an incomplete texture may not even have a level for).
+  bool reads_texels() const { return tex_.bound && complete_; }
+
   glm::dvec4 sample(size_t i, glm::dvec3 p, double lambda) const {
-    if (!tex_.bound) return {0, 0, 0, 1};
+    if (!reads_texels()) return {0, 0, 0, 1};
     const TextureLookup& l = spec_.lookups[i];
     switch (tex_.target) {
       case interp::TextureTarget::k2D:
@@ -387,7 +401,8 @@ class Evaluator {
 
   /// Whether the verifier admits `colour` for lookup i at the pixel (2D, no offset only).
   bool verify(size_t i, int x, int y, glm::dvec4 colour) const {
-    if (!tex_.bound || tex_.target != interp::TextureTarget::k2D || spec_.lookups[i].has_offset) return false;
+    if (!reads_texels()) return colour == glm::dvec4(0, 0, 0, 1);
+    if (tex_.target != interp::TextureTarget::k2D || spec_.lookups[i].has_offset) return false;
     glm::dvec3 p = coord(i, x, y);
     // The interpreter computes λ in fp32 (differences, sqrt, log2: a few ulps each); 2^-12 of
     // a level covers that with room, and is far below any LOD step a case is built around.
@@ -454,6 +469,7 @@ class Evaluator {
   InputSlots slots_;
   std::vector<Resolved> resolved_;
   std::vector<reference::Texture2D> single_levels_;
+  bool complete_ = false;
 };
 
 uint8_t unorm8(double v) {
@@ -506,7 +522,7 @@ EngineRun run_texture_reference(const Scene& scene, const PreparedScene& prepare
         // (the capture has no helper pixels): left uncovered, so compare counts it apart.
         if (i < 0 || (ev.needs_quad(size_t(i)) && !ev.quad_covered(x, y))) continue;
         glm::dvec3 p = ev.coord(size_t(i), x, y);
-        glm::dvec4 c = ev.sample(size_t(i), p, ev.lambda(size_t(i), x, y, p));
+        glm::dvec4 c = ev.reads_texels() ? ev.sample(size_t(i), p, ev.lambda(size_t(i), x, y, p)) : glm::dvec4(0, 0, 0, 1);
         for (int k = 0; k < 4; ++k) img.rgba[pixel * 4 + size_t(k)] = float(c[k]);
         img.covered[pixel] = 1;
       }

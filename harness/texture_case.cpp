@@ -196,6 +196,11 @@ bool set_dotted(json* root, const std::string& path, const json& value, std::str
       *error = "override path '" + path + "' has an empty part";
       return false;
     }
+    // null removes the field (a variant replacing "pattern" by "levels", say).
+    if (value.is_null() && i + 1 == parts.size() && cur->is_object()) {
+      cur->erase(p);
+      return true;
+    }
     json* next;
     if (cur->is_array()) {
       if (p.find_first_not_of("0123456789") != std::string::npos || p.size() > 6 || std::stoul(p) >= cur->size()) {
@@ -222,7 +227,8 @@ bool parse_texture_case_spec(const json& j, TextureCaseSpec* out, std::string* e
     *error = "texture_case must be an object";
     return false;
   }
-  static const char* known[] = {"description", "sampler", "target", "lookup", "lookups", "softpipe_differs"};
+  static const char* known[] = {"description", "sampler", "target", "lookup", "lookups", "softpipe_differs",
+                                "expect"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : known) ok |= it.key() == k;
@@ -244,6 +250,13 @@ bool parse_texture_case_spec(const json& j, TextureCaseSpec* out, std::string* e
       return false;
     }
     out->softpipe_differs = j.value("softpipe_differs", "");
+    std::string expect = j.value("expect", "");
+    if (expect == "complete") out->expect = TextureCaseSpec::Expect::kComplete;
+    else if (expect == "incomplete") out->expect = TextureCaseSpec::Expect::kIncomplete;
+    else if (!expect.empty()) {
+      *error = "texture_case.expect must be complete or incomplete, not '" + expect + "'";
+      return false;
+    }
     out->lookups.clear();
     if (j.contains("lookup") == j.contains("lookups")) {
       *error = "texture_case needs exactly one of \"lookup\" and \"lookups\"";
@@ -461,6 +474,22 @@ TextureCaseRow run_case(const TextureCase& c, const TextureRunOptions& opts, std
   }
 
   std::vector<std::string> why;
+  if (c.spec.expect != TextureCaseSpec::Expect::kAny) {
+    // The case says what completeness gives; check that the reference agrees, so that a case
+    // meant to test an incomplete texture cannot silently sample a complete one (or the reverse).
+    uint64_t black = 0, covered = 0;
+    for (size_t p = 0; p < ref.image.covered.size(); ++p) {
+      if (!ref.image.covered[p]) continue;
+      ++covered;
+      const float* v = &ref.image.rgba[p * 4];
+      black += v[0] == 0 && v[1] == 0 && v[2] == 0 && v[3] == 1;
+    }
+    bool incomplete = covered > 0 && black == covered;
+    if (incomplete != (c.spec.expect == TextureCaseSpec::Expect::kIncomplete))
+      why.push_back(std::string("texture_case.expect says ") +
+                    (c.spec.expect == TextureCaseSpec::Expect::kIncomplete ? "incomplete" : "complete") +
+                    " but the reference sampler " + (incomplete ? "returned (0,0,0,1) everywhere" : "sampled texels"));
+  }
   if (row.reference.rejected > 0)
     why.push_back("interp vs texture-reference: " + std::to_string(row.reference.rejected) + " of " +
                   std::to_string(row.reference.compared) + " pixels beyond 1 step and not admissible (max " +

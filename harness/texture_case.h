@@ -62,6 +62,9 @@ struct TextureCaseSpec {
   /// Non-empty: softpipe is known to follow another rule here (the reason, documented in
   /// docs/texture-conformance.md); its agreement is recorded but is not a pass criterion.
   std::string softpipe_differs;
+  /// Completeness cases: the reference must return (0,0,0,1) on every pixel (kIncomplete) or
+  /// not (kComplete), else the case fails: the case's texture is not what its name says.
+  enum class Expect { kAny, kComplete, kIncomplete } expect = Expect::kAny;
 };
 
 /// One expanded case: its deterministic name (file stem, then dimension=value per variant

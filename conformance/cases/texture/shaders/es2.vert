@@ -11,10 +11,13 @@ attribute vec2 texcoord;
 uniform vec2 u_tc_scale;
 uniform vec2 u_tc_offset;
 uniform vec2 u_q;  // q at texcoord.x = 0 and at texcoord.x = 1
+uniform vec2 u_dir_scale, u_dir_offset;  // cube directions (x, y, 1)
+uniform vec2 u_layer;                    // 2D array layer coordinate at texcoord.y = 0 and 1
 varying vec2 v_tc;
 varying vec3 v_tcp3;
 varying vec4 v_tcp4;
 varying float v_sel;
+varying vec3 v_dir;
 void main() {
   v_tc = texcoord * u_tc_scale + u_tc_offset;
   float q = mix(u_q.x, u_q.y, texcoord.x);
@@ -23,5 +26,6 @@ void main() {
   v_tcp4 = vec4(st, 0.25, q);
   // 0.5 .. 3.5 across the quad: selects branches and loop trip counts per pixel.
   v_sel = 0.5 + 3.0 * texcoord.x;
+  v_dir = vec3(texcoord * u_dir_scale + u_dir_offset, 1.0);
   gl_Position = position;
 }
