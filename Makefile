@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 PRESET ?= release
 
-.PHONY: all bootstrap configure build demo test sanitize bench clean
+.PHONY: all bootstrap configure build demo test sanitize bench texture-conformance clean
 
 all: build
 
@@ -33,6 +33,12 @@ sanitize: bootstrap
 
 bench: build
 	./$(BUILD)/fragcheck_bench
+
+# The texture conformance set on interp, texture-reference, softpipe and llvmpipe (exact on and
+# off): one line per failing case, a summary, and the per-case table in $(BUILD)/texture-conformance.md
+# (docs/texture-conformance.md).
+texture-conformance: build
+	./$(BUILD)/fragcheck test --results $(BUILD)/texture-conformance.md conformance/cases/texture/*.json
 
 clean:
 	rm -rf build build-asan

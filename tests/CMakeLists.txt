@@ -17,3 +17,10 @@ foreach(suite deqp_gles2 deqp_gles3 piglit)
             ${CMAKE_CURRENT_SOURCE_DIR}/conformance/expected/${suite}.txt)
   set_tests_properties(conformance_${suite} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance TIMEOUT 1200)
 endforeach()
+
+# The project's own texture conformance set (conformance/cases/texture, docs/texture-conformance.md):
+# interp vs the exact reference sampler and vs softpipe; the table lands in the build directory.
+add_test(NAME texture_conformance
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run_texture_set.sh $<TARGET_FILE:fragcheck>
+          ${CMAKE_SOURCE_DIR}/conformance/cases/texture ${CMAKE_BINARY_DIR}/texture-conformance.md)
+set_tests_properties(texture_conformance PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance TIMEOUT 300)
