@@ -491,7 +491,17 @@ float Executor<P>::lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l) {
       lod = lod_from_gradients_cube(plan, dir, dx, dy);
       break;
     }
-    default: lod = lod_from_gradients(plan, dx[0], dx[1], dy[0], dy[1]); break;  // 2D, 2D array: s, t
+    default: {  // 2D, 2D array: s, t
+      // Neighbouring lanes mostly share ρ: log2 (a libm call) runs once per distinct value.
+      float rho = rho_from_texel_gradients(dx[0] * plan.base_w, dx[1] * plan.base_h, dy[0] * plan.base_w,
+                                           dy[1] * plan.base_h);
+      if (!(rho == last_rho_)) {
+        last_rho_ = rho;
+        last_log2_rho_ = std::log2(rho);
+      }
+      lod = last_log2_rho_;
+      break;
+    }
   }
   if (t.kind == ir::TexKind::kBias) lod = biased_lod(plan, lod, fslot(t.lod_or_bias)[l]);
   return lod;

@@ -3,6 +3,7 @@
 // execution mask; loops run while any lane is active (the SwiftShader model).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -67,6 +68,7 @@ class Executor {
   const std::array<const Texture*, kMaxTextureUnits>* textures_ = nullptr;
   TextureRules rules_ = es2_rules();
   bool vertex_stage_ = false;
+  float last_rho_ = 0, last_log2_rho_ = -INFINITY;  // lane_lod's log2 cache (log2 0 = -inf)
   uint64_t exec_ = 0, batch_ = 0, killed_ = 0;
   std::vector<Breakable> breakables_;
   std::vector<uint64_t> returns_;

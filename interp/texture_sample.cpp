@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace fragcheck::interp {
 
@@ -59,6 +62,23 @@ template <Wrap WS, Wrap WT>
   for (int k = 0; k < 4; ++k) out[k] = p[k];
 }
 
+/// The bilinear sum of eq. 3.16 on RGBA texels: per channel ((w00 t00 + w10 t10) + w01 t01) +
+/// w11 t11 with w00 = (1 - a)(1 - b) etc., four channels at once where SSE exists (the same
+/// operations in the same order as the scalar form, so the same bits).
+[[gnu::always_inline]] inline void blend4(float a, float b, const float* t00, const float* t10, const float* t01,
+                                          const float* t11, float* out) {
+#if defined(__SSE2__)
+  __m128 r = _mm_mul_ps(_mm_set1_ps((1 - a) * (1 - b)), _mm_loadu_ps(t00));
+  r = _mm_add_ps(r, _mm_mul_ps(_mm_set1_ps(a * (1 - b)), _mm_loadu_ps(t10)));
+  r = _mm_add_ps(r, _mm_mul_ps(_mm_set1_ps((1 - a) * b), _mm_loadu_ps(t01)));
+  r = _mm_add_ps(r, _mm_mul_ps(_mm_set1_ps(a * b), _mm_loadu_ps(t11)));
+  _mm_storeu_ps(out, r);
+#else
+  for (int k = 0; k < 4; ++k)
+    out[k] = (1 - a) * (1 - b) * t00[k] + a * (1 - b) * t10[k] + (1 - a) * b * t01[k] + a * b * t11[k];
+#endif
+}
+
 template <Wrap WS, Wrap WT>
 [[gnu::always_inline]] inline void linear_at_level(const LevelView& lv, float s, float t, int ox, int oy, float* out) {
   float u = s * float(lv.width) - 0.5f, v = t * float(lv.height) - 0.5f;
@@ -72,8 +92,7 @@ template <Wrap WS, Wrap WT>
   const float* t10 = lv.texel(i1, j0);
   const float* t01 = lv.texel(i0, j1);
   const float* t11 = lv.texel(i1, j1);
-  for (int k = 0; k < 4; ++k)
-    out[k] = (1 - a) * (1 - b) * t00[k] + a * (1 - b) * t10[k] + (1 - a) * b * t01[k] + a * b * t11[k];
+  blend4(a, b, t00, t10, t01, t11, out);
 }
 
 bool is_mipmapped(Filter f) { return f != Filter::kNearest && f != Filter::kLinear; }
@@ -198,13 +217,6 @@ inline void texel_value(const SamplePlan& p, const float* texel, float dref, flo
   }
 }
 
-/// Bilinear weights and the four texels: the same arithmetic (and order) as linear_at_level.
-inline void blend4(float a, float b, const float* t00, const float* t10, const float* t01, const float* t11,
-                   float* out) {
-  for (int k = 0; k < 4; ++k)
-    out[k] = (1 - a) * (1 - b) * t00[k] + a * (1 - b) * t10[k] + (1 - a) * b * t01[k] + a * b * t11[k];
-}
-
 /// NEAREST or LINEAR on one image with the sampler's s/t wraps (2D, array layers, ES2 cube faces).
 void filter_2d(const SamplePlan& p, const LevelView& lv, bool linear, float s, float t, int ox, int oy, float dref,
                float* out) {
@@ -315,7 +327,9 @@ void filter_cube(const SamplePlan& p, int level, bool linear, const CubeCoord& c
     return;
   }
   float u = c.s * float(n) - 0.5f, v = c.t * float(n) - 0.5f;
-  int iu = floor_int(u), iv = floor_int(v);
+  // s, t lie in [0, 1] (|sc| <= |ma|), so i0 lies in [-1, n - 1]; the clamp only keeps a NaN
+  // direction (undefined in GL) to one texel beyond the face.
+  int iu = std::clamp(floor_int(u), -1, n - 1), iv = std::clamp(floor_int(v), -1, n - 1);
   float a = u - float(iu), b = v - float(iv);
   int is[2] = {iu, iu + 1}, js[2] = {iv, iv + 1};
   auto outside = [n](int k) { return k < 0 || k >= n; };

@@ -74,9 +74,11 @@ SamplePlan plan_sampling(const Texture& tex, bool es2);
 
 /// λ_base = log2(max(|d(u,v)/dx|, |d(u,v)/dy|)) with u = s * w, v = t * h (the exact formula,
 /// ES 2.0 eq. 3.12), w x h the level_base size.
+inline float rho_from_texel_gradients(float dudx, float dvdx, float dudy, float dvdy) {
+  return std::max(std::sqrt(dudx * dudx + dvdx * dvdx), std::sqrt(dudy * dudy + dvdy * dvdy));
+}
 inline float lod_from_texel_gradients(float dudx, float dvdx, float dudy, float dvdy) {
-  float rho = std::max(std::sqrt(dudx * dudx + dvdx * dvdx), std::sqrt(dudy * dudy + dvdy * dvdy));
-  return std::log2(rho);
+  return std::log2(rho_from_texel_gradients(dudx, dvdx, dudy, dvdy));
 }
 inline float lod_from_gradients(const SamplePlan& p, float dsdx, float dtdx, float dsdy, float dtdy) {
   return lod_from_texel_gradients(dsdx * p.base_w, dtdx * p.base_h, dsdy * p.base_w, dtdy * p.base_h);
