@@ -411,8 +411,8 @@ void Executor<P>::sample(const ir::Inst& i) {
       } else if (!p.needs_lod) {
         sample_2d_lanes(*tex, s, tc, t.offset[0], t.offset[1], out);
       } else {
-        float lod[kLanes];
-        for (int l = 0; l < kLanes; ++l) lod[l] = lane_lod(t, p, l);
+        alignas(64) float lod[kLanes];
+        lods_2d(t, p, lod);
         sample_2d_lod_lanes(p, s, tc, lod, t.offset[0], t.offset[1], out);
       }
       return;
@@ -457,6 +457,56 @@ void Executor<P>::sample(const ir::Inst& i) {
       interp::sample(plan, req, rgba);
     }
     for (int k = 0; k < 4; ++k) out[k][l] = rgba[k];
+  }
+}
+
+template <class P>
+void Executor<P>::lods_2d(const ir::TexOp& t, const SamplePlan& plan, float* lod) {
+  if (t.kind == ir::TexKind::kLod) {
+    std::memcpy(lod, fslot(t.lod_or_bias), kLanes * sizeof(float));
+    return;
+  }
+  if (t.kind != ir::TexKind::kGrad && vertex_stage_) {
+    for (int l = 0; l < kLanes; ++l) lod[l] = lane_lod(t, plan, l);
+    return;
+  }
+  // lane_lod's arithmetic, a phase at a time over all lanes so that the loops vectorize.
+  alignas(64) float dudx[kLanes], dvdx[kLanes], dudy[kLanes], dvdy[kLanes], rho[kLanes];
+  if (t.kind == ir::TexKind::kGrad) {
+    auto grad = [&](ir::Reg r, float* d) {
+      if (r == ir::kNoReg) std::fill_n(d, kLanes, 0.0f);
+      else std::memcpy(d, fslot(r), kLanes * sizeof(float));
+    };
+    grad(t.ddx[0], dudx);
+    grad(t.ddx[1], dvdx);
+    grad(t.ddy[0], dudy);
+    grad(t.ddy[1], dvdy);
+  } else {
+    // fine differences within the quad (lane 4q + x + 2y): dx per row, dy per column
+    const float* s = fslot(t.coord[0]);
+    const float* c = fslot(t.coord[1]);
+    for (int q = 0; q < kLanes; q += 4) {
+      float sx0 = s[q + 1] - s[q], sx1 = s[q + 3] - s[q + 2], sy0 = s[q + 2] - s[q], sy1 = s[q + 3] - s[q + 1];
+      float tx0 = c[q + 1] - c[q], tx1 = c[q + 3] - c[q + 2], ty0 = c[q + 2] - c[q], ty1 = c[q + 3] - c[q + 1];
+      dudx[q] = dudx[q + 1] = sx0, dudx[q + 2] = dudx[q + 3] = sx1;
+      dvdx[q] = dvdx[q + 1] = tx0, dvdx[q + 2] = dvdx[q + 3] = tx1;
+      dudy[q] = dudy[q + 2] = sy0, dudy[q + 1] = dudy[q + 3] = sy1;
+      dvdy[q] = dvdy[q + 2] = ty0, dvdy[q + 1] = dvdy[q + 3] = ty1;
+    }
+  }
+  const float w = plan.base_w, h = plan.base_h;
+  for (int l = 0; l < kLanes; ++l)
+    rho[l] = rho_from_texel_gradients(dudx[l] * w, dvdx[l] * h, dudy[l] * w, dvdy[l] * h);
+  for (int l = 0; l < kLanes; ++l) {
+    if (!(rho[l] == last_rho_)) {
+      last_rho_ = rho[l];
+      last_log2_rho_ = std::log2(rho[l]);
+    }
+    lod[l] = last_log2_rho_;
+  }
+  if (t.kind == ir::TexKind::kBias) {
+    const float* bias = fslot(t.lod_or_bias);
+    for (int l = 0; l < kLanes; ++l) lod[l] = biased_lod(plan, lod[l], bias[l]);
   }
 }
 

@@ -56,6 +56,8 @@ class Executor {
   /// Lane l's λ' for a lookup: the explicit lod, or λ_base from the gradients (given, or the
   /// quad's fine differences; 0 in a vertex shader) plus the clamped bias.
   float lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l);
+  /// lane_lod for all lanes of a 2D lookup (the fast path), with the same results.
+  void lods_2d(const ir::TexOp& t, const SamplePlan& plan, float* lod);
   uint64_t mask_of(ir::Reg cond) const;
   uint32_t* slot(uint32_t s) { return &file_[size_t(s) * kLanes]; }
   float* fslot(uint32_t s) { return reinterpret_cast<float*>(slot(s)); }

@@ -134,27 +134,31 @@ inline Pick pick_levels(const SamplePlan& p, float lod) {
   return {d1, d1 + 1, lambda - fl, p.min_linear};
 }
 
-template <Wrap WS, Wrap WT>
-inline void sample_picked(const SamplePlan& p, const Pick& k, float s, float t, int ox, int oy, float* out) {
+/// kFilter: 0 = the lane's k.linear decides, 1 = LINEAR, 2 = NEAREST (known for the batch when
+/// the mag and min filters agree); the same arithmetic either way.
+template <Wrap WS, Wrap WT, int kFilter = 0>
+[[gnu::always_inline]] inline void sample_picked(const SamplePlan& p, const Pick& k, float s, float t, int ox, int oy,
+                                                 float* out) {
   const Texture& tex = *p.tex;
+  const bool linear = kFilter == 0 ? k.linear : kFilter == 1;
   LevelView l1 = tex.level(k.d1);
-  if (k.linear) linear_at_level<WS, WT>(l1, s, t, ox, oy, out);
+  if (linear) linear_at_level<WS, WT>(l1, s, t, ox, oy, out);
   else nearest_at<WS, WT>(l1, s, t, ox, oy, out);
   if (k.f > 0) {
     float second[4];
     LevelView l2 = tex.level(k.d2);
-    if (k.linear) linear_at_level<WS, WT>(l2, s, t, ox, oy, second);
+    if (linear) linear_at_level<WS, WT>(l2, s, t, ox, oy, second);
     else nearest_at<WS, WT>(l2, s, t, ox, oy, second);
     for (int c = 0; c < 4; ++c) out[c] = (1 - k.f) * out[c] + k.f * second[c];  // τ = [1 − frac λ]τ1 + frac λ τ2
   }
 }
 
-template <Wrap WS, Wrap WT>
+template <Wrap WS, Wrap WT, int kFilter>
 void lod_lanes(const SamplePlan& p, const float* s, const float* t, const float* lod, int ox, int oy,
                float* const out[4]) {
   for (int l = 0; l < 64; ++l) {
     float rgba[4];
-    sample_picked<WS, WT>(p, pick_levels(p, lod[l]), s[l], t[l], ox, oy, rgba);
+    sample_picked<WS, WT, kFilter>(p, pick_levels(p, lod[l]), s[l], t[l], ox, oy, rgba);
     for (int k = 0; k < 4; ++k) out[k][l] = rgba[k];
   }
 }
@@ -583,7 +587,12 @@ void sample_2d_lanes(const Texture& tex, const float* s, const float* t, int off
 void sample_2d_lod_lanes(const SamplePlan& plan, const float* s, const float* t, const float* lod, int offset_x,
                          int offset_y, float* const out[4]) {
   with_wraps(plan.tex->sampler,
-             [&]<Wrap WS, Wrap WT>() { lod_lanes<WS, WT>(plan, s, t, lod, offset_x, offset_y, out); });
+             [&]<Wrap WS, Wrap WT>() {
+               if (plan.mag_linear && plan.min_linear) lod_lanes<WS, WT, 1>(plan, s, t, lod, offset_x, offset_y, out);
+               else if (!plan.mag_linear && !plan.min_linear)
+                 lod_lanes<WS, WT, 2>(plan, s, t, lod, offset_x, offset_y, out);
+               else lod_lanes<WS, WT, 0>(plan, s, t, lod, offset_x, offset_y, out);
+             });
 }
 
 void fetch_texel(const SamplePlan& plan, int x, int y, int z, int lod, float out[4]) {
