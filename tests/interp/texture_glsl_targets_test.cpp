@@ -424,3 +424,129 @@ void main() { o = texture(u_cube, vec3(v_uv, 1.0)); }
 
 }  // namespace
 }  // namespace fragcheck
+
+namespace fragcheck {
+namespace {
+
+TEST(TextureGlsl, ProjectiveAndExplicitForms) {
+  // Each form against the exact reference at the divided coordinates and the LOD it names
+  // (level 0 shifted by whole texels where there is an offset, magnified so that is exact).
+  std::mt19937 rng(67);
+  Pair t2 = make_pair(interp::TextureTarget::k2D, interp::TexelFormat::kRgba8, 8, 8, 1, true, rng);
+  Pair t3 = make_pair(interp::TextureTarget::k3D, interp::TexelFormat::kRgba8, 8, 8, 8, true, rng);
+  for (Pair* p : {&t2, &t3}) {
+    p->tex.sampler.min_filter = interp::Filter::kLinearMipmapLinear;
+    p->tex.sampler.mag_filter = interp::Filter::kLinear;
+  }
+  const char* fs = R"(#version 300 es
+precision highp float;
+in vec2 v_uv;
+uniform sampler2D u_2d;
+uniform highp sampler3D u_3d;
+uniform int u_mode;
+out vec4 o;
+void main() {
+  float w = 1.0 + v_uv.x;
+  if (u_mode == 0) o = textureProjLod(u_2d, vec3(v_uv * w, w), 1.25);
+  else if (u_mode == 1) o = textureProjLodOffset(u_3d, vec4(v_uv * w, 0.4 * w, w), 0.7, ivec3(1, 0, -1));
+  else if (u_mode == 2) o = textureProjGrad(u_2d, vec4(v_uv * w, 9.0, w), vec2(0.25, 0.0), vec2(0.0, 0.25));
+  else if (u_mode == 3) o = textureProjGradOffset(u_2d, vec3(v_uv * w, w), vec2(0.02, 0.0), vec2(0.0, 0.02), ivec2(-2, 3));
+  else o = textureProjOffset(u_2d, vec3(v_uv * 0.1 * w, w), ivec2(1, 1));  // λ = log2(0.1) < 0
+}
+)";
+  reference::SamplerState rs = ref_state(t2.tex.sampler);
+  for (int mode = 0; mode < 5; ++mode) {
+    testing::RenderOutput out = draw(fs, {&t2.tex, &t3.tex}, interp::Api::kGles3, [&](interp::UniformStore& u) {
+      set_units(u, {"u_2d", "u_3d"});
+      u.set("u_mode", {double(mode)});
+    });
+    auto coord = [mode](float u, float v) {
+      float w = 1.0f + u;
+      float s = (mode == 4 ? u * 0.1f * w : u * w) / w, t = (mode == 4 ? v * 0.1f * w : v * w) / w;
+      return std::array<float, 3>{s, t, mode == 1 ? 0.4f * w / w : 0.0f};
+    };
+    expect_pixels(out, coord, [&](double s, double t, double r) {
+      switch (mode) {
+        case 0: return reference::sample_2d(reference::Texture2D{t2.ref}, rs, reference::Api::kGles3, {s, t}, 1.25);
+        case 1:
+          // λ = 0.7 blends levels 0 and 1: the offset is one texel of each level.
+          return 0.3 * reference::sample_3d(reference::Texture3D{t3.ref}, rs, reference::Api::kGles3,
+                                            {s + 1.0 / 8, t, r - 1.0 / 8}, 0.0) +
+                 0.7 * reference::sample_3d(reference::Texture3D{t3.ref}, rs, reference::Api::kGles3,
+                                            {s + 1.0 / 4, t, r - 1.0 / 4}, 1.0);
+        case 2: return reference::sample_2d(reference::Texture2D{t2.ref}, rs, reference::Api::kGles3, {s, t}, 1.0);
+        case 3:
+          return reference::sample_2d(reference::Texture2D{t2.ref}, rs, reference::Api::kGles3,
+                                      {s - 2.0 / 8, t + 3.0 / 8}, std::log2(0.16));
+        default:
+          return reference::sample_2d(reference::Texture2D{t2.ref}, rs, reference::Api::kGles3, {s + 1.0 / 8, t + 1.0 / 8},
+                                      -1.0);
+      }
+    }, "proj/explicit");
+  }
+}
+
+TEST(TextureGlsl, Es100VertexLodAndProjForms) {
+  // texture2DLod / texture2DProjLod / textureCubeLod in a vertex shader, texture2DProj (vec3 and
+  // vec4) in a fragment shader, on constant-per-level textures: the level read shows.
+  auto grey_levels = [](interp::TextureTarget target) {
+    interp::Texture t;
+    t.target = target;
+    int depth = target == interp::TextureTarget::kCube ? 6 : 1;
+    for (int side = 8, level = 0; side >= 1; side /= 2, ++level) {
+      interp::TextureLevel& l = t.levels.emplace_back();
+      l.width = l.height = side;
+      l.depth = depth;
+      l.texels.assign(size_t(side) * side * depth * 4, float(level * 40) / 255.0f);
+    }
+    t.sampler.min_filter = interp::Filter::kNearestMipmapNearest;
+    t.sampler.mag_filter = interp::Filter::kNearest;
+    return t;
+  };
+  interp::Texture t2 = grey_levels(interp::TextureTarget::k2D), tc = grey_levels(interp::TextureTarget::kCube);
+  const char* vs = R"(#version 100
+attribute vec4 position;
+attribute vec2 texcoord;
+uniform sampler2D u_2d;
+uniform samplerCube u_cube;
+varying vec4 v_a;
+varying vec2 v_uv;
+void main() {
+  v_a = vec4(texture2DLod(u_2d, texcoord, 1.2).r, texture2DProjLod(u_2d, vec4(texcoord, 0.0, 2.0), 2.2).r,
+             textureCubeLod(u_cube, vec3(1.0, texcoord), 3.0).r, 1.0);
+  v_uv = texcoord;
+  gl_Position = position;
+}
+)";
+  const char* fs = R"(#version 100
+precision highp float;
+uniform sampler2D u_2d;
+varying vec4 v_a;
+varying vec2 v_uv;
+uniform int u_mode;
+void main() {
+  if (u_mode == 0) gl_FragColor = v_a;
+  else if (u_mode == 1) gl_FragColor = texture2DProj(u_2d, vec3(v_uv * 0.5, 0.5));
+  else gl_FragColor = texture2DProj(u_2d, vec4(v_uv * 0.5, 7.0, 0.5), 2.0);  // λ = 0 + 2 -> level 2
+}
+)";
+  for (int mode = 0; mode < 3; ++mode) {
+    testing::RenderOutput out = draw(fs, {&t2, &tc}, interp::Api::kGles2, [&](interp::UniformStore& u) {
+      set_units(u, {"u_2d", "u_cube"});
+      u.set("u_mode", {double(mode)});
+    }, vs);
+    ASSERT_TRUE(out.ok) << out.log;
+    std::array<float, 4> px = testing::pixel(out, 4, 4);
+    if (mode == 0) {
+      EXPECT_FLOAT_EQ(px[0], 40.0f / 255.0f);   // λ 1.2: ceil(1.7) - 1 = 1
+      EXPECT_FLOAT_EQ(px[1], 80.0f / 255.0f);   // λ 2.2: level 2
+      EXPECT_FLOAT_EQ(px[2], 120.0f / 255.0f);  // λ 3: level 3 (q)
+    } else {
+      // v_uv moves 1/8 per pixel on an 8x8 level 0: λ = 0, magnified (NEAREST), plus the bias.
+      EXPECT_FLOAT_EQ(px[0], mode == 1 ? 0.0f : 80.0f / 255.0f) << mode;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fragcheck
