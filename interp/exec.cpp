@@ -411,8 +411,8 @@ void Executor<P>::sample(const ir::Inst& i) {
       } else if (!p.needs_lod) {
         sample_2d_lanes(*tex, s, tc, t.offset[0], t.offset[1], out);
       } else {
-        float lod[kLanes];
-        for (int l = 0; l < kLanes; ++l) lod[l] = lane_lod(t, p, l);
+        alignas(64) float lod[kLanes];
+        lods_2d(t, p, lod);
         sample_2d_lod_lanes(p, s, tc, lod, t.offset[0], t.offset[1], out);
       }
       return;
@@ -461,6 +461,56 @@ void Executor<P>::sample(const ir::Inst& i) {
 }
 
 template <class P>
+void Executor<P>::lods_2d(const ir::TexOp& t, const SamplePlan& plan, float* lod) {
+  if (t.kind == ir::TexKind::kLod) {
+    std::memcpy(lod, fslot(t.lod_or_bias), kLanes * sizeof(float));
+    return;
+  }
+  if (t.kind != ir::TexKind::kGrad && vertex_stage_) {
+    for (int l = 0; l < kLanes; ++l) lod[l] = lane_lod(t, plan, l);
+    return;
+  }
+  // lane_lod's arithmetic, a phase at a time over all lanes so that the loops vectorize.
+  alignas(64) float dudx[kLanes], dvdx[kLanes], dudy[kLanes], dvdy[kLanes], rho[kLanes];
+  if (t.kind == ir::TexKind::kGrad) {
+    auto grad = [&](ir::Reg r, float* d) {
+      if (r == ir::kNoReg) std::fill_n(d, kLanes, 0.0f);
+      else std::memcpy(d, fslot(r), kLanes * sizeof(float));
+    };
+    grad(t.ddx[0], dudx);
+    grad(t.ddx[1], dvdx);
+    grad(t.ddy[0], dudy);
+    grad(t.ddy[1], dvdy);
+  } else {
+    // fine differences within the quad (lane 4q + x + 2y): dx per row, dy per column
+    const float* s = fslot(t.coord[0]);
+    const float* c = fslot(t.coord[1]);
+    for (int q = 0; q < kLanes; q += 4) {
+      float sx0 = s[q + 1] - s[q], sx1 = s[q + 3] - s[q + 2], sy0 = s[q + 2] - s[q], sy1 = s[q + 3] - s[q + 1];
+      float tx0 = c[q + 1] - c[q], tx1 = c[q + 3] - c[q + 2], ty0 = c[q + 2] - c[q], ty1 = c[q + 3] - c[q + 1];
+      dudx[q] = dudx[q + 1] = sx0, dudx[q + 2] = dudx[q + 3] = sx1;
+      dvdx[q] = dvdx[q + 1] = tx0, dvdx[q + 2] = dvdx[q + 3] = tx1;
+      dudy[q] = dudy[q + 2] = sy0, dudy[q + 1] = dudy[q + 3] = sy1;
+      dvdy[q] = dvdy[q + 2] = ty0, dvdy[q + 1] = dvdy[q + 3] = ty1;
+    }
+  }
+  const float w = plan.base_w, h = plan.base_h;
+  for (int l = 0; l < kLanes; ++l)
+    rho[l] = rho_from_texel_gradients(dudx[l] * w, dvdx[l] * h, dudy[l] * w, dvdy[l] * h);
+  for (int l = 0; l < kLanes; ++l) {
+    if (!(rho[l] == last_rho_)) {
+      last_rho_ = rho[l];
+      last_log2_rho_ = std::log2(rho[l]);
+    }
+    lod[l] = last_log2_rho_;
+  }
+  if (t.kind == ir::TexKind::kBias) {
+    const float* bias = fslot(t.lod_or_bias);
+    for (int l = 0; l < kLanes; ++l) lod[l] = biased_lod(plan, lod[l], bias[l]);
+  }
+}
+
+template <class P>
 float Executor<P>::lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l) {
   if (t.kind == ir::TexKind::kLod) return fslot(t.lod_or_bias)[l];
   const int dims = t.dim == ir::SamplerDim::k2D ? 2 : 3;
@@ -491,7 +541,17 @@ float Executor<P>::lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l) {
       lod = lod_from_gradients_cube(plan, dir, dx, dy);
       break;
     }
-    default: lod = lod_from_gradients(plan, dx[0], dx[1], dy[0], dy[1]); break;  // 2D, 2D array: s, t
+    default: {  // 2D, 2D array: s, t
+      // Neighbouring lanes mostly share ρ: log2 (a libm call) runs once per distinct value.
+      float rho = rho_from_texel_gradients(dx[0] * plan.base_w, dx[1] * plan.base_h, dy[0] * plan.base_w,
+                                           dy[1] * plan.base_h);
+      if (!(rho == last_rho_)) {
+        last_rho_ = rho;
+        last_log2_rho_ = std::log2(rho);
+      }
+      lod = last_log2_rho_;
+      break;
+    }
   }
   if (t.kind == ir::TexKind::kBias) lod = biased_lod(plan, lod, fslot(t.lod_or_bias)[l]);
   return lod;

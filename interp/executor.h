@@ -3,6 +3,7 @@
 // execution mask; loops run while any lane is active (the SwiftShader model).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,8 @@ class Executor {
   /// Lane l's λ' for a lookup: the explicit lod, or λ_base from the gradients (given, or the
   /// quad's fine differences; 0 in a vertex shader) plus the clamped bias.
   float lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l);
+  /// lane_lod for all lanes of a 2D lookup (the fast path), with the same results.
+  void lods_2d(const ir::TexOp& t, const SamplePlan& plan, float* lod);
   uint64_t mask_of(ir::Reg cond) const;
   uint32_t* slot(uint32_t s) { return &file_[size_t(s) * kLanes]; }
   float* fslot(uint32_t s) { return reinterpret_cast<float*>(slot(s)); }
@@ -67,6 +70,7 @@ class Executor {
   const std::array<const Texture*, kMaxTextureUnits>* textures_ = nullptr;
   TextureRules rules_ = es2_rules();
   bool vertex_stage_ = false;
+  float last_rho_ = 0, last_log2_rho_ = -INFINITY;  // lane_lod's log2 cache (log2 0 = -inf)
   uint64_t exec_ = 0, batch_ = 0, killed_ = 0;
   std::vector<Breakable> breakables_;
   std::vector<uint64_t> returns_;

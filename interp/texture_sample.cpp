@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace fragcheck::interp {
 
@@ -59,6 +62,23 @@ template <Wrap WS, Wrap WT>
   for (int k = 0; k < 4; ++k) out[k] = p[k];
 }
 
+/// The bilinear sum of eq. 3.16 on RGBA texels: per channel ((w00 t00 + w10 t10) + w01 t01) +
+/// w11 t11 with w00 = (1 - a)(1 - b) etc., four channels at once where SSE exists (the same
+/// operations in the same order as the scalar form, so the same bits).
+[[gnu::always_inline]] inline void blend4(float a, float b, const float* t00, const float* t10, const float* t01,
+                                          const float* t11, float* out) {
+#if defined(__SSE2__)
+  __m128 r = _mm_mul_ps(_mm_set1_ps((1 - a) * (1 - b)), _mm_loadu_ps(t00));
+  r = _mm_add_ps(r, _mm_mul_ps(_mm_set1_ps(a * (1 - b)), _mm_loadu_ps(t10)));
+  r = _mm_add_ps(r, _mm_mul_ps(_mm_set1_ps((1 - a) * b), _mm_loadu_ps(t01)));
+  r = _mm_add_ps(r, _mm_mul_ps(_mm_set1_ps(a * b), _mm_loadu_ps(t11)));
+  _mm_storeu_ps(out, r);
+#else
+  for (int k = 0; k < 4; ++k)
+    out[k] = (1 - a) * (1 - b) * t00[k] + a * (1 - b) * t10[k] + (1 - a) * b * t01[k] + a * b * t11[k];
+#endif
+}
+
 template <Wrap WS, Wrap WT>
 [[gnu::always_inline]] inline void linear_at_level(const LevelView& lv, float s, float t, int ox, int oy, float* out) {
   float u = s * float(lv.width) - 0.5f, v = t * float(lv.height) - 0.5f;
@@ -72,8 +92,7 @@ template <Wrap WS, Wrap WT>
   const float* t10 = lv.texel(i1, j0);
   const float* t01 = lv.texel(i0, j1);
   const float* t11 = lv.texel(i1, j1);
-  for (int k = 0; k < 4; ++k)
-    out[k] = (1 - a) * (1 - b) * t00[k] + a * (1 - b) * t10[k] + (1 - a) * b * t01[k] + a * b * t11[k];
+  blend4(a, b, t00, t10, t01, t11, out);
 }
 
 bool is_mipmapped(Filter f) { return f != Filter::kNearest && f != Filter::kLinear; }
@@ -115,27 +134,31 @@ inline Pick pick_levels(const SamplePlan& p, float lod) {
   return {d1, d1 + 1, lambda - fl, p.min_linear};
 }
 
-template <Wrap WS, Wrap WT>
-inline void sample_picked(const SamplePlan& p, const Pick& k, float s, float t, int ox, int oy, float* out) {
+/// kFilter: 0 = the lane's k.linear decides, 1 = LINEAR, 2 = NEAREST (known for the batch when
+/// the mag and min filters agree); the same arithmetic either way.
+template <Wrap WS, Wrap WT, int kFilter = 0>
+[[gnu::always_inline]] inline void sample_picked(const SamplePlan& p, const Pick& k, float s, float t, int ox, int oy,
+                                                 float* out) {
   const Texture& tex = *p.tex;
+  const bool linear = kFilter == 0 ? k.linear : kFilter == 1;
   LevelView l1 = tex.level(k.d1);
-  if (k.linear) linear_at_level<WS, WT>(l1, s, t, ox, oy, out);
+  if (linear) linear_at_level<WS, WT>(l1, s, t, ox, oy, out);
   else nearest_at<WS, WT>(l1, s, t, ox, oy, out);
   if (k.f > 0) {
     float second[4];
     LevelView l2 = tex.level(k.d2);
-    if (k.linear) linear_at_level<WS, WT>(l2, s, t, ox, oy, second);
+    if (linear) linear_at_level<WS, WT>(l2, s, t, ox, oy, second);
     else nearest_at<WS, WT>(l2, s, t, ox, oy, second);
     for (int c = 0; c < 4; ++c) out[c] = (1 - k.f) * out[c] + k.f * second[c];  // τ = [1 − frac λ]τ1 + frac λ τ2
   }
 }
 
-template <Wrap WS, Wrap WT>
+template <Wrap WS, Wrap WT, int kFilter>
 void lod_lanes(const SamplePlan& p, const float* s, const float* t, const float* lod, int ox, int oy,
                float* const out[4]) {
   for (int l = 0; l < 64; ++l) {
     float rgba[4];
-    sample_picked<WS, WT>(p, pick_levels(p, lod[l]), s[l], t[l], ox, oy, rgba);
+    sample_picked<WS, WT, kFilter>(p, pick_levels(p, lod[l]), s[l], t[l], ox, oy, rgba);
     for (int k = 0; k < 4; ++k) out[k][l] = rgba[k];
   }
 }
@@ -196,13 +219,6 @@ inline void texel_value(const SamplePlan& p, const float* texel, float dref, flo
   } else {
     std::memcpy(out, texel, 4 * sizeof(float));
   }
-}
-
-/// Bilinear weights and the four texels: the same arithmetic (and order) as linear_at_level.
-inline void blend4(float a, float b, const float* t00, const float* t10, const float* t01, const float* t11,
-                   float* out) {
-  for (int k = 0; k < 4; ++k)
-    out[k] = (1 - a) * (1 - b) * t00[k] + a * (1 - b) * t10[k] + (1 - a) * b * t01[k] + a * b * t11[k];
 }
 
 /// NEAREST or LINEAR on one image with the sampler's s/t wraps (2D, array layers, ES2 cube faces).
@@ -315,7 +331,9 @@ void filter_cube(const SamplePlan& p, int level, bool linear, const CubeCoord& c
     return;
   }
   float u = c.s * float(n) - 0.5f, v = c.t * float(n) - 0.5f;
-  int iu = floor_int(u), iv = floor_int(v);
+  // s, t lie in [0, 1] (|sc| <= |ma|), so i0 lies in [-1, n - 1]; the clamp only keeps a NaN
+  // direction (undefined in GL) to one texel beyond the face.
+  int iu = std::clamp(floor_int(u), -1, n - 1), iv = std::clamp(floor_int(v), -1, n - 1);
   float a = u - float(iu), b = v - float(iv);
   int is[2] = {iu, iu + 1}, js[2] = {iv, iv + 1};
   auto outside = [n](int k) { return k < 0 || k >= n; };
@@ -569,7 +587,12 @@ void sample_2d_lanes(const Texture& tex, const float* s, const float* t, int off
 void sample_2d_lod_lanes(const SamplePlan& plan, const float* s, const float* t, const float* lod, int offset_x,
                          int offset_y, float* const out[4]) {
   with_wraps(plan.tex->sampler,
-             [&]<Wrap WS, Wrap WT>() { lod_lanes<WS, WT>(plan, s, t, lod, offset_x, offset_y, out); });
+             [&]<Wrap WS, Wrap WT>() {
+               if (plan.mag_linear && plan.min_linear) lod_lanes<WS, WT, 1>(plan, s, t, lod, offset_x, offset_y, out);
+               else if (!plan.mag_linear && !plan.min_linear)
+                 lod_lanes<WS, WT, 2>(plan, s, t, lod, offset_x, offset_y, out);
+               else lod_lanes<WS, WT, 0>(plan, s, t, lod, offset_x, offset_y, out);
+             });
 }
 
 void fetch_texel(const SamplePlan& plan, int x, int y, int z, int lod, float out[4]) {
