@@ -3,6 +3,7 @@
 // file's own rules are checked here; whether the target and format fit the shader's sampler
 // type is decided once the shaders are compiled (prepared_scene.cpp), and files are read only
 // for samplers the shaders use.
+#include <algorithm>
 #include <cmath>
 
 #include "harness/scene_fields.h"
@@ -48,6 +49,15 @@ class SamplerParser {
       error({}, "needs an object with one texel source (" + sources() + ")");
       return false;
     }
+    // A misspelt field would silently keep its default: say so.
+    static const char* kKnown[] = {"target",     "format",     "image",     "faces",   "layers",
+                                   "levels",     "pattern",    "min_filter", "mag_filter", "wrap_s",
+                                   "wrap_t",     "wrap_r",     "compare",   "min_lod", "max_lod",
+                                   "base_level", "max_level"};
+    for (auto it = s_.begin(); it != s_.end(); ++it)
+      if (std::none_of(std::begin(kKnown), std::end(kKnown), [&](const char* k) { return it.key() == k; }))
+        err_.error({"samplers", name_, it.key()}, field(it.key()) + ": unknown sampler field; ignored",
+                   Severity::kWarning);
     return parse_kind() && parse_source() && parse_state();
   }
 

@@ -45,13 +45,20 @@ std::vector<float> decode(TexelFormat format, const MipLevel& l) {
   const TexelFormatInfo& fi = format_info(format);
   size_t n = size_t(l.width) * l.height * l.depth;
   std::vector<float> out(n * size_t(fi.components));
+  if (fi.normalized) {
+    // One table per byte value (the same arithmetic, once per value instead of per texel).
+    float lut[2][256];
+    for (int b = 0; b < 256; ++b) {
+      lut[0][b] = float(b) * (1.0f / 255.0f);
+      lut[1][b] = fi.srgb ? srgb_to_linear(lut[0][b]) : lut[0][b];
+    }
+    for (size_t i = 0; i < out.size(); ++i) out[i] = lut[(i % size_t(fi.components)) < 3 ? 1 : 0][l.data[i]];
+    return out;
+  }
   for (size_t t = 0; t < n; ++t) {
     const uint8_t* texel = &l.data[t * size_t(fi.bytes_per_texel())];
     for (int k = 0; k < fi.components; ++k) {
-      float v = float(load_component(format, texel, k));
-      if (fi.normalized) v *= 1.0f / 255.0f;
-      if (fi.srgb && k < 3) v = srgb_to_linear(v);
-      out[t * size_t(fi.components) + size_t(k)] = v;
+      out[t * size_t(fi.components) + size_t(k)] = float(load_component(format, texel, k));
     }
   }
   return out;

@@ -600,6 +600,17 @@ TEST(TextureSceneErrors, WrongJsonTypesAreErrorsNotExceptions) {
   }
 }
 
+TEST(TextureSceneErrors, UnknownSamplerFieldWarns) {
+  Dir d;
+  Prepared r = prepare(d, "{ \"pattern\": {\"kind\": \"noise\"},\n      \"min_filer\": \"nearest\" }", fs_2d());
+  ASSERT_TRUE(r.prepared) << r.log();
+  const Diagnostic* w = r.first(Severity::kWarning);
+  ASSERT_NE(w, nullptr);
+  EXPECT_EQ(w->line, 7);
+  EXPECT_NE(w->message.find("samplers.s.min_filer: unknown sampler field; ignored"), std::string::npos) << r.log();
+  EXPECT_EQ(r.tex().state.min_filter, interp::Filter::kNearestMipmapLinear);  // the default stays
+}
+
 TEST(TextureSceneErrors, LinesPointAtTheField) {
   Dir d;
   Prepared r = prepare(d, "{ \"pattern\": {\"kind\": \"noise\"},\n      \"wrap_r\": \"clamp\" }", fs_2d());
