@@ -31,7 +31,8 @@ struct TexturePattern {
 /// (3d, 2d_array); resolved paths. `field` is the scene field that names them.
 struct TextureLevelFiles {
   std::vector<std::string> files;
-  std::string field;  // "samplers.s.image", "samplers.s.levels[2]", ...
+  std::string field;               // "samplers.s.image", "samplers.s.levels[2]", ...
+  std::vector<std::string> names;  // the files as the scene spells them (to find their line)
 };
 
 struct SamplerBinding {

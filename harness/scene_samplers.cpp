@@ -94,7 +94,7 @@ class SamplerParser {
 
   /// A list of `n` file names (n < 0: 1..256 of them) under `keys`, resolved.
   bool files(const json& v, const std::vector<std::string>& keys, const std::string& what, int n,
-             std::vector<std::string>* out) {
+             TextureLevelFiles* out) {
     std::string f = field(keys[0]);
     for (size_t k = 1; k < keys.size(); ++k) f += keys[k][0] == '[' ? keys[k] : "." + keys[k];
     bool ok = v.is_array() && (n < 0 ? !v.empty() && v.size() <= 256 : v.size() == size_t(n));
@@ -107,7 +107,10 @@ class SamplerParser {
                                   : "a list of " + std::to_string(n) + " file names (+X, -X, +Y, -Y, +Z, -Z)"));
       return false;
     }
-    for (const json& e : v) out->push_back(resolve(scene_path_, e.get<std::string>()));
+    for (const json& e : v) {
+      out->files.push_back(resolve(scene_path_, e.get<std::string>()));
+      out->names.push_back(e.get<std::string>());
+    }
     return true;
   }
 
@@ -137,7 +140,7 @@ class SamplerParser {
         return false;
       }
       b_->image = resolve(scene_path_, s_["image"].get<std::string>());
-      b_->levels.push_back({{b_->image}, field("image")});
+      b_->levels.push_back({{b_->image}, field("image"), {s_["image"].get<std::string>()}});
       return true;
     }
     if (src == "faces" || src == "layers") {
@@ -148,8 +151,8 @@ class SamplerParser {
                          "; this texture's target is " + tname);
         return false;
       }
-      TextureLevelFiles l{{}, field(src)};
-      if (!files(s_[src], {src}, "'" + src + "'", src == "faces" ? interp::kCubeFaces : -1, &l.files)) return false;
+      TextureLevelFiles l{{}, field(src), {}};
+      if (!files(s_[src], {src}, "'" + src + "'", src == "faces" ? interp::kCubeFaces : -1, &l)) return false;
       b_->levels.push_back(std::move(l));
       return true;
     }
@@ -163,7 +166,7 @@ class SamplerParser {
       }
       for (size_t i = 0; i < v.size(); ++i) {
         std::string idx = "[" + std::to_string(i) + "]";
-        TextureLevelFiles l{{}, field("levels") + idx};
+        TextureLevelFiles l{{}, field("levels") + idx, {}};
         const json& e = v[i];
         if (b_->target == T::k2D) {
           if (!e.is_string()) {
@@ -171,6 +174,7 @@ class SamplerParser {
             return false;
           }
           l.files.push_back(resolve(scene_path_, e.get<std::string>()));
+          l.names.push_back(e.get<std::string>());
         } else {
           const char* key = b_->target == T::kCube ? "faces" : "layers";
           if (!e.is_object() || e.size() != 1 || !e.contains(key)) {
@@ -179,7 +183,7 @@ class SamplerParser {
             return false;
           }
           if (!files(e[key], {"levels", idx, key}, "'" + std::string(key) + "'",
-                     b_->target == T::kCube ? interp::kCubeFaces : -1, &l.files))
+                     b_->target == T::kCube ? interp::kCubeFaces : -1, &l))
             return false;
         }
         b_->levels.push_back(std::move(l));

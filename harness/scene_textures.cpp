@@ -211,8 +211,10 @@ class TextureBuilder {
   void error(const std::string& key, const std::string& msg) {
     err_.error({"samplers", b_.name, key}, b_.field + "." + key + ": " + msg);
   }
-  void error_at(const std::string& key, const std::string& field, const std::string& msg) {
-    err_.error({"samplers", b_.name, key}, field + ": " + msg);
+  /// `file`: the scene's spelling of the file concerned, so the line is that file's.
+  void error_at(const std::string& key, const std::string& field, const std::string& msg,
+                const std::string& file = "") {
+    err_.error({"samplers", b_.name, key, file}, field + ": " + msg);
   }
   static std::string size_str(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
@@ -232,8 +234,9 @@ class TextureBuilder {
         std::string why;
         // Only a lone 2D image file may carry the whole chain.
         bool all = b_.source == SamplerBinding::Source::kImage;
+        const std::string& name = lf.names[f];
         if (!load_image_levels(lf.files[f], b_.format, all, &got, &why)) {
-          error_at(key, lf.field, why);
+          error_at(key, lf.field, why, name);
           return false;
         }
         std::string which = cube ? std::string("face ") + std::to_string(f) + " (" + kFaceNames[f] + ")"
@@ -241,7 +244,7 @@ class TextureBuilder {
         const ImageLevel& g = got[0];
         if (cube && g.width != g.height) {
           error_at(key, lf.field, which + " '" + lf.files[f] + "' is " + size_str(g.width, g.height) +
-                                      "; cube faces must be square");
+                                      "; cube faces must be square", name);
           return false;
         }
         if (f == 0) {
@@ -249,7 +252,7 @@ class TextureBuilder {
           level.height = g.height;
         } else if (g.width != level.width || g.height != level.height) {
           error_at(key, lf.field, which + " '" + lf.files[f] + "' is " + size_str(g.width, g.height) + ", not " +
-                                      size_str(level.width, level.height) + " as the first");
+                                      size_str(level.width, level.height) + " as the first", name);
           return false;
         }
         texels += uint64_t(g.width) * uint64_t(g.height);
@@ -289,7 +292,7 @@ class TextureBuilder {
       if (b_.source == SamplerBinding::Source::kLevels)
         error_at("levels", b_.levels[i].field, "level " + std::to_string(i) + " is " + got + "; level " +
                                                    std::to_string(i) + " of a " + size_str(l0.width, l0.height) +
-                                                   " texture must be " + want);
+                                                   " texture must be " + want, b_.levels[i].names[0]);
       else
         error("image", "level " + std::to_string(i) + " of the file is " + got + ", not " + want);
       return false;
@@ -299,9 +302,11 @@ class TextureBuilder {
     for (int m = std::max({l0.width, l0.height, is_3d ? l0.depth : 1}); m > 1; m /= 2) ++most;
     if (t_->levels.size() > most) {
       std::string f = b_.source == SamplerBinding::Source::kLevels ? b_.levels[most].field : b_.field + ".image";
-      error_at(b_.source == SamplerBinding::Source::kLevels ? "levels" : "image", f,
+      bool lv = b_.source == SamplerBinding::Source::kLevels;
+      error_at(lv ? "levels" : "image", f,
                "a " + size_str(l0.width, l0.height) + " texture has " + std::to_string(most) + " levels; level " +
-                   std::to_string(most) + " is one too many");
+                   std::to_string(most) + " is one too many",
+               lv ? b_.levels[most].names[0] : "");
       return false;
     }
     return true;

@@ -621,6 +621,20 @@ TEST(TextureSceneErrors, LinesPointAtTheField) {
   expect_error(t, "samplers.s.target", 8);
 }
 
+TEST(TextureSceneErrors, FileErrorsPointAtTheFilesLine) {
+  Dir d;
+  write_solid(d.path("a.png"), 4, 4, 1);
+  write_solid(d.path("b.png"), 1, 1, 1);
+  Prepared r = prepare(d, "{ \"levels\": [\n        \"a.png\",\n        \"b.png\"] }", fs_2d());
+  EXPECT_FALSE(r.prepared);
+  expect_error(r, "samplers.s.levels[1]: level 1 is 1x1", 8);
+  Prepared m = prepare(d, "{ \"target\": \"cube\", \"faces\": [\"a.png\", \"a.png\",\n \"a.png\", \"a.png\",\n"
+                          " \"a.png\", \"missing.png\"] }",
+                       fs3("samplerCube", "texture(s, vec3(v_uv, 1.0))"));
+  EXPECT_FALSE(m.prepared);
+  expect_error(m, "samplers.s.faces: cannot read image", 8);
+}
+
 TEST(TextureSceneErrors, UnboundSamplerKeepsItsWarning) {
   Dir d;
   d.write("shader.vert", kVS3);
