@@ -30,13 +30,18 @@ std::vector<Tap> taps(int src, int dst) {
 
 float lerp(float a, float b, float t) { return a + t * (b - a); }
 
-// ES 3.0 eq. 3.24 (sRGB to linear) and its inverse (eq. 4.? of §4.1.8, the framebuffer's
-// linear to sRGB), in float as a blit's sampler and render target apply them.
-float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+// ES 3.0 eq. 3.24 (sRGB to linear) and the inverse that §4.1.8 applies when writing an sRGB
+// framebuffer, in double and rounded to float once: Mesa decodes through a table of the exact
+// values; its encoder is not measured here.
+float srgb_to_linear(float c) {
+  double cs = c;
+  return float(cs <= 0.04045 ? cs / 12.92 : std::pow((cs + 0.055) / 1.055, 2.4));
+}
 float linear_to_srgb(float l) {
   if (!(l > 0.0f)) return 0.0f;
   if (l >= 1.0f) return 1.0f;
-  return l < 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+  double cl = l;
+  return float(cl < 0.0031308 ? 12.92 * cl : 1.055 * std::pow(cl, 1.0 / 2.4) - 0.055);
 }
 
 /// A level as floats, the values the blit's sampler reads: UNORM8 as x * (1.0f / 255.0f) (sRGB
