@@ -44,66 +44,61 @@ float linear_to_srgb(float l) {
   return float(cl < 0.0031308 ? 12.92 * cl : 1.055 * std::pow(cl, 1.0 / 2.4) - 0.055);
 }
 
-/// A level as floats, the values the blit's sampler reads: UNORM8 as x * (1.0f / 255.0f) (sRGB
-/// decoded to linear), float formats as stored.
-std::vector<float> decode(TexelFormat format, const MipLevel& l) {
-  const TexelFormatInfo& fi = format_info(format);
-  size_t n = size_t(l.width) * l.height * l.depth;
-  std::vector<float> out(n * size_t(fi.components));
-  if (fi.normalized) {
-    // One table per byte value (the same arithmetic, once per value instead of per texel).
-    float lut[2][256];
+/// Reads a stored component as the float the blit's sampler sees: UNORM8 as x * (1.0f / 255.0f)
+/// (sRGB decoded to linear), float formats as stored. Levels are read in place: a float copy
+/// of a 4096 x 4096 level would be 256 MiB.
+class Reader {
+ public:
+  explicit Reader(TexelFormat f) : format_(f), fi_(format_info(f)) {
+    if (!fi_.normalized) return;
     for (int b = 0; b < 256; ++b) {
-      lut[0][b] = float(b) * (1.0f / 255.0f);
-      lut[1][b] = fi.srgb ? srgb_to_linear(lut[0][b]) : lut[0][b];
-    }
-    for (size_t i = 0; i < out.size(); ++i) out[i] = lut[(i % size_t(fi.components)) < 3 ? 1 : 0][l.data[i]];
-    return out;
-  }
-  for (size_t t = 0; t < n; ++t) {
-    const uint8_t* texel = &l.data[t * size_t(fi.bytes_per_texel())];
-    for (int k = 0; k < fi.components; ++k) {
-      out[t * size_t(fi.components) + size_t(k)] = float(load_component(format, texel, k));
+      lut_[0][b] = float(b) * (1.0f / 255.0f);
+      lut_[1][b] = fi_.srgb ? srgb_to_linear(lut_[0][b]) : lut_[0][b];
     }
   }
-  return out;
+  float operator()(const uint8_t* texel, int k) const {
+    if (fi_.normalized) return lut_[k < 3 ? 1 : 0][texel[k]];
+    return float(load_component(format_, texel, k));
+  }
+
+ private:
+  TexelFormat format_;
+  const TexelFormatInfo& fi_;
+  float lut_[2][256] = {};
+};
+
+/// One component as stored: UNORM8 as round_half_even(v * 255) saturated (sRGB encoded
+/// first), float formats rounded to their storage.
+void encode(TexelFormat format, const TexelFormatInfo& fi, uint8_t* texel, int k, float x) {
+  if (fi.srgb && k < 3) x = linear_to_srgb(x);
+  if (fi.normalized) {
+    // nearbyint rounds half to even in the default rounding mode
+    texel[k] = uint8_t(std::clamp(std::nearbyint(x * 255.0f), 0.0f, 255.0f));
+  } else {
+    store_component(format, texel, k, double(x));
+  }
 }
 
-void encode(TexelFormat format, const std::vector<float>& v, MipLevel* l) {
+/// One blit step: `src` to `dst` (whose size is set), component by component.
+void halve(TexelFormat format, const MipLevel& src, bool is_3d, MipLevel* dst) {
   const TexelFormatInfo& fi = format_info(format);
-  size_t n = size_t(l->width) * l->height * l->depth;
-  l->data.assign(n * size_t(fi.bytes_per_texel()), 0);
-  for (size_t t = 0; t < n; ++t) {
-    uint8_t* texel = &l->data[t * size_t(fi.bytes_per_texel())];
-    for (int k = 0; k < fi.components; ++k) {
-      float x = v[t * size_t(fi.components) + size_t(k)];
-      if (fi.srgb && k < 3) x = linear_to_srgb(x);
-      if (fi.normalized) {
-        // nearbyint rounds half to even in the default rounding mode
-        texel[k] = uint8_t(std::clamp(std::nearbyint(x * 255.0f), 0.0f, 255.0f));
-      } else {
-        store_component(format, texel, k, double(x));
-      }
-    }
-  }
-}
-
-/// One blit step: `src` (w x h x d floats of `comps` components) to the next level's size.
-std::vector<float> halve(const std::vector<float>& src, int comps, int w, int h, int d, bool is_3d, int nw, int nh,
-                         int nd) {
-  std::vector<Tap> tx = taps(w, nw), ty = taps(h, nh);
+  const Reader read(format);
+  const size_t bpt = size_t(fi.bytes_per_texel());
+  const int w = src.width, h = src.height;
+  std::vector<Tap> tx = taps(w, dst->width), ty = taps(h, dst->height);
   std::vector<Tap> tz;
-  if (is_3d) tz = taps(d, nd);
-  std::vector<float> out(size_t(nw) * nh * nd * size_t(comps));
+  if (is_3d) tz = taps(src.depth, dst->depth);
+  dst->data.resize(size_t(dst->width) * dst->height * dst->depth * bpt);
   auto at = [&](int x, int y, int z, int k) {
-    return src[((size_t(z) * h + size_t(y)) * w + size_t(x)) * size_t(comps) + size_t(k)];
+    return read(&src.data[((size_t(z) * h + size_t(y)) * w + size_t(x)) * bpt], k);
   };
-  for (int z = 0; z < nd; ++z)
-    for (int y = 0; y < nh; ++y) {
+  for (int z = 0; z < dst->depth; ++z)
+    for (int y = 0; y < dst->height; ++y) {
       const Tap& v = ty[size_t(y)];
-      for (int x = 0; x < nw; ++x) {
+      for (int x = 0; x < dst->width; ++x) {
         const Tap& u = tx[size_t(x)];
-        for (int k = 0; k < comps; ++k) {
+        uint8_t* out = &dst->data[((size_t(z) * dst->height + size_t(y)) * dst->width + size_t(x)) * bpt];
+        for (int k = 0; k < fi.components; ++k) {
           // x first (both rows), then y, within a slice; slices of a layered target stay apart
           auto bilinear = [&](int zs) {
             float a0 = at(u.i0, v.i0, zs, k), a1 = at(u.i1, v.i0, zs, k);
@@ -117,11 +112,10 @@ std::vector<float> halve(const std::vector<float>& src, int comps, int w, int h,
           } else {
             val = bilinear(z);
           }
-          out[((size_t(z) * nh + size_t(y)) * nw + size_t(x)) * size_t(comps) + size_t(k)] = val;
+          encode(format, fi, out, k, val);
         }
       }
     }
-  return out;
 }
 
 }  // namespace
@@ -177,19 +171,16 @@ std::vector<MipLevel> generate_mipmaps(TexelFormat format, TextureTarget target,
   std::vector<MipLevel> out;
   const bool is_3d = target == TextureTarget::k3D;
   if (!can_generate_mipmaps(format) || level0.width <= 0 || level0.height <= 0 || level0.depth <= 0) return out;
-  const int comps = format_info(format).components;
-  MipLevel prev = level0;
-  while (prev.width > 1 || prev.height > 1 || (is_3d && prev.depth > 1)) {
+  const MipLevel* prev = &level0;  // read in place, never copied
+  while (prev->width > 1 || prev->height > 1 || (is_3d && prev->depth > 1)) {
     MipLevel next;
-    next.width = std::max(1, prev.width / 2);
-    next.height = std::max(1, prev.height / 2);
-    next.depth = is_3d ? std::max(1, prev.depth / 2) : prev.depth;
+    next.width = std::max(1, prev->width / 2);
+    next.height = std::max(1, prev->height / 2);
+    next.depth = is_3d ? std::max(1, prev->depth / 2) : prev->depth;
     // Each level from the previous level's stored (rounded) texels, as repeated blits do.
-    std::vector<float> v = halve(decode(format, prev), comps, prev.width, prev.height, prev.depth, is_3d, next.width,
-                                 next.height, next.depth);
-    encode(format, v, &next);
-    out.push_back(next);
-    prev = std::move(next);
+    halve(format, *prev, is_3d, &next);
+    out.push_back(std::move(next));
+    prev = &out.back();  // valid until the next push_back, after this level is read
   }
   return out;
 }
