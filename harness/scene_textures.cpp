@@ -84,11 +84,11 @@ std::vector<PreparedLevel> pattern_levels(const TexturePattern& p, TextureTarget
           switch (p.kind) {
             case TexturePattern::Kind::kChecker: {
               // Texel parity (with the slice's in 3D arrays and faces too); the colour pair
-              // tells levels (mod 7) and slices/faces/layers (mod 8) apart.
-              int a = level % 7, q = z % 8;
+              // tells every level of a chain (at most 13) and slices/faces/layers (mod 8) apart.
+              int a = level % 13, q = z % 8;
               bool on = (x + y + z) % 2 == 0;
               code[0] = on ? 255 : 0;
-              code[1] = on ? 40 * a : 255 - 40 * a;
+              code[1] = on ? 19 * a : 255 - 19 * a;
               code[2] = on ? 36 * q : 255 - 36 * q;
               break;
             }

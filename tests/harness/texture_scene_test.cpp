@@ -174,6 +174,32 @@ TEST(TexturePattern, CheckerRgba8FollowsTheDocumentedColours) {
   EXPECT_EQ(t.image.rgba8, l.data);
 }
 
+TEST(TexturePattern, CheckerLevelsAndSlicesHaveTheirOwnColours) {
+  harness::TexturePattern p;
+  p.kind = harness::TexturePattern::Kind::kChecker;
+  p.width = 4096;
+  p.height = 1;
+  p.levels = 0;  // the whole chain: 13 levels
+  auto l = harness::pattern_levels(p, TextureTarget::k2D, TexelFormat::kRgba8);
+  ASSERT_EQ(l.size(), 13u);
+  for (size_t i = 0; i < l.size(); ++i) {
+    EXPECT_EQ(l[i].data[1], 19 * i) << i;  // texel (0, 0) is "on"
+    if (l[i].width > 1) {
+      EXPECT_EQ(l[i].data[5], 255 - 19 * i) << i;
+    }
+  }
+  p.width = 2;
+  p.height = 2;
+  p.depth = 10;
+  p.levels = 1;
+  auto a = harness::pattern_levels(p, TextureTarget::k2DArray, TexelFormat::kRgba8);
+  for (int z = 0; z < 10; ++z) {
+    const uint8_t* t = &a[0].data[size_t(z) * 16];  // texel (0, 0) of layer z: on when z is even
+    EXPECT_EQ(t[0], z % 2 == 0 ? 255 : 0) << z;
+    EXPECT_EQ(t[2], z % 2 == 0 ? 36 * (z % 8) : 255 - 36 * (z % 8)) << z;
+  }
+}
+
 TEST(TexturePattern, EveryKindIsDeterministicAndNoiseFollowsTheSeed) {
   for (const char* kind : {"checker", "gradient", "noise", "numbered"})
     for (TexelFormat f : {TexelFormat::kRgba8, TexelFormat::kRgba16f, TexelFormat::kRgba32ui, TexelFormat::kDepth32f}) {
