@@ -174,6 +174,32 @@ TEST(TexturePattern, CheckerRgba8FollowsTheDocumentedColours) {
   EXPECT_EQ(t.image.rgba8, l.data);
 }
 
+TEST(TexturePattern, CheckerLevelsAndSlicesHaveTheirOwnColours) {
+  harness::TexturePattern p;
+  p.kind = harness::TexturePattern::Kind::kChecker;
+  p.width = 4096;
+  p.height = 1;
+  p.levels = 0;  // the whole chain: 13 levels
+  auto l = harness::pattern_levels(p, TextureTarget::k2D, TexelFormat::kRgba8);
+  ASSERT_EQ(l.size(), 13u);
+  for (size_t i = 0; i < l.size(); ++i) {
+    EXPECT_EQ(l[i].data[1], 19 * i) << i;  // texel (0, 0) is "on"
+    if (l[i].width > 1) {
+      EXPECT_EQ(l[i].data[5], 255 - 19 * i) << i;
+    }
+  }
+  p.width = 2;
+  p.height = 2;
+  p.depth = 10;
+  p.levels = 1;
+  auto a = harness::pattern_levels(p, TextureTarget::k2DArray, TexelFormat::kRgba8);
+  for (int z = 0; z < 10; ++z) {
+    const uint8_t* t = &a[0].data[size_t(z) * 16];  // texel (0, 0) of layer z: on when z is even
+    EXPECT_EQ(t[0], z % 2 == 0 ? 255 : 0) << z;
+    EXPECT_EQ(t[2], z % 2 == 0 ? 36 * (z % 8) : 255 - 36 * (z % 8)) << z;
+  }
+}
+
 TEST(TexturePattern, EveryKindIsDeterministicAndNoiseFollowsTheSeed) {
   for (const char* kind : {"checker", "gradient", "noise", "numbered"})
     for (TexelFormat f : {TexelFormat::kRgba8, TexelFormat::kRgba16f, TexelFormat::kRgba32ui, TexelFormat::kDepth32f}) {
@@ -600,6 +626,17 @@ TEST(TextureSceneErrors, WrongJsonTypesAreErrorsNotExceptions) {
   }
 }
 
+TEST(TextureSceneErrors, UnknownSamplerFieldWarns) {
+  Dir d;
+  Prepared r = prepare(d, "{ \"pattern\": {\"kind\": \"noise\"},\n      \"min_filer\": \"nearest\" }", fs_2d());
+  ASSERT_TRUE(r.prepared) << r.log();
+  const Diagnostic* w = r.first(Severity::kWarning);
+  ASSERT_NE(w, nullptr);
+  EXPECT_EQ(w->line, 7);
+  EXPECT_NE(w->message.find("samplers.s.min_filer: unknown sampler field; ignored"), std::string::npos) << r.log();
+  EXPECT_EQ(r.tex().state.min_filter, interp::Filter::kNearestMipmapLinear);  // the default stays
+}
+
 TEST(TextureSceneErrors, LinesPointAtTheField) {
   Dir d;
   Prepared r = prepare(d, "{ \"pattern\": {\"kind\": \"noise\"},\n      \"wrap_r\": \"clamp\" }", fs_2d());
@@ -608,6 +645,20 @@ TEST(TextureSceneErrors, LinesPointAtTheField) {
   Prepared t = prepare(d, "{ \"pattern\": {\"kind\": \"noise\"},\n\n      \"target\": \"cube\" }", fs_2d());
   EXPECT_FALSE(t.prepared);
   expect_error(t, "samplers.s.target", 8);
+}
+
+TEST(TextureSceneErrors, FileErrorsPointAtTheFilesLine) {
+  Dir d;
+  write_solid(d.path("a.png"), 4, 4, 1);
+  write_solid(d.path("b.png"), 1, 1, 1);
+  Prepared r = prepare(d, "{ \"levels\": [\n        \"a.png\",\n        \"b.png\"] }", fs_2d());
+  EXPECT_FALSE(r.prepared);
+  expect_error(r, "samplers.s.levels[1]: level 1 is 1x1", 8);
+  Prepared m = prepare(d, "{ \"target\": \"cube\", \"faces\": [\"a.png\", \"a.png\",\n \"a.png\", \"a.png\",\n"
+                          " \"a.png\", \"missing.png\"] }",
+                       fs3("samplerCube", "texture(s, vec3(v_uv, 1.0))"));
+  EXPECT_FALSE(m.prepared);
+  expect_error(m, "samplers.s.faces: cannot read image", 8);
 }
 
 TEST(TextureSceneErrors, UnboundSamplerKeepsItsWarning) {
