@@ -444,6 +444,54 @@ void main() { color = vec4(texture(s, vec3(0.5, 0.5, gl_FragCoord.x < 1.0 ? 0.4 
   }
 }
 
+TEST_P(MesaTextureStateTest, ShadowSamplersOfArraysAndCubes) {
+  auto depth_texture = [](uint32_t target, std::vector<float> depths, int layers) {
+    GlTexture t;
+    t.target = target;
+    t.internal_format = kDepth32f;
+    t.format = kDepthComponent;
+    t.type = kFloat;
+    std::vector<uint8_t> bytes(depths.size() * 4);
+    std::memcpy(bytes.data(), depths.data(), bytes.size());
+    t.levels.push_back({1, 1, bytes, layers});
+    t.min_filter = t.mag_filter = kNearest;
+    t.compare_mode = kCompareRefToTexture;
+    return t;
+  };
+  // Layer 0 holds 0.25, layer 1 0.75; the reference 0.5 passes LEQUAL on layer 1 only.
+  GlRenderRequest array = es3_request(R"(
+uniform highp sampler2DArrayShadow s;
+out vec4 color;
+void main() { color = vec4(texture(s, vec4(0.5, 0.5, floor(gl_FragCoord.x), 0.5))); }
+)",
+                                      2, 1);
+  array.textures.push_back(depth_texture(kTex2DArray, {0.25f, 0.75f}, 2));
+  array.uniforms = {{"s", {0}}};
+  GlRenderResult r = render(array);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(float_at(r, 0, 0)[0], 0.0f);
+  EXPECT_EQ(float_at(r, 1, 0)[0], 1.0f);
+
+  // Face f holds 0.1 + 0.125 f; the reference 0.3 passes LEQUAL from face 2 (+Y) on.
+  GlRenderRequest cube = es3_request(R"(
+uniform highp samplerCubeShadow s;
+out vec4 color;
+void main() {
+  const vec3 dirs[6] = vec3[6](vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, -1, 0),
+                               vec3(0, 0, 1), vec3(0, 0, -1));
+  color = vec4(texture(s, vec4(dirs[int(gl_FragCoord.x)], 0.3)));
+}
+)",
+                                     6, 1);
+  std::vector<float> faces;
+  for (int f = 0; f < 6; ++f) faces.push_back(0.1f + 0.125f * float(f));
+  cube.textures.push_back(depth_texture(kTexCube, faces, 6));
+  cube.uniforms = {{"s", {0}}};
+  r = render(cube);
+  ASSERT_TRUE(r.ok) << r.error;
+  for (int f = 0; f < 6; ++f) EXPECT_EQ(float_at(r, f, 0)[0], f >= 2 ? 1.0f : 0.0f) << "face " << f;
+}
+
 TEST_P(MesaTextureStateTest, CubeFacesAndTheirOrientation) {
   // 2x2 faces; every texel distinct. Direction per texel centre from ES 3.0.6 table 3.21
   // (face: sc, tc, ma) inverted: s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2.
