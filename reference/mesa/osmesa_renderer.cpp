@@ -84,7 +84,7 @@ class OsmesaRenderer final : public GlRenderer {
     const auto start = Clock::now();
     GlRenderResult result;
     try {
-      result = run_worker(request, start);
+      result = run_worker(request);
     } catch (const std::exception& e) {
       result = failure(std::string("internal error: ") + e.what(), {});
     } catch (...) {
@@ -186,7 +186,7 @@ class OsmesaRenderer final : public GlRenderer {
     return std::nullopt;
   }
 
-  GlRenderResult run_worker(const GlRenderRequest& request, Clock::time_point start) {
+  GlRenderResult run_worker(const GlRenderRequest& request) {
     if (const std::string problem = mesa::validate_request(request); !problem.empty()) {
       return failure("invalid request: " + problem, {});
     }
@@ -198,10 +198,12 @@ class OsmesaRenderer final : public GlRenderer {
     }
     const std::vector<uint8_t> input = mesa::encode_request(request);
 
-    // One request at a time per worker; the deadline covers waiting for the worker too.
+    // One request at a time per worker. The timeout starts once the worker is this render's:
+    // time spent waiting for another thread's render must not make this one kill a healthy
+    // worker (that wait is bounded by the other render's own timeout).
     std::lock_guard<std::mutex> lock(mutex_);
     const auto deadline =
-        start + std::chrono::duration_cast<Clock::duration>(
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
                     std::chrono::duration<double>(std::max(0.0, options_.timeout_seconds)));
     double start_ms = 0;  // process start, library loading, context: only when started here
     if (!child_.alive()) {
@@ -230,6 +232,9 @@ class OsmesaRenderer final : public GlRenderer {
                      ex.stderr_tail);
     }
     result.setup_ms += start_ms;
+    // A worker that could not follow the request stream answers once and exits (worker_main.cpp);
+    // make sure the next render does not find it half gone.
+    if (!result.ok && result.error.rfind("malformed request:", 0) == 0) child_.stop();
     if (!result.ok) {
       // Keep the worker's renderer string and phase times: they say how far it got.
       result.error = failure(result.error, ex.stderr_tail).error;

@@ -26,8 +26,9 @@ struct OsmesaOptions {
   /// When false, both variables are removed from the inherited environment, so a stray shell
   /// setting cannot change what the oracle computes.
   bool exact = false;
-  /// Wall-clock limit per render, from render() to its result (including starting a worker
-  /// when one is needed); the worker is SIGKILLed after it and replaced at the next render.
+  /// Wall-clock limit per render, from the moment the render has the worker (calls on one
+  /// renderer take turns) to its result, starting a worker included when one is needed; the
+  /// worker is SIGKILLed after it and replaced at the next render.
   double timeout_seconds = 60;
   /// Empty: $FRAGCHECK_MESA_WORKER, else fragcheck-mesa-worker beside /proc/self/exe.
   std::string worker_path;
@@ -36,9 +37,9 @@ struct OsmesaOptions {
 };
 
 /// name() is "mesa-llvmpipe" or "mesa-softpipe", plus "-exact" when `exact`. render() is
-/// thread-safe: calls on one renderer take turns on its worker (and the waiting counts against
-/// the timeout); renderers of their own render in parallel. A result's setup_ms includes the
-/// worker's start (process, libraries, context) only in the render that started it.
+/// thread-safe: calls on one renderer take turns on its worker; renderers of their own render
+/// in parallel. A result's setup_ms includes the worker's start (process, libraries, context)
+/// only in the render that started it.
 std::unique_ptr<GlRenderer> make_osmesa_renderer(const OsmesaOptions& options);
 
 }  // namespace fragcheck::reference
