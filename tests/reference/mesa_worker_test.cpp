@@ -13,7 +13,9 @@
 #include <thread>
 #include <vector>
 
+#include "reference/mesa/child_process.h"
 #include "reference/mesa/osmesa_renderer.h"
+#include "reference/mesa/protocol.h"
 
 namespace fragcheck::reference {
 namespace {
@@ -267,6 +269,101 @@ TEST(MesaWorkerConcurrencyTest, DestroyingTheRendererEndsTheWorker) {
     EXPECT_EQ(new_children(others).size(), 1u);
   }
   EXPECT_TRUE(new_children(others).empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The worker's side of the stream, spoken to directly (the renderer validates before sending,
+// so these requests would never reach a worker through it).
+
+using mesa::PersistentChild;
+using Status = PersistentChild::Exchange::Status;
+
+PersistentChild::Clock::time_point in_seconds(double s) {
+  return PersistentChild::Clock::now() +
+         std::chrono::duration_cast<PersistentChild::Clock::duration>(
+             std::chrono::duration<double>(s));
+}
+
+PersistentChild::FrameLength frames_of(uint32_t magic) {
+  return [magic](std::span<const uint8_t> bytes, std::string& error) {
+    return mesa::frame_length(bytes, magic, uint64_t{1} << 32, error);
+  };
+}
+
+GlRenderResult answer(PersistentChild& worker, const std::vector<uint8_t>& frame) {
+  const PersistentChild::Exchange ex =
+      worker.exchange(frame, frames_of(mesa::kResultMagic), 64 << 20, 4096, in_seconds(30));
+  GlRenderResult result;
+  EXPECT_EQ(ex.status, Status::kFrame) << ex.error << ex.stderr_tail;
+  if (ex.status == Status::kFrame) {
+    EXPECT_EQ(mesa::decode_result(ex.output, result), "");
+  }
+  return result;
+}
+
+TEST(MesaWorkerStreamTest, MalformedRequestsAreAnsweredNotCrashedOn) {
+  const char* env_base[] = {nullptr};
+  const std::vector<std::pair<std::string, std::string>> set = {{"GALLIUM_DRIVER", "softpipe"}};
+  PersistentChild worker;
+  ASSERT_EQ(worker.start(FRAGCHECK_MESA_WORKER, mesa::environment_with(env_base, set, {})), "");
+  const GlRenderResult greeting = answer(worker, {});
+  ASSERT_TRUE(greeting.ok) << greeting.error;
+  EXPECT_THAT(greeting.renderer, HasSubstr("softpipe"));
+
+  // Decodes, but breaks the rules: a level one byte short.
+  GlRenderRequest bad = varied_requests().front();
+  bad.textures[0].levels[0].data.pop_back();
+  GlRenderResult r = answer(worker, mesa::encode_request(bad));
+  EXPECT_FALSE(r.ok);
+  EXPECT_THAT(r.error, StartsWith("invalid request: texture on unit 3 (GL_TEXTURE_2D): level 0 "
+                                  "has 15 bytes, expected 16"));
+
+  // A well-framed payload that does not decode: the frame ends where its header says, so the
+  // worker answers and reads on.
+  std::vector<uint8_t> chopped = mesa::encode_request(varied_requests().back());
+  chopped.resize(chopped.size() - 7);
+  const uint64_t payload = chopped.size() - mesa::kHeaderBytes;
+  for (int i = 0; i < 8; ++i) chopped[8 + i] = static_cast<uint8_t>(payload >> (8 * i));
+  r = answer(worker, chopped);
+  EXPECT_FALSE(r.ok);
+  EXPECT_THAT(r.error, StartsWith("malformed request: truncated at"));
+
+  // Still serving.
+  r = answer(worker, mesa::encode_request(varied_requests().back()));
+  EXPECT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.width, 8);
+
+  // A header that is not one: the stream cannot be followed, so one answer and exit status 4.
+  const std::vector<uint8_t> junk(16, 'x');
+  r = answer(worker, junk);
+  EXPECT_FALSE(r.ok);
+  EXPECT_THAT(r.error, StartsWith("malformed request: bad magic"));
+  const PersistentChild::Exchange end =
+      worker.exchange({}, frames_of(mesa::kResultMagic), 1 << 20, 4096, in_seconds(30));
+  EXPECT_EQ(end.status, Status::kExited);
+  EXPECT_EQ(end.exit_code, 4);
+  EXPECT_FALSE(worker.alive());
+}
+
+TEST(MesaWorkerStreamTest, LargeFramesBothWaysInOneProcess) {
+  // cat echoes while we are still writing: the exchange must read and write together, and
+  // stop at the frame's end so the next exchange starts on a frame boundary.
+  GlRenderRequest big = varied_requests().front();
+  big.textures[0].levels[0] = {1024, 1024, std::vector<uint8_t>(1024 * 1024 * 4, 0x5A)};
+  const std::vector<uint8_t> frame = mesa::encode_request(big);
+  PersistentChild cat;
+  ASSERT_EQ(cat.start("/bin/cat", {}), "");
+  const pid_t pid = cat.pid();
+  for (int i = 0; i < 2; ++i) {
+    const PersistentChild::Exchange ex = cat.exchange(
+        frame, frames_of(mesa::kRequestMagic), frame.size(), 4096, in_seconds(30));
+    ASSERT_EQ(ex.status, Status::kFrame) << ex.error;
+    EXPECT_TRUE(ex.output == frame);
+  }
+  EXPECT_EQ(cat.pid(), pid);
+  EXPECT_TRUE(cat.alive());
+  cat.stop();
+  EXPECT_FALSE(cat.alive());
 }
 
 }  // namespace
