@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "harness/prepared_scene.h"
+#include "harness/scene.h"
 #include "harness/texture_case.h"
 
 namespace fragcheck::harness {
@@ -223,6 +225,61 @@ TEST(TextureCase, ExpectChecksCompleteness) {
   rows = run(d.write("past.json", j.dump()));
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].outcome, conformance::Outcome::kPass) << rows[0].reason;
+}
+
+TEST(TextureCase, TheVerifierJudgesPixelsOnATexelBoundary) {
+  // NEAREST with u = s * 16 exactly on a texel edge at every pixel (offset half a pixel): the
+  // texel on either side is an admissible result (a coordinate within fp32 rounding reaches
+  // it), any other colour is not.
+  CaseDir d;
+  json j = json::parse(case_text(kPlainLookup));
+  j["scene"]["uniforms"]["u_scale"] = {1.0, 1.0};
+  j["scene"]["samplers"]["s"]["min_filter"] = "nearest";
+  j["scene"]["samplers"]["s"]["mag_filter"] = "nearest";
+  d.write("edge.vert",
+          "#version 300 es\nin vec4 position; in vec2 texcoord; out vec2 v_tc;\n"
+          "void main() { v_tc = texcoord + vec2(0.03125, 0.0); gl_Position = position; }\n");
+  j["scene"]["vertex_shader"] = "edge.vert";
+  j["scene"].erase("uniforms");
+  std::string file = d.write("edge.json", j.dump());
+  TextureCaseSpec spec;
+  std::string err;
+  ASSERT_TRUE(parse_texture_case_spec(j["texture_case"], &spec, &err)) << err;
+  Scene scene;
+  Diagnostics diags;
+  ASSERT_TRUE(load_scene_json(file, j["scene"].dump(), j["scene"], &scene, &diags));
+  PreparedScene prepared;
+  ASSERT_TRUE(prepare_scene(scene, &prepared, &diags));
+  interp::FragmentCapture capture;
+  capture.inputs = texture_capture_inputs(spec);
+  EngineRun in = run_interpreter(scene, prepared, 1, &capture);
+  ASSERT_TRUE(in.ok) << in.error;
+  EngineRun ref = run_texture_reference(scene, prepared, spec, capture);
+  ASSERT_TRUE(ref.ok) << ref.error;
+  ReferenceJudgement same = judge_against_reference(scene, prepared, spec, capture, in.image, ref.image);
+  EXPECT_EQ(same.within, same.compared);
+  // Pixel (5, 3) reads texel 6 (u = 6 exactly); give it texel 5, pixel (4, 3)'s lookup.
+  auto put = [](EngineImage* img, size_t to, const float* rgba) {
+    for (int k = 0; k < 4; ++k) {
+      img->rgba[to * 4 + size_t(k)] = rgba[k];
+      img->rgba8[to * 4 + size_t(k)] = uint8_t(std::lround(rgba[k] * 255.0f));
+    }
+  };
+  const size_t p = 3 * 16 + 5;
+  EngineImage other_side = in.image;
+  put(&other_side, p, &ref.image.rgba[(p - 1) * 4]);
+  int steps = 0;
+  for (int k = 0; k < 4; ++k) steps = std::max(steps, std::abs(int(ref.image.rgba8[p * 4 + size_t(k)]) - int(ref.image.rgba8[(p - 1) * 4 + size_t(k)])));
+  ASSERT_GT(steps, 1) << "the noise texels next to each other should differ";
+  ReferenceJudgement b = judge_against_reference(scene, prepared, spec, capture, other_side, ref.image);
+  EXPECT_EQ(b.boundary, 1u);
+  EXPECT_EQ(b.rejected, 0u);
+  // Two texels away is not admissible.
+  EngineImage wrong = in.image;
+  put(&wrong, p, &ref.image.rgba[(p + 2) * 4]);
+  ReferenceJudgement w = judge_against_reference(scene, prepared, spec, capture, wrong, ref.image);
+  EXPECT_EQ(w.rejected, 1u);
+  EXPECT_NE(w.first_rejected.find("pixel (5,3)"), std::string::npos) << w.first_rejected;
 }
 
 TEST(TextureCase, ResultsTableHasARowPerCase) {
