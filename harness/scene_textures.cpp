@@ -195,7 +195,7 @@ class TextureBuilder {
         return false;
       }
       const PreparedLevel& l0 = t_->levels[0];
-      for (interp::MipLevel& m : interp::generate_mipmaps(b_.format, b_.target, {l0.width, l0.height, l0.depth, l0.data}))
+      for (interp::MipLevel& m : interp::generate_mipmaps(b_.format, b_.target, l0.width, l0.height, l0.depth, l0.data.data()))
         t_->levels.push_back({m.width, m.height, std::move(m.data), m.depth});
     }
     // The legacy fields, for the code that reads only them (2D RGBA8).

@@ -79,8 +79,14 @@ void encode(TexelFormat format, const TexelFormatInfo& fi, uint8_t* texel, int k
   }
 }
 
+/// A level read in place.
+struct Source {
+  int width, height, depth;
+  const uint8_t* data;
+};
+
 /// One blit step: `src` to `dst` (whose size is set), component by component.
-void halve(TexelFormat format, const MipLevel& src, bool is_3d, MipLevel* dst) {
+void halve(TexelFormat format, const Source& src, bool is_3d, MipLevel* dst) {
   const TexelFormatInfo& fi = format_info(format);
   const Reader read(format);
   const size_t bpt = size_t(fi.bytes_per_texel());
@@ -167,29 +173,32 @@ void store_component(TexelFormat format, uint8_t* texel, int k, double value) {
 
 bool can_generate_mipmaps(TexelFormat format) { return format_info(format).kind == TexelKind::kFloat; }
 
-std::vector<MipLevel> generate_mipmaps(TexelFormat format, TextureTarget target, const MipLevel& level0) {
+std::vector<MipLevel> generate_mipmaps(TexelFormat format, TextureTarget target, int width, int height, int depth,
+                                       const uint8_t* level0) {
   std::vector<MipLevel> out;
   const bool is_3d = target == TextureTarget::k3D;
-  if (!can_generate_mipmaps(format) || level0.width <= 0 || level0.height <= 0 || level0.depth <= 0) return out;
-  const MipLevel* prev = &level0;  // read in place, never copied
-  while (prev->width > 1 || prev->height > 1 || (is_3d && prev->depth > 1)) {
+  if (!can_generate_mipmaps(format) || width <= 0 || height <= 0 || depth <= 0) return out;
+  Source prev{width, height, depth, level0};  // read in place, never copied
+  while (prev.width > 1 || prev.height > 1 || (is_3d && prev.depth > 1)) {
     MipLevel next;
-    next.width = std::max(1, prev->width / 2);
-    next.height = std::max(1, prev->height / 2);
-    next.depth = is_3d ? std::max(1, prev->depth / 2) : prev->depth;
+    next.width = std::max(1, prev.width / 2);
+    next.height = std::max(1, prev.height / 2);
+    next.depth = is_3d ? std::max(1, prev.depth / 2) : prev.depth;
     // Each level from the previous level's stored (rounded) texels, as repeated blits do.
-    halve(format, *prev, is_3d, &next);
+    halve(format, prev, is_3d, &next);
     out.push_back(std::move(next));
-    prev = &out.back();  // valid until the next push_back, after this level is read
+    prev = {out.back().width, out.back().height, out.back().depth, out.back().data.data()};  // until the next push_back
   }
   return out;
 }
 
+std::vector<MipLevel> generate_mipmaps(TexelFormat format, TextureTarget target, const MipLevel& level0) {
+  return generate_mipmaps(format, target, level0.width, level0.height, level0.depth, level0.data.data());
+}
+
 std::vector<MipImage8> generate_mipmaps(const uint8_t* rgba8, int w, int h) {
   std::vector<MipImage8> out;
-  if (w <= 0 || h <= 0) return out;
-  MipLevel l0{w, h, 1, std::vector<uint8_t>(rgba8, rgba8 + size_t(w) * h * 4)};
-  for (MipLevel& l : generate_mipmaps(TexelFormat::kRgba8, TextureTarget::k2D, l0))
+  for (MipLevel& l : generate_mipmaps(TexelFormat::kRgba8, TextureTarget::k2D, w, h, 1, rgba8))
     out.push_back({l.width, l.height, std::move(l.data)});
   return out;
 }

@@ -56,6 +56,9 @@ bool can_generate_mipmaps(TexelFormat format);
 /// for a 1x1 level 0 or an integer format. `level0.depth` is the slice count (3D), the layer
 /// count (2D array) or 6 (cube).
 std::vector<MipLevel> generate_mipmaps(TexelFormat format, TextureTarget target, const MipLevel& level0);
+/// The same from level 0's texels in place (width * height * depth texels in storage layout).
+std::vector<MipLevel> generate_mipmaps(TexelFormat format, TextureTarget target, int width, int height, int depth,
+                                       const uint8_t* level0);
 
 /// A stored component as a number: the byte of a UNORM8 format (0..255, not normalized), the
 /// integer of an integer format, the float of a float format (binary16 decoded exactly).
