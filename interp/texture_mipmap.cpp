@@ -74,6 +74,11 @@ void encode(TexelFormat format, const TexelFormatInfo& fi, uint8_t* texel, int k
   if (fi.normalized) {
     // nearbyint rounds half to even in the default rounding mode
     texel[k] = uint8_t(std::clamp(std::nearbyint(x * 255.0f), 0.0f, 255.0f));
+  } else if (fi.component_bytes == 2) {
+    // Mesa's blit writes binary16 rounding toward zero (measured, see the header).
+    uint16_t h = uint16_t(ir::sem::f2half(x));
+    if (std::fabs(ir::sem::half2f(h)) > std::fabs(x)) --h;  // one step back toward zero (sign-magnitude)
+    std::memcpy(texel + size_t(k) * 2, &h, 2);
   } else {
     store_component(format, texel, k, double(x));
   }

@@ -12,19 +12,26 @@
 //   (both rows), then along y; stored as round_half_even(float(v * 255)), saturated.
 // Default llvmpipe (8-bit fixed-point AoS filtering) differs by up to 1 in ~40 % of channels.
 //
-// The other formats and targets follow the same geometry (not measured on Mesa; every engine
-// receives the levels built here, so only the documentation depends on Mesa agreeing):
-// - every UNORM8 format (rgb8, luminance, luminance_alpha, alpha) per stored component as above;
-//   srgb8_alpha8 decodes R, G, B to linear (ES 3.0 eq. 3.24) before filtering and encodes the
-//   result back (eq. 3.25 inverted, rounded to nearest), as Mesa's blit does with sRGB views;
-// - rgba16f, rgba32f and depth32f filter in float and round to the storage precision (binary16
-//   to nearest even); GL's own GenerateMipmap refuses these in ES 3.0 (§3.8.9: not
-//   color-renderable, or not filterable), but these levels are uploaded one by one;
+// The other formats and targets follow the same geometry. Measured against glGenerateMipmap
+// on softpipe and llvmpipe (no_aos_sampling) with random texels (7x5, 8x8, 4x4x4, 5x3x7,
+// 5x6x3 arrays, 5x5 cubes), although every engine receives the levels built here anyway:
+// - every UNORM8 format (rgb8, luminance, luminance_alpha, alpha) per stored component as
+//   above: bit-exact on softpipe for POT sizes, 3D, arrays and cubes; an NPOT 2D level can be
+//   one step off in a rare component (the blit's weights differ in the last float bit);
+// - srgb8_alpha8 decodes R, G, B to linear (ES 3.0 eq. 3.24) before filtering and encodes the
+//   result back (rounded to nearest), as Mesa's blit does through sRGB views: Mesa's encoder
+//   is an approximation, so ~3 % of components are one step off;
+// - rgba16f, rgba32f and depth32f filter in float; rgba32f and depth32f store the float
+//   (bit-exact on softpipe for POT sizes, NPOT within one ulp), rgba16f rounds toward zero to
+//   binary16, as the blit's store does (bit-exact on softpipe for POT sizes, 3D, arrays and
+//   cubes, NPOT within one binary16 step; nearest-even would differ in ~40 % of components). GL's own GenerateMipmap refuses these in ES 3.0 (§3.8.9: not
+//   color-renderable, or not filterable); these levels are uploaded one by one;
 // - integer formats cannot be generated (ES 3.0 §3.8.9: INVALID_OPERATION): see can_generate;
 // - cube maps per face, 2D arrays per layer (the layer count stays);
 // - 3D textures halve the depth too, max(1, floor(d / 2)), with the same taps along r: each
 //   new texel is the bilinear value of its two source slices z0, z1 (x then y, as above), then
-//   lerp(slice z0, slice z1, c) along z (trilinear, the blit's LINEAR filter in 3D).
+//   lerp(slice z0, slice z1, c) along z (trilinear, the blit's LINEAR filter in 3D; bit-exact
+//   on softpipe).
 #pragma once
 
 #include <cstdint>

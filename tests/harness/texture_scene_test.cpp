@@ -733,6 +733,23 @@ TEST(TextureMipmaps, EveryFilterableFormatAndTarget) {
   }
 }
 
+TEST(TextureMipmaps, HalfFloatLevelsRoundTowardZeroAsMesasBlit) {
+  // 1 + 1.5 * 2^-10 lies halfway between two binary16 values: nearest-even would give
+  // 1 + 2^-9; the blit's store (measured on softpipe) gives 1 + 2^-10, toward zero, for both
+  // signs.
+  const double a = 1 + std::ldexp(1.0, -10), b = 1 + std::ldexp(1.0, -9);
+  interp::MipLevel l0{2, 1, 1, std::vector<uint8_t>(2 * 8)};
+  for (int k = 0; k < 4; ++k) {
+    double sign = k % 2 ? -1 : 1;
+    interp::store_component(TexelFormat::kRgba16f, &l0.data[0], k, sign * a);
+    interp::store_component(TexelFormat::kRgba16f, &l0.data[8], k, sign * b);
+  }
+  auto m = interp::generate_mipmaps(TexelFormat::kRgba16f, TextureTarget::k2D, l0);
+  ASSERT_EQ(m.size(), 1u);
+  for (int k = 0; k < 4; ++k)
+    EXPECT_EQ(interp::load_component(TexelFormat::kRgba16f, m[0].data.data(), k), (k % 2 ? -1 : 1) * a) << k;
+}
+
 TEST(TextureMipmaps, SrgbFiltersInLinearSpace) {
   // sRGB 0 and 255 average to linear 0.5, which encodes to 188 (not 128).
   interp::MipLevel l0{2, 1, 1, {0, 0, 0, 0, 255, 255, 255, 255}};
