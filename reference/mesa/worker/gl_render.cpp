@@ -140,7 +140,8 @@ bool es3_unfilterable(const GlTexture& t) {
   return t.format == GL_DEPTH_COMPONENT && t.compare_mode == GL_NONE;
 }
 
-// The driver's size limits for one target (GL 4.5 table 23.53); `layers` for array layers.
+// The driver's size limits for one target (GL 4.5 table 23.53): `depth` is the 3D depth, the
+// array layers or the 6 faces of a cube map.
 struct TargetLimits {
   GLint side = 0, depth = 1;
 };
