@@ -263,9 +263,8 @@ void check_sweep(Driver driver, const TargetCase& t, const FormatCase& f) {
       const int texel = cube ? x : y * t.width + x;  // layers follow each other in y
       const std::array<double, 4> want = expected_texel(f, texel);
       if (f.kind == FormatCase::Kind::kUnorm) {
-        // llvmpipe decodes sRGB with an approximation (softpipe with the exact table): texels
-        // whose linear value lies within ~0.01 of a rounding tie (170 -> 102.504) come out one
-        // step low. docs/oracles.md has the measurement.
+        // llvmpipe decodes sRGB with an approximation (up to 0.3 steps off; softpipe is exact):
+        // 30 of the 256 bytes read back one step away (170 -> 102, not 103). docs/oracles.md.
         const int tolerance =
             driver == Driver::kLlvmpipe && f.internal_format == kSrgb8Alpha8 ? 1 : 0;
         const std::array<int, 4> got = rgba8_at(r, x, y);
