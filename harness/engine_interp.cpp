@@ -17,13 +17,6 @@ bool interp_texture(const PreparedTexture& t, interp::Texture* out, std::string*
   out->format = t.format;
   out->sampler = t.state;
   out->levels.clear();
-  if (t.levels.empty()) {
-    // The legacy RGBA8 2D fields, while the scene preparation still fills only them.
-    *out = interp::Texture::from_unorm8(t.image.width, t.image.height, 4, t.image.rgba8.data());
-    for (const Image8& m : t.mips) out->add_level_unorm8(m.width, m.height, m.rgba8.data());
-    out->sampler = t.state;
-    return true;
-  }
   for (size_t n = 0; n < t.levels.size(); ++n) {
     const PreparedLevel& l = t.levels[n];
     std::string why;

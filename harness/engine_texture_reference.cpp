@@ -142,14 +142,8 @@ reference::TextureLevel ref_level(const PreparedLevel& l, interp::TexelFormat fo
   return r;
 }
 
-/// The prepared texture's levels (its legacy RGBA8 image + mips when `levels` is empty).
-std::vector<PreparedLevel> levels_of(const PreparedTexture& t) {
-  if (!t.levels.empty()) return t.levels;
-  std::vector<PreparedLevel> out;
-  if (t.image.width > 0) out.push_back({t.image.width, t.image.height, t.image.rgba8, 1});
-  for (const Image8& m : t.mips) out.push_back({m.width, m.height, m.rgba8, 1});
-  return out;
-}
+/// The prepared texture's levels.
+const std::vector<PreparedLevel>& levels_of(const PreparedTexture& t) { return t.levels; }
 
 /// Everything one case's lookups need, converted once.
 struct RefTexture {

@@ -41,10 +41,6 @@ struct PreparedTexture {
   // mipmapped; every engine receives these same texels.
   std::vector<PreparedLevel> levels;
   interp::SamplerState state;
-
-  // Superseded by `levels` (RGBA8 2D only); removed once every engine reads `levels`.
-  Image8 image;
-  std::vector<Image8> mips;
 };
 
 struct PreparedScene {

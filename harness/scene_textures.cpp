@@ -198,12 +198,6 @@ class TextureBuilder {
       for (interp::MipLevel& m : interp::generate_mipmaps(b_.format, b_.target, l0.width, l0.height, l0.depth, l0.data.data()))
         t_->levels.push_back({m.width, m.height, std::move(m.data), m.depth});
     }
-    // The legacy fields, for the code that reads only them (2D RGBA8).
-    if (b_.target == TextureTarget::k2D && b_.format == TexelFormat::kRgba8) {
-      t_->image = {t_->levels[0].width, t_->levels[0].height, t_->levels[0].data};
-      for (size_t i = 1; i < t_->levels.size(); ++i)
-        t_->mips.push_back({t_->levels[i].width, t_->levels[i].height, t_->levels[i].data});
-    }
     return true;
   }
 

@@ -22,7 +22,7 @@ std::vector<PreparedLevel> pattern_levels(const TexturePattern& p, interp::Textu
 /// Whether a sampler of GLSL type `type` may read `b`'s texture; `why` names the rule broken.
 bool texture_fits_sampler(const SamplerBinding& b, const ir::Type& type, std::string* why, std::string* key);
 
-/// Fill `t`'s target, format, levels and state (and the legacy image/mips for 2D RGBA8) from
+/// Fill `t`'s target, format, levels and state from
 /// the scene binding; errors name the scene field.
 bool prepare_texture(scene_detail::SceneErrors& err, const SamplerBinding& b, const ir::Type& type,
                      PreparedTexture* t);

@@ -169,9 +169,7 @@ TEST(TexturePattern, CheckerRgba8FollowsTheDocumentedColours) {
       EXPECT_EQ(p[2], on ? 0 : 255);
       EXPECT_EQ(p[3], 255);
     }
-  // The legacy fields still carry 2D RGBA8 textures.
-  EXPECT_EQ(t.image.width, 5);
-  EXPECT_EQ(t.image.rgba8, l.data);
+  EXPECT_EQ(l.width, 5);
 }
 
 TEST(TexturePattern, CheckerLevelsAndSlicesHaveTheirOwnColours) {
@@ -307,7 +305,6 @@ TEST(TextureScene, CubePatternHasSixFacesPerLevelAndGeneratedMips) {
     double b_on = 36 * f, b_off = 255 - 36 * f;
     EXPECT_NEAR(comp(t, t.levels[2], 0, 0, f, 2), (b_on + b_off) / 2, 1.0) << f;
   }
-  EXPECT_TRUE(t.image.rgba8.empty());  // legacy fields are for 2D RGBA8 only
 }
 
 TEST(TextureScene, FacesAndLayersFromFiles) {
@@ -347,7 +344,6 @@ TEST(TextureScene, ExplicitLevelsAreKeptAndNeverExtended) {
   ASSERT_TRUE(r.prepared) << r.log();
   ASSERT_EQ(r.tex().levels.size(), 2u);  // short chain: incomplete, not completed
   EXPECT_EQ(r.tex().levels[1].data[0], 20);
-  EXPECT_EQ(r.tex().mips.size(), 1u);
 }
 
 TEST(TextureScene, ExplicitCubeAnd3DLevels) {

@@ -403,7 +403,7 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv * 3.0); }
     std::string log;
     ASSERT_TRUE(load(d, mip_scene(f, 16), &scene, &prepared, &log)) << log;
     ASSERT_EQ(prepared.textures.size(), 1u);
-    EXPECT_TRUE(prepared.textures[0].mips.empty()) << f;
+    EXPECT_EQ(prepared.textures[0].levels.size(), 1u) << f;
     EXPECT_EQ(harness::gl_request(scene, prepared).textures[0].levels.size(), 1u) << f;
   }
   harness::Scene scene;
@@ -411,14 +411,14 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv * 3.0); }
   std::string log;
   ASSERT_TRUE(load(d, mip_scene("linear_mipmap_nearest", 16), &scene, &prepared, &log)) << log;
   const harness::PreparedTexture& t = prepared.textures[0];
-  ASSERT_EQ(t.mips.size(), 5u);  // 16, 8, 4, 2, 1
-  EXPECT_EQ(t.mips.back().width, 1);
-  std::vector<interp::MipImage8> expect = interp::generate_mipmaps(t.image.rgba8.data(), 32, 32);
-  for (size_t i = 0; i < expect.size(); ++i) EXPECT_EQ(t.mips[i].rgba8, expect[i].rgba8) << i;
+  ASSERT_EQ(t.levels.size(), 6u);  // 32, 16, 8, 4, 2, 1
+  EXPECT_EQ(t.levels.back().width, 1);
+  std::vector<interp::MipImage8> expect = interp::generate_mipmaps(t.levels[0].data.data(), 32, 32);
+  for (size_t i = 0; i < expect.size(); ++i) EXPECT_EQ(t.levels[i + 1].data, expect[i].rgba8) << i;
   reference::GlRenderRequest r = harness::gl_request(scene, prepared);
   ASSERT_EQ(r.textures[0].levels.size(), 6u);
   EXPECT_EQ(r.textures[0].levels[3].width, 4);
-  EXPECT_EQ(r.textures[0].levels[3].data, t.mips[2].rgba8);
+  EXPECT_EQ(r.textures[0].levels[3].data, t.levels[3].data);
 }
 
 TEST(TextureMip, SceneSamplerLodStateIsParsedAndValidated) {
