@@ -473,7 +473,7 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv * 1.5); }
   harness::PreparedScene prepared;
   std::string log;
   ASSERT_TRUE(load(d, mip_scene("linear_mipmap_linear", 128), &scene, &prepared, &log)) << log;
-  ASSERT_EQ(prepared.textures[0].mips.size(), 8u);
+  ASSERT_EQ(prepared.textures[0].levels.size(), 9u);  // 256 down to 1
   harness::EngineRun interp = harness::run_interpreter(scene, prepared, 1, nullptr);
   ASSERT_TRUE(interp.ok) << interp.error;
   reference::OsmesaOptions o;
