@@ -1,7 +1,7 @@
 // Mesa (OSMesa) on the same four shaders and the same 1024x1024 scene as interp_bench.cpp:
 // llvmpipe with one rasterizer thread and with its default (one per core), and softpipe. Each
-// iteration is one worker process that draws `kRepeat` times; the time is the worker's own
-// per-draw render time (glFinish included, process start and shader JIT excluded, as the
+// iteration is one request to the renderer's persistent worker process, which draws `kRepeat`
+// times; the time is the worker's own per-draw render time (glFinish included, process start and shader JIT excluded, as the
 // interpreter's excludes compiling), reported through manual timing.
 #include <benchmark/benchmark.h>
 

@@ -163,6 +163,110 @@ void lod_lanes(const SamplePlan& p, const float* s, const float* t, const float*
   }
 }
 
+#if defined(__SSE2__)
+/// SSE2 has no pminsd/pmaxsd: clamp(i, 0, hi) from compares and selects.
+inline __m128i clamp_epi32(__m128i i, __m128i hi) {
+  i = _mm_andnot_si128(_mm_cmpgt_epi32(_mm_setzero_si128(), i), i);  // i < 0 -> 0
+  __m128i over = _mm_cmpgt_epi32(i, hi);
+  return _mm_or_si128(_mm_and_si128(over, hi), _mm_andnot_si128(over, i));
+}
+
+template <Wrap W>
+inline __m128i wrap_vec(__m128i i, __m128i size_minus_1) {
+  if constexpr (W == Wrap::kRepeat) return _mm_and_si128(i, size_minus_1);  // POT sizes only
+  else return clamp_epi32(i, size_minus_1);
+}
+
+/// floor_int on four lanes: truncate, then step down where the truncation rounded up.
+inline __m128i floor_vec(__m128 u) {
+  __m128i i = _mm_cvttps_epi32(u);
+  return _mm_add_epi32(i, _mm_castps_si128(_mm_cmpgt_ps(_mm_cvtepi32_ps(i), u)));
+}
+
+/// linear_at_level on four lanes, each on its own level of a POT chain (`k` = level relative
+/// to level_base, `scale` = 2^-k): the texel addresses and weights computed across the lanes
+/// with the scalar form's operations in its order, then the four texels of each lane loaded
+/// and blended channel by channel (lanes across a vector), so every lane gets blend4's bits.
+template <Wrap WS, Wrap WT>
+[[gnu::always_inline]] inline void linear4(const float* const* data, __m128i k, __m128 scale, __m128 base_w,
+                                           __m128 base_h, const float* s, const float* t, int ox, int oy,
+                                           __m128 res[4]) {
+  const __m128 one = _mm_set1_ps(1.0f), half = _mm_set1_ps(0.5f);
+  // Level sizes of a complete POT chain: max(1, base >> k), exact as floats.
+  __m128 wf = _mm_max_ps(one, _mm_mul_ps(base_w, scale)), hf = _mm_max_ps(one, _mm_mul_ps(base_h, scale));
+  __m128i wm1 = _mm_sub_epi32(_mm_cvttps_epi32(wf), _mm_set1_epi32(1));
+  __m128i hm1 = _mm_sub_epi32(_mm_cvttps_epi32(hf), _mm_set1_epi32(1));
+  __m128 u = _mm_sub_ps(_mm_mul_ps(_mm_loadu_ps(s), wf), half);
+  __m128 v = _mm_sub_ps(_mm_mul_ps(_mm_loadu_ps(t), hf), half);
+  __m128i iu = floor_vec(u), iv = floor_vec(v);
+  __m128 a = _mm_sub_ps(u, _mm_cvtepi32_ps(iu)), b = _mm_sub_ps(v, _mm_cvtepi32_ps(iv));
+  __m128i i0 = _mm_add_epi32(iu, _mm_set1_epi32(ox)), j0 = _mm_add_epi32(iv, _mm_set1_epi32(oy));
+  __m128i i1 = wrap_vec<WS>(_mm_add_epi32(i0, _mm_set1_epi32(1)), wm1);
+  __m128i j1 = wrap_vec<WT>(_mm_add_epi32(j0, _mm_set1_epi32(1)), hm1);
+  i0 = wrap_vec<WS>(i0, wm1);
+  j0 = wrap_vec<WT>(j0, hm1);
+  // Row starts j * width as floats: exact while the level holds at most 2^24 texels.
+  __m128i r0 = _mm_cvttps_epi32(_mm_mul_ps(_mm_cvtepi32_ps(j0), wf));
+  __m128i r1 = _mm_cvttps_epi32(_mm_mul_ps(_mm_cvtepi32_ps(j1), wf));
+  alignas(16) int32_t o[4][4], kl[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(o[0]), _mm_slli_epi32(_mm_add_epi32(r0, i0), 2));
+  _mm_store_si128(reinterpret_cast<__m128i*>(o[1]), _mm_slli_epi32(_mm_add_epi32(r0, i1), 2));
+  _mm_store_si128(reinterpret_cast<__m128i*>(o[2]), _mm_slli_epi32(_mm_add_epi32(r1, i0), 2));
+  _mm_store_si128(reinterpret_cast<__m128i*>(o[3]), _mm_slli_epi32(_mm_add_epi32(r1, i1), 2));
+  _mm_store_si128(reinterpret_cast<__m128i*>(kl), k);
+  __m128 na = _mm_sub_ps(one, a), nb = _mm_sub_ps(one, b);
+  const __m128 w[4] = {_mm_mul_ps(na, nb), _mm_mul_ps(a, nb), _mm_mul_ps(na, b), _mm_mul_ps(a, b)};
+  for (int c = 0; c < 4; ++c) {  // corner c: t00, t10, t01, t11 as blend4 adds them
+    __m128 x0 = _mm_loadu_ps(data[kl[0]] + o[c][0]), x1 = _mm_loadu_ps(data[kl[1]] + o[c][1]);
+    __m128 x2 = _mm_loadu_ps(data[kl[2]] + o[c][2]), x3 = _mm_loadu_ps(data[kl[3]] + o[c][3]);
+    _MM_TRANSPOSE4_PS(x0, x1, x2, x3);
+    __m128 ch[4] = {x0, x1, x2, x3};
+    for (int n = 0; n < 4; ++n)
+      res[n] = c == 0 ? _mm_mul_ps(w[0], ch[n]) : _mm_add_ps(res[n], _mm_mul_ps(w[c], ch[n]));
+  }
+}
+
+/// LINEAR_MIPMAP_LINEAR with LINEAR magnification on a POT chain, four lanes at a time:
+/// pick_levels and sample_picked<WS, WT, 1> per lane, the same operations in the same order.
+/// The second level is read for every lane (clamped to q) and kept only where frac λ > 0, as
+/// sample_picked's branch does.
+template <Wrap WS, Wrap WT>
+void trilinear_lanes(const SamplePlan& p, const float* s, const float* t, const float* lod, int ox, int oy,
+                     float* const out[4]) {
+  const Texture& tex = *p.tex;
+  const int top_i = p.q - p.base;
+  const float* data[32];
+  for (int k = 0; k <= top_i; ++k) data[k] = tex.level(p.base + k).texels;
+  const __m128 min_lod = _mm_set1_ps(p.min_lod), max_lod = _mm_set1_ps(p.max_lod), c = _mm_set1_ps(p.c);
+  const __m128 top = _mm_set1_ps(float(top_i)), zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+  const __m128 base_w = _mm_set1_ps(p.base_w), base_h = _mm_set1_ps(p.base_h);
+  const __m128i top_v = _mm_set1_epi32(top_i), bias = _mm_set1_epi32(127);
+  for (int l = 0; l < 64; l += 4) {
+    // std::min(std::max(lod, min_lod), max_lod), NaN kept: maxps/minps return the 2nd operand.
+    __m128 lambda = _mm_min_ps(max_lod, _mm_max_ps(min_lod, _mm_loadu_ps(lod + l)));
+    __m128 minified = _mm_cmpgt_ps(lambda, c);  // false for NaN: magnified
+    __m128 at_top = _mm_and_ps(minified, _mm_cmpge_ps(lambda, top));
+    __m128 mid = _mm_andnot_ps(at_top, minified);
+    // In (c, top) λ > 0, so the truncation is floor(λ); elsewhere λ is replaced by 0.
+    __m128 lm = _mm_and_ps(mid, lambda);
+    __m128i fl = _mm_cvttps_epi32(lm);
+    __m128 f = _mm_sub_ps(lm, _mm_cvtepi32_ps(fl));
+    __m128i at_top_i = _mm_castps_si128(at_top);
+    __m128i d1 = _mm_or_si128(_mm_and_si128(at_top_i, top_v), _mm_andnot_si128(at_top_i, fl));
+    __m128i d2 = _mm_add_epi32(d1, _mm_and_si128(_mm_castps_si128(mid), _mm_set1_epi32(1)));
+    auto pow2_neg = [&](__m128i k) { return _mm_castsi128_ps(_mm_slli_epi32(_mm_sub_epi32(bias, k), 23)); };
+    __m128 r1[4], r2[4];
+    linear4<WS, WT>(data, d1, pow2_neg(d1), base_w, base_h, s + l, t + l, ox, oy, r1);
+    linear4<WS, WT>(data, d2, pow2_neg(d2), base_w, base_h, s + l, t + l, ox, oy, r2);
+    __m128 blend = _mm_cmpgt_ps(f, zero), nf = _mm_sub_ps(one, f);
+    for (int n = 0; n < 4; ++n) {
+      __m128 mixed = _mm_add_ps(_mm_mul_ps(nf, r1[n]), _mm_mul_ps(f, r2[n]));  // τ = [1 − frac λ]τ1 + frac λ τ2
+      _mm_storeu_ps(out[n] + l, _mm_or_ps(_mm_and_ps(blend, mixed), _mm_andnot_ps(blend, r1[n])));
+    }
+  }
+}
+#endif
+
 template <Wrap WS, Wrap WT, bool kLinear>
 void lanes(const LevelView& lv, const float* s, const float* t, int ox, int oy, float* const out[4]) {
   for (int l = 0; l < 64; ++l) {
@@ -588,6 +692,19 @@ void sample_2d_lod_lanes(const SamplePlan& plan, const float* s, const float* t,
                          int offset_y, float* const out[4]) {
   with_wraps(plan.tex->sampler,
              [&]<Wrap WS, Wrap WT>() {
+#if defined(__SSE2__)
+               // Trilinear on a POT chain with REPEAT/CLAMP_TO_EDGE: the four-lane form. POT keeps
+               // REPEAT a mask and the level sizes base >> k; <= 2^24 texels keeps j * width exact
+               // in floats; at most 32 levels fit the table.
+               if constexpr (WS != Wrap::kMirroredRepeat && WT != Wrap::kMirroredRepeat) {
+                 if (plan.mag_linear && plan.min_linear && plan.mipmapped && plan.mip_linear &&
+                     is_pot(int(plan.base_w)) && is_pot(int(plan.base_h)) &&
+                     double(plan.base_w) * double(plan.base_h) <= double(1 << 24) && plan.q - plan.base < 32) {
+                   trilinear_lanes<WS, WT>(plan, s, t, lod, offset_x, offset_y, out);
+                   return;
+                 }
+               }
+#endif
                if (plan.mag_linear && plan.min_linear) lod_lanes<WS, WT, 1>(plan, s, t, lod, offset_x, offset_y, out);
                else if (!plan.mag_linear && !plan.min_linear)
                  lod_lanes<WS, WT, 2>(plan, s, t, lod, offset_x, offset_y, out);
