@@ -148,14 +148,16 @@ bool load_image_levels(const std::string& path, interp::TexelFormat format, bool
           if (fi.normalized) {
             v = one ? 255.0 : double(s[c]);
           } else if (fi.kind == interp::TexelKind::kFloat) {
-            if (unorm_scale > 0) {
+            // A channel the file lacks (`one`) is not read: its index is past the pixel.
+            if (one) {
+              v = 1.0;
+            } else if (unorm_scale > 0) {
               v = native_value(type, s + size_t(c) * csize) / unorm_scale;
             } else {
               float f;
               std::memcpy(&f, s + size_t(c) * 4, 4);
               v = double(f);
             }
-            if (one) v = 1.0;
             if (!std::isfinite(v) || (fi.depth && (v < 0 || v > 1))) {
               *error = "image '" + path + "'" + lv + " has the value " + std::to_string(v) + " at (" +
                        std::to_string(x) + ", " + std::to_string(spec.height - 1 - y) + "); " + fi.name +

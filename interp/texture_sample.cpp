@@ -47,7 +47,14 @@ inline int wrap_fixed(int i, int size) {
 
 /// floor(u) as an int without a libm call or SSE4.1 roundss: truncate, then step down for
 /// negative non-integers. Equal to int(std::floor(u)) wherever that is defined (|u| < 2^31).
+/// Beyond that (and for NaN) the conversion would be undefined: the result saturates to ±2^30,
+/// which leaves room for offsets and the LINEAR neighbour, and is a multiple of every
+/// power-of-two size, so REPEAT reads texel 0 there, as the exact u mod 2^k does for the
+/// |u| >= 2^35 where a float's spacing reaches 2^12 (the largest level side).
+constexpr int kFloorSaturated = 1 << 30;
 inline int floor_int(float u) {
+  if (!(std::fabs(u) < 2147483648.0f)) [[unlikely]]
+    return u > 0.0f ? kFloorSaturated : -kFloorSaturated;
   int i = int(u);
   return i - (float(i) > u);
 }
@@ -180,7 +187,13 @@ inline __m128i wrap_vec(__m128i i, __m128i size_minus_1) {
 /// floor_int on four lanes: truncate, then step down where the truncation rounded up.
 inline __m128i floor_vec(__m128 u) {
   __m128i i = _mm_cvttps_epi32(u);
-  return _mm_add_epi32(i, _mm_castps_si128(_mm_cmpgt_ps(_mm_cvtepi32_ps(i), u)));
+  i = _mm_add_epi32(i, _mm_castps_si128(_mm_cmpgt_ps(_mm_cvtepi32_ps(i), u)));
+  // floor_int's saturation where |u| >= 2^31 or u is NaN (the comparison is false for NaN).
+  __m128i in_range = _mm_castps_si128(_mm_cmplt_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), u), _mm_set1_ps(2147483648.0f)));
+  __m128i positive = _mm_castps_si128(_mm_cmpgt_ps(u, _mm_setzero_ps()));
+  __m128i sat = _mm_or_si128(_mm_and_si128(positive, _mm_set1_epi32(kFloorSaturated)),
+                             _mm_andnot_si128(positive, _mm_set1_epi32(-kFloorSaturated)));
+  return _mm_or_si128(_mm_and_si128(in_range, i), _mm_andnot_si128(in_range, sat));
 }
 
 /// linear_at_level on four lanes, each on its own level of a POT chain (`k` = level relative

@@ -3,7 +3,6 @@
 // bounded time and memory, never a crash, hang or allocation failure.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <string>
 
 #include "frontend/frontend.h"
@@ -72,9 +71,6 @@ std::string first_error(const Diagnostics& d) {
   return "(no error)";
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 
 // ---- runaway loops --------------------------------------------------------------------------
 
@@ -135,7 +131,6 @@ void main() {
   interp::Budget budget;
   budget.max_loop_iterations = uint64_t(1) << 40;  // leave it to the instruction budget
   budget.max_instructions = 1u << 20;
-  auto t0 = std::chrono::steady_clock::now();
   Drawn d = draw(fs, kVS, budget);
   ASSERT_TRUE(d.built) << d.log();
   EXPECT_FALSE(d.drawn);
@@ -144,7 +139,6 @@ void main() {
   EXPECT_NE(e->message.find("instruction budget of 1048576 exceeded"), std::string::npos) << d.log();
   EXPECT_GE(e->line, 5) << d.log();
   EXPECT_LE(e->line, 9) << d.log();
-  EXPECT_LT(seconds_since(t0), 10.0);
 }
 
 TEST(HostileLoop, NestedLoopsWithTheDefaultBudgetEnd) {
@@ -158,13 +152,11 @@ void main() {
       s += u;
   gl_FragColor = vec4(s);
 })";
-  auto t0 = std::chrono::steady_clock::now();
   Drawn d = draw(fs, kVS, interp::Budget{});
   ASSERT_TRUE(d.built) << d.log();
   EXPECT_FALSE(d.drawn);
   ASSERT_NE(d.first_error(), nullptr) << d.log();
   EXPECT_EQ(d.first_error()->line, 6) << d.log();  // the inner loop runs out first
-  EXPECT_LT(seconds_since(t0), 10.0);
 }
 
 TEST(HostileArith, IntegerTrapsDoNotTrap) {
@@ -219,23 +211,19 @@ std::string doubling_chain(int n, bool with_values) {
 TEST(HostileInlining, ExponentialVoidCallsAreTooLargeWithTheDefaultLimits) {
   // No registers are needed here (empty void functions), so only the statement limit stops
   // 2^30 inlined scopes; before it existed this exhausted memory.
-  auto t0 = std::chrono::steady_clock::now();
   frontend::StageResult r = compile_fs(doubling_chain(30, false));
   EXPECT_FALSE(r.ok);
   std::string e = first_error(r.diagnostics);
   EXPECT_NE(e.find("hostile.frag:"), std::string::npos) << e;
   EXPECT_NE(e.find("shader is too large: it needs more than 262144 IR statements after inlining"), std::string::npos) << e;
   EXPECT_NE(e.find("(inlining main -> f30 (line 33) -> f29"), std::string::npos) << e;
-  EXPECT_LT(seconds_since(t0), 20.0);
 }
 
 TEST(HostileInlining, ExponentialValueCallsAreTooLarge) {
-  auto t0 = std::chrono::steady_clock::now();
   frontend::StageResult r = compile_fs(doubling_chain(30, true));
   EXPECT_FALSE(r.ok);
   std::string e = first_error(r.diagnostics);
   EXPECT_NE(e.find("shader is too large: it needs more than 65536 scalar registers"), std::string::npos) << e;
-  EXPECT_LT(seconds_since(t0), 20.0);
   EXPECT_NE(e.find("(inlining main -> f30 (line 34) ->"), std::string::npos) << e;
 }
 

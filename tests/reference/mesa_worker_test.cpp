@@ -303,7 +303,10 @@ GlRenderResult answer(PersistentChild& worker, const std::vector<uint8_t>& frame
 
 TEST(MesaWorkerStreamTest, MalformedRequestsAreAnsweredNotCrashedOn) {
   const char* env_base[] = {nullptr};
-  const std::vector<std::pair<std::string, std::string>> set = {{"GALLIUM_DRIVER", "softpipe"}};
+  // An ASan build of the worker reports Mesa's never-freed singletons at exit and would turn
+  // the exit status checked below into 1 (the renderer sets the same option; osmesa_renderer.cpp).
+  const std::vector<std::pair<std::string, std::string>> set = {{"GALLIUM_DRIVER", "softpipe"},
+                                                                {"ASAN_OPTIONS", "detect_leaks=0"}};
   PersistentChild worker;
   ASSERT_EQ(worker.start(FRAGCHECK_MESA_WORKER, mesa::environment_with(env_base, set, {})), "");
   const GlRenderResult greeting = answer(worker, {});
