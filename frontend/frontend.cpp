@@ -460,6 +460,7 @@ void run_with_large_stack(F&& f) {
 }
 
 StageResult compile_stage_here(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts);
+FunctionsResult lower_functions_here(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts);
 BuildResult build_program_here(const std::vector<ShaderSource>& vertex,
                                const std::vector<ShaderSource>& fragment, const CompileOptions& opts);
 
@@ -495,6 +496,13 @@ StageResult compile_stage(const ShaderSource& src, ir::Stage stage, const Compil
   std::lock_guard<std::mutex> lock(glslang_mutex());
   StageResult r;
   run_with_large_stack([&] { r = compile_stage_here(src, stage, opts); });
+  return r;
+}
+
+FunctionsResult lower_functions(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts) {
+  std::lock_guard<std::mutex> lock(glslang_mutex());
+  FunctionsResult r;
+  run_with_large_stack([&] { r = lower_functions_here(src, stage, opts); });
   return r;
 }
 
@@ -540,6 +548,56 @@ StageResult compile_stage_here(const ShaderSource& src, ir::Stage stage, const C
                                          "qualifiers ('" + unplaced->name + "' has none)"});
       r.ok = false;
     }
+  }
+  return r;
+}
+
+FunctionsResult lower_functions_here(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts) {
+  ensure_initialized();
+  FunctionsResult r;
+  ParsedStage p = parse_stage(src, stage, opts, r.diagnostics);
+  if (!p.ok) return r;
+  r.ok = true;
+  glslang::TIntermediate& inter = *p.shader->getIntermediate();
+  TIntermNode* root = inter.getTreeRoot();
+  glslang::TIntermAggregate* seq = root ? root->getAsAggregate() : nullptr;
+  if (!seq) return r;
+  for (TIntermNode* c : seq->getSequence()) {
+    glslang::TIntermAggregate* a = c->getAsAggregate();
+    if (!a || a->getOp() != glslang::EOpFunction || a->getName() == "main(") continue;
+    FunctionModule f;
+    f.mangled = a->getName().c_str();
+    f.name = f.mangled.substr(0, f.mangled.find('('));
+    f.line = a->getLoc().line;
+    ir::Module& m = f.module;
+    m.stage = stage;
+    m.version = inter.getVersion();
+    m.es = inter.getProfile() == EEsProfile;
+    glslang::TPoolAllocator scratch;
+    glslang::SetThreadPoolAllocator(&scratch);
+    try {
+      Lowerer lowerer(m, inter, src.name, src.text, opts.max_registers, opts.max_statements);
+      if (lowerer.run_function(f.mangled, f, r.diagnostics)) {
+        if (opts.optimize) ir::run_passes(m);
+        // Inputs after the parameters' are the stage's: a function reading one (a varying,
+        // gl_FragCoord) depends on more than its arguments and the uniforms.
+        size_t params = 0;
+        for (const FunctionParam& fp : f.params)
+          params += fp.qualifier != FunctionParam::Qualifier::kOut && fp.type.slot_count() > 0;
+        for (size_t k = params; k < m.inputs.size(); ++k)
+          if (m.inputs[k].used && f.cannot_generate.empty())
+            f.cannot_generate = "cannot generate: reads the stage input '" + m.inputs[k].name + "'";
+        m.inputs.resize(std::min(params, m.inputs.size()));
+      } else {
+        r.ok = false;
+      }
+    } catch (const InternalError& e) {
+      r.diagnostics.push_back(Diagnostic{Severity::kError, src.name, f.line, 0, e.what()});
+      f.cannot_generate = e.what();
+      r.ok = false;
+    }
+    glslang::SetThreadPoolAllocator(nullptr);
+    r.functions.push_back(std::move(f));
   }
   return r;
 }

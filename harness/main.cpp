@@ -1,4 +1,4 @@
-// The fragcheck command line: ir, render, test, compare.
+// The fragcheck command line: ir, render, test, compare, emit-cpp.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -7,6 +7,7 @@
 
 #include "frontend/frontend.h"
 #include "harness/compare_command.h"
+#include "harness/emit_cpp_command.h"
 #include "harness/image_io.h"
 #include "harness/scene.h"
 #include "harness/test_command.h"
@@ -112,6 +113,13 @@ int main(int argc, char** argv) {
   compare_cmd->add_option("--mesa-timeout", copts.mesa_timeout_s, "seconds before a Mesa render is killed");
   compare_cmd->add_flag("--strict", copts.strict, "exit 1 when an engine exceeds the tolerance");
 
+  harness::EmitCppOptions eopts;
+  auto* emit_cmd = app.add_subcommand("emit-cpp", "write a C++/GLM header of the shader's functions for unit tests");
+  emit_cmd->add_option("file", eopts.shader, "shader or shader library file")->required();
+  emit_cmd->add_option("-o,--output", eopts.output, "header to write (default: standard output)");
+  emit_cmd->add_option("--namespace", eopts.namespace_name, "C++ namespace (default: the file's name)");
+  emit_cmd->add_option("--stage", eopts.stage, "vertex or fragment")->check(CLI::IsMember({"vertex", "fragment"}));
+
   CLI11_PARSE(app, argc, argv);
   if (!engines_csv.empty()) {
     std::stringstream ss(engines_csv);
@@ -123,6 +131,7 @@ int main(int argc, char** argv) {
     if (*render_cmd) return cmd_render(scene_path, out_path, threads);
     if (*test_cmd) return harness::run_test_command(topts);
     if (*compare_cmd) return harness::run_compare_command(copts);
+    if (*emit_cmd) return harness::run_emit_cpp_command(eopts);
   } catch (const InternalError& e) {
     std::fprintf(stderr, "fragcheck: %s\n", e.what());
     return 3;

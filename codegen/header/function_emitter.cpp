@@ -1,0 +1,619 @@
+// IR -> C++ for one function module (function_emitter.h). Every register becomes a C++
+// scalar: a literal (constants), a read of a parameter or uniform element (inputs, uniforms),
+// or a local; registers that an op indexes dynamically live in a local std::array instead.
+// Each op becomes one assignment, with fragcheck_glsl:: (runtime/glsl_scalar.h) wherever
+// plain C++ would not give the interpreter's bits. Control flow maps to if/for and gotos:
+// loop `continue` jumps to the continuing block, switches dispatch to case labels with
+// fall-through, and `return` jumps to the end of its inlined scope.
+#include "codegen/header/function_emitter.h"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include "codegen/header/cpp_types.h"
+#include "ir/op.h"
+
+namespace fragcheck::codegen::header {
+
+using ir::Op;
+using ir::Reg;
+using ir::ScalarType;
+
+namespace {
+
+constexpr const char* kRt = "fragcheck_glsl::";
+
+/// Registers an op indexes at run time: [first, first + length) of one LoadIdx/StoreIdx.
+struct Range {
+  Reg first;
+  uint32_t length;
+};
+
+void collect(const ir::Block& b, std::vector<bool>& referenced, std::vector<Range>& ranges, bool& loops) {
+  auto ref = [&](Reg r) {
+    if (r != ir::kNoReg && r < referenced.size()) referenced[r] = true;
+  };
+  for (const ir::Stmt& s : b) {
+    std::visit(
+        [&](const auto& n) {
+          using T = std::decay_t<decltype(n)>;
+          if constexpr (std::is_same_v<T, ir::Inst>) {
+            ref(n.dst);
+            for (Reg r : n.src) ref(r);
+            if (n.op == Op::kLoadIdx || n.op == Op::kStoreIdx) ranges.push_back(Range{Reg(n.imm), uint32_t(n.imm2)});
+          } else if constexpr (std::is_same_v<T, ir::IfStmt>) {
+            ref(n.cond);
+            collect(n.then_block, referenced, ranges, loops);
+            collect(n.else_block, referenced, ranges, loops);
+          } else if constexpr (std::is_same_v<T, ir::LoopStmt>) {
+            loops = true;
+            collect(n.body, referenced, ranges, loops);
+            collect(n.continuing, referenced, ranges, loops);
+          } else if constexpr (std::is_same_v<T, ir::SwitchStmt>) {
+            ref(n.selector);
+            for (const ir::SwitchCase& c : n.cases) collect(c.body, referenced, ranges, loops);
+          } else if constexpr (std::is_same_v<T, ir::ScopeStmt>) {
+            collect(n.body, referenced, ranges, loops);
+          }
+        },
+        s.node);
+  }
+}
+
+class FunctionEmitter {
+ public:
+  FunctionEmitter(const frontend::FunctionModule& f, const EmitContext& ctx) : f_(f), m_(f.module), ctx_(ctx) {}
+
+  std::string run() {
+    std::vector<bool> referenced(m_.regs.size(), false);
+    std::vector<Range> ranges;
+    collect(m_.body, referenced, ranges, has_loops_);
+    for (const ir::InterfaceVar& o : m_.outputs)
+      for (uint32_t k = 0; k < o.type.slot_count(); ++k) referenced[o.first + k] = true;
+    reserve_names();
+    place_groups(ranges);
+    place_registers(referenced);
+
+    std::string body;
+    indent_ = 1;
+    block(m_.body, body, false);
+    std::string out = "inline " + function_signature(f_, ctx_) + " {\n";
+    out += "#if defined(__clang__)\n#pragma clang fp contract(off)\n#endif\n";
+    out += declarations_;
+    if (has_loops_) out += "  [[maybe_unused]] uint64_t " + executed_ + " = 0;  // instructions run in loops\n";
+    out += body;
+    out += epilogue();
+    out += "}\n";
+    return out;
+  }
+
+ private:
+  // ---------------------------------------------------------------- registers
+  enum class Kind : uint8_t { kNone, kLiteral, kReadOnly, kLocal, kGroup };
+  struct Place {
+    Kind kind = Kind::kNone;
+    std::string text;  // literal, read-only path or local name
+    int group = -1;
+    uint32_t offset = 0;
+  };
+  struct Group {
+    Reg first;
+    uint32_t length;
+    std::string name;
+    bool words = false;  // mixed types: uint32_t words
+    ScalarType type = ScalarType::kFloat;
+  };
+
+  void reserve_names() {
+    for (const frontend::FunctionParam& p : f_.params) names_.reserve(identifier(p.name));
+    names_.reserve("uniforms");
+    std::vector<ir::Type> structs;
+    for (const frontend::FunctionParam& p : f_.params) collect_structs(p.type, structs);
+    collect_structs(f_.return_type, structs);
+    for (const ir::InterfaceVar& u : m_.uniforms) collect_structs(u.type, structs);
+    for (const ir::Type& s : structs) names_.reserve(cpp_type(s));
+    names_.reserve(ctx_.uniforms_type);
+    names_.reserve(identifier(f_.name));
+    executed_ = names_.unique("executed");
+  }
+
+  /// The C++ expression a read-only register stands for, or "" for ordinary registers.
+  std::string fixed_value(Reg r) {
+    const ir::RegInfo& info = m_.regs[r];
+    if (info.cls == ir::RegClass::kConstant) return literal(info.type, info.const_bits);
+    if (info.cls == ir::RegClass::kInput || info.cls == ir::RegClass::kUniform) {
+      auto it = fixed_paths_.find(r);
+      if (it == fixed_paths_.end())
+        throw std::logic_error("register " + std::to_string(r) + " is an input or uniform outside the interface");
+      return it->second;
+    }
+    return "";
+  }
+
+  std::string local_base(Reg r) {
+    const ir::RegInfo& info = m_.regs[r];
+    if (info.var >= 0 && size_t(info.var) < m_.vars.size()) {
+      const ir::Variable& v = m_.vars[size_t(info.var)];
+      std::string base = identifier(v.name);
+      if (v.first != ir::kNoReg && r >= v.first && r < v.first + v.type.slot_count()) {
+        std::string suffix = element_suffix(v.type, r - v.first);
+        if (!suffix.empty()) base += "_" + suffix;
+      }
+      return base;
+    }
+    for (const ir::InterfaceVar& o : m_.outputs)
+      if (r >= o.first && r < o.first + o.type.slot_count()) {
+        std::string suffix = element_suffix(o.type, r - o.first);
+        return "out_" + identifier(o.name) + (suffix.empty() ? "" : "_" + suffix);
+      }
+    return "t";
+  }
+
+  void place_groups(std::vector<Range> ranges) {
+    std::sort(ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.first < b.first; });
+    for (const Range& r : ranges) {
+      if (!groups_.empty() && r.first < groups_.back().first + groups_.back().length) {
+        Group& g = groups_.back();
+        g.length = std::max(g.length, r.first + r.length - g.first);
+      } else {
+        groups_.push_back(Group{r.first, r.length, "", false, m_.regs[r.first].type});
+      }
+    }
+    places_.assign(m_.regs.size(), Place{});
+    for (const ir::InterfaceVar& in : m_.inputs) add_paths(in, identifier(in.name));
+    for (const ir::InterfaceVar& u : m_.uniforms)
+      if (!u.type.is_sampler()) add_paths(u, "uniforms." + identifier(u.name));
+    for (size_t gi = 0; gi < groups_.size(); ++gi) {
+      Group& g = groups_[gi];
+      for (uint32_t k = 0; k < g.length; ++k) g.words = g.words || m_.regs[g.first + k].type != g.type;
+      int var = m_.regs[g.first].var;
+      g.name = names_.unique(var >= 0 && size_t(var) < m_.vars.size() ? identifier(m_.vars[size_t(var)].name) : "range");
+      std::string type = g.words ? "uint32_t" : cpp_scalar(g.type);
+      std::string init;
+      for (uint32_t k = 0; k < g.length; ++k) {
+        Reg r = g.first + k;
+        places_[r] = Place{Kind::kGroup, "", int(gi), k};
+        std::string v = fixed_value(r);
+        if (v.empty()) v = literal(m_.regs[r].type, 0);
+        if (g.words) v = std::string(kRt) + "to_bits(" + v + ")";
+        init += (k ? ", " : "") + v;
+      }
+      declarations_ += "  [[maybe_unused]] std::array<" + type + ", " + std::to_string(g.length) + "> " + g.name +
+                       " = {" + init + "};\n";
+    }
+  }
+
+  void add_paths(const ir::InterfaceVar& v, const std::string& base) {
+    if (v.first == ir::kNoReg) return;
+    for (uint32_t k = 0; k < v.type.slot_count(); ++k) fixed_paths_[v.first + k] = element_path(base, v.type, k);
+  }
+
+  void place_registers(const std::vector<bool>& referenced) {
+    for (Reg r = 0; r < m_.regs.size(); ++r) {
+      if (!referenced[r] || places_[r].kind != Kind::kNone) continue;
+      std::string v = fixed_value(r);
+      if (!v.empty()) {
+        places_[r] = Place{m_.regs[r].cls == ir::RegClass::kConstant ? Kind::kLiteral : Kind::kReadOnly, v, -1, 0};
+        continue;
+      }
+      std::string name = names_.unique(local_base(r));
+      places_[r] = Place{Kind::kLocal, name, -1, 0};
+      ScalarType t = m_.regs[r].type;
+      declarations_ += "  [[maybe_unused]] " + cpp_scalar(t) + " " + name + " = " +
+                       literal(t, 0) + ";\n";
+    }
+  }
+
+  std::string read(Reg r) {
+    if (r == ir::kNoReg || r >= places_.size()) throw std::logic_error("read of a missing register");
+    const Place& p = places_[r];
+    switch (p.kind) {
+      case Kind::kLiteral:
+      case Kind::kReadOnly:
+      case Kind::kLocal: return p.text;
+      case Kind::kGroup: {
+        const Group& g = groups_[size_t(p.group)];
+        std::string e = g.name + "[" + std::to_string(p.offset) + "]";
+        return g.words ? std::string(kRt) + "from_bits<" + cpp_scalar(m_.regs[r].type) + ">(" + e + ")" : e;
+      }
+      case Kind::kNone: break;
+    }
+    throw std::logic_error("read of an unplaced register " + std::to_string(r));
+  }
+
+  void write(Reg r, const std::string& value, std::string& out) {
+    const Place& p = places_.at(r);
+    std::string t = cpp_scalar(m_.regs[r].type);
+    if (p.kind == Kind::kLocal) {
+      line(out, p.text + " = " + value + ";");
+    } else if (p.kind == Kind::kGroup) {
+      const Group& g = groups_[size_t(p.group)];
+      std::string e = g.name + "[" + std::to_string(p.offset) + "]";
+      line(out, e + " = " + (g.words ? std::string(kRt) + "to_bits(static_cast<" + t + ">(" + value + "))" : value) + ";");
+    } else {
+      throw std::logic_error("write to a read-only register " + std::to_string(r));
+    }
+  }
+
+  // ---------------------------------------------------------------- statements
+  void line(std::string& out, const std::string& text) { out += std::string(size_t(indent_) * 2, ' ') + text + "\n"; }
+
+  void source_comment(const ir::SourceLoc& loc, std::string& out) {
+    if (loc.line == 0 || loc.line == last_line_) return;
+    last_line_ = loc.line;
+    std::string text;
+    if (loc.line <= ctx_.source_lines.size()) {
+      text = ctx_.source_lines[loc.line - 1];
+      size_t a = text.find_first_not_of(" \t");
+      text = a == std::string::npos ? "" : text.substr(a);
+      while (!text.empty() && (text.back() == '\r' || text.back() == ' ')) text.pop_back();
+      // A comment must not end in a backslash (it would continue onto the next line).
+      while (!text.empty() && text.back() == '\\') text.pop_back();
+    }
+    line(out, "// " + ctx_.file_name + ":" + std::to_string(loc.line) + (text.empty() ? "" : ": " + text));
+  }
+
+  std::string where(const ir::SourceLoc& loc) const { return "\"" + ctx_.file_name + ":" + std::to_string(loc.line) + "\""; }
+
+  /// A block; inside loops it charges the interpreter's instruction budget as the
+  /// interpreter does (the block's statement count on entry).
+  void block(const ir::Block& b, std::string& out, bool charged, bool skip_last = false) {
+    if (charged && !b.empty()) {
+      ir::SourceLoc loc;
+      std::visit([&](const auto& n) { loc = n.loc; }, b.front().node);
+      line(out, std::string(kRt) + "charge(" + executed_ + ", " + std::to_string(b.size()) + ", " + where(loc) + ", " +
+                    std::to_string(loc.line) + ");");
+    }
+    for (size_t k = 0; k + (skip_last ? 1 : 0) < b.size(); ++k) stmt(b[k], out);
+  }
+
+  struct Breakable {
+    bool is_loop;
+    int id;
+    bool in_continuing = false;
+    bool break_used = false, continue_used = false;
+  };
+
+  void stmt(const ir::Stmt& s, std::string& out) {
+    bool charged = loop_depth_ > 0;
+    if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
+      source_comment(i->loc, out);
+      inst(*i, out);
+    } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
+      source_comment(f->loc, out);
+      line(out, "if (" + read(f->cond) + ") {");
+      ++indent_;
+      block(f->then_block, out, charged);
+      --indent_;
+      if (!f->else_block.empty()) {
+        line(out, "} else {");
+        ++indent_;
+        block(f->else_block, out, charged);
+        --indent_;
+      }
+      line(out, "}");
+    } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
+      source_comment(l->loc, out);
+      int id = next_label_++;
+      std::string it = names_.unique("iterations");
+      line(out, "for (uint64_t " + it + " = 0;;) {");
+      ++indent_;
+      line(out, std::string(kRt) + "count_iteration(" + it + ", " + where(l->loc) + ", " + std::to_string(l->loc.line) + ");");
+      line(out, std::string(kRt) + "charge(" + executed_ + ", 1, " + where(l->loc) + ", " + std::to_string(l->loc.line) + ");");
+      breakables_.push_back(Breakable{true, id});
+      ++loop_depth_;
+      block(l->body, out, true);
+      if (breakables_.back().continue_used) line(out, "continue_" + std::to_string(id) + ":;");
+      breakables_.back().in_continuing = true;
+      block(l->continuing, out, true);
+      --loop_depth_;
+      breakables_.pop_back();
+      --indent_;
+      line(out, "}");
+    } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
+      source_comment(sw->loc, out);
+      switch_stmt(*sw, out, charged);
+    } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
+      int id = next_label_++;
+      line(out, "{  // " + sc->function);
+      ++indent_;
+      std::vector<Breakable> saved;
+      saved.swap(breakables_);  // break/continue never cross a function boundary
+      returns_.push_back(ReturnTarget{id, false});
+      // A `return` that ends the scope needs no jump (the usual last statement).
+      const ir::Block& body = sc->body;
+      bool trailing_return = !body.empty() && std::holds_alternative<ir::JumpStmt>(body.back().node) &&
+                             std::get<ir::JumpStmt>(body.back().node).kind == ir::JumpKind::kReturn;
+      block(body, out, charged, trailing_return);
+      bool used = returns_.back().used;
+      returns_.pop_back();
+      saved.swap(breakables_);
+      --indent_;
+      line(out, "}");
+      if (used) line(out, "return_" + std::to_string(id) + ":;");
+    } else if (const auto* j = std::get_if<ir::JumpStmt>(&s.node)) {
+      jump(*j, out);
+    }
+  }
+
+  void switch_stmt(const ir::SwitchStmt& sw, std::string& out, bool charged) {
+    int id = next_label_++;
+    std::string sel = read(sw.selector);
+    bool is_uint = m_.regs[sw.selector].type == ScalarType::kUint;
+    line(out, "{  // switch");
+    ++indent_;
+    int default_case = -1;
+    for (size_t c = 0; c < sw.cases.size(); ++c) {
+      if (sw.cases[c].is_default) default_case = int(c);
+      if (sw.cases[c].values.empty()) continue;
+      std::string cond;
+      for (int32_t v : sw.cases[c].values) {
+        std::string lit = is_uint ? literal(ScalarType::kUint, uint32_t(v)) : literal(ScalarType::kInt, uint32_t(v));
+        cond += (cond.empty() ? "" : " || ") + sel + " == " + lit;
+      }
+      line(out, "if (" + cond + ") goto case_" + std::to_string(id) + "_" + std::to_string(c) + ";");
+    }
+    std::string end = "switch_end_" + std::to_string(id);
+    line(out, default_case >= 0 ? "goto case_" + std::to_string(id) + "_" + std::to_string(default_case) + ";"
+                                : "goto " + end + ";");
+    breakables_.push_back(Breakable{false, id});
+    for (size_t c = 0; c < sw.cases.size(); ++c) {
+      line(out, "case_" + std::to_string(id) + "_" + std::to_string(c) + ":;");  // falls through
+      block(sw.cases[c].body, out, charged);
+    }
+    breakables_.pop_back();
+    --indent_;
+    line(out, "}");
+    line(out, end + ":;");
+  }
+
+  void jump(const ir::JumpStmt& j, std::string& out) {
+    switch (j.kind) {
+      case ir::JumpKind::kBreak: {
+        if (breakables_.empty()) throw std::logic_error("break outside a loop or switch");
+        Breakable& b = breakables_.back();
+        line(out, b.is_loop ? "break;" : "goto switch_end_" + std::to_string(b.id) + ";");
+        return;
+      }
+      case ir::JumpKind::kContinue: {
+        // Switches forward `continue` to their loop; C++ `continue` from the continuing
+        // block starts the next iteration, as the interpreter's continue mask does.
+        for (auto it = breakables_.rbegin(); it != breakables_.rend(); ++it) {
+          if (!it->is_loop) continue;
+          if (it->in_continuing) {
+            line(out, "continue;");
+          } else {
+            it->continue_used = true;
+            line(out, "goto continue_" + std::to_string(it->id) + ";");
+          }
+          return;
+        }
+        throw std::logic_error("continue outside a loop");
+      }
+      case ir::JumpKind::kReturn:
+        if (returns_.empty()) throw std::logic_error("return outside a function scope");
+        returns_.back().used = true;
+        line(out, "goto return_" + std::to_string(returns_.back().id) + ";");
+        return;
+      case ir::JumpKind::kDiscard: throw std::logic_error("discard in a generated function");
+    }
+  }
+
+  // ---------------------------------------------------------------- ops
+  std::string call(const char* fn, std::initializer_list<std::string> args) {
+    std::string s = std::string(kRt) + fn + "(";
+    bool first = true;
+    for (const std::string& a : args) {
+      s += (first ? "" : ", ") + a;
+      first = false;
+    }
+    return s + ")";
+  }
+  std::string tcall(const char* fn, const std::string& type, std::initializer_list<std::string> args) {
+    std::string s = call(fn, args);
+    return s.insert(std::string(kRt).size() + std::string(fn).size(), "<" + type + ">");
+  }
+
+  void inst(const ir::Inst& i, std::string& out) {
+    if (i.op == Op::kStoreIdx) {
+      const Place& p = places_.at(Reg(i.imm));
+      if (p.kind != Kind::kGroup) throw std::logic_error("indexed store outside a register range");
+      const Group& g = groups_[size_t(p.group)];
+      std::string idx = "uint32_t(" + read(i.src[1]) + ")";
+      std::string cond = idx + " < " + std::to_string(i.imm2) + "u";
+      if (i.src[2] != ir::kNoReg) cond += " && " + read(i.src[2]);
+      std::string v = read(i.src[0]);
+      if (g.words) v = std::string(kRt) + "to_bits(static_cast<" + cpp_scalar(m_.regs[i.src[0]].type) + ">(" + v + "))";
+      line(out, "if (" + cond + ") " + g.name + "[" + std::to_string(p.offset) + "u + " + idx + "] = " + v + ";");
+      return;
+    }
+    if (i.op == Op::kSample) throw std::logic_error("texture lookup in a generated function");
+    const ScalarType dt = m_.regs[i.dst].type;
+    const std::string dtype = cpp_scalar(dt);
+    std::string a = i.src[0] != ir::kNoReg ? read(i.src[0]) : "";
+    std::string b = i.src[1] != ir::kNoReg ? read(i.src[1]) : "";
+    std::string c = i.src[2] != ir::kNoReg ? read(i.src[2]) : "";
+    std::string e;
+    switch (i.op) {
+      case Op::kMov: e = a; break;
+      case Op::kSelect: e = "(" + a + " ? " + b + " : " + c + ")"; break;
+      case Op::kBitcast: e = std::string(kRt) + "bitcast<" + dtype + ">(" + a + ")"; break;
+      case Op::kFAdd: e = a + " + " + b; break;
+      case Op::kFSub: e = a + " - " + b; break;
+      case Op::kFMul: e = a + " * " + b; break;
+      case Op::kFDiv: e = a + " / " + b; break;
+      case Op::kFNeg: e = "-" + a; break;
+      case Op::kFAbs: e = "std::fabs(" + a + ")"; break;
+      case Op::kFSign: e = call("f_sign", {a}); break;
+      case Op::kFFloor: e = "std::floor(" + a + ")"; break;
+      case Op::kFCeil: e = "std::ceil(" + a + ")"; break;
+      case Op::kFFract: e = call("f_fract", {a}); break;
+      case Op::kFTrunc: e = "std::trunc(" + a + ")"; break;
+      case Op::kFRound: e = call("f_round", {a}); break;
+      case Op::kFRoundEven: e = call("f_round_even", {a}); break;
+      case Op::kFMin: e = call("f_min", {a, b}); break;
+      case Op::kFMax: e = call("f_max", {a, b}); break;
+      case Op::kFSqrt: e = "std::sqrt(" + a + ")"; break;
+      case Op::kFInvSqrt: e = call("f_invsqrt", {a}); break;
+      case Op::kFExp: e = call("f_exp", {a}); break;
+      case Op::kFExp2: e = call("f_exp2", {a}); break;
+      case Op::kFLog: e = call("f_log", {a}); break;
+      case Op::kFLog2: e = call("f_log2", {a}); break;
+      case Op::kFPow: e = call("f_pow", {a, b}); break;
+      case Op::kFSin: e = call("f_sin", {a}); break;
+      case Op::kFCos: e = call("f_cos", {a}); break;
+      case Op::kFTan: e = call("f_tan", {a}); break;
+      case Op::kFAsin: e = call("f_asin", {a}); break;
+      case Op::kFAcos: e = call("f_acos", {a}); break;
+      case Op::kFAtan: e = call("f_atan", {a}); break;
+      case Op::kFAtan2: e = call("f_atan2", {a, b}); break;
+      case Op::kFSinh: e = call("f_sinh", {a}); break;
+      case Op::kFCosh: e = call("f_cosh", {a}); break;
+      case Op::kFTanh: e = call("f_tanh", {a}); break;
+      case Op::kFAsinh: e = call("f_asinh", {a}); break;
+      case Op::kFAcosh: e = call("f_acosh", {a}); break;
+      case Op::kFAtanh: e = call("f_atanh", {a}); break;
+      case Op::kFIsNan: e = "std::isnan(" + a + ")"; break;
+      case Op::kFIsInf: e = "std::isinf(" + a + ")"; break;
+      case Op::kFLt: e = "(" + a + " < " + b + ")"; break;
+      case Op::kFLe: e = "(" + a + " <= " + b + ")"; break;
+      case Op::kFGt: e = "(" + a + " > " + b + ")"; break;
+      case Op::kFGe: e = "(" + a + " >= " + b + ")"; break;
+      case Op::kFEq: e = "(" + a + " == " + b + ")"; break;
+      case Op::kFNe: e = "(" + a + " != " + b + ")"; break;
+      case Op::kIAdd: e = tcall("i_add", dtype, {a, b}); break;
+      case Op::kISub: e = tcall("i_sub", dtype, {a, b}); break;
+      case Op::kIMul: e = tcall("i_mul", dtype, {a, b}); break;
+      case Op::kINeg: e = tcall("i_neg", dtype, {a}); break;
+      case Op::kSDiv: e = call("s_div", {a, b}); break;
+      case Op::kSMod: e = call("s_mod", {a, b}); break;
+      case Op::kUDiv: e = call("u_div", {a, b}); break;
+      case Op::kUMod: e = call("u_mod", {a, b}); break;
+      case Op::kSMin: e = call("s_min", {a, b}); break;
+      case Op::kSMax: e = call("s_max", {a, b}); break;
+      case Op::kUMin: e = call("u_min", {a, b}); break;
+      case Op::kUMax: e = call("u_max", {a, b}); break;
+      case Op::kSAbs: e = call("s_abs", {a}); break;
+      case Op::kSSign: e = call("s_sign", {a}); break;
+      case Op::kShl: e = tcall("shl", dtype, {a, b}); break;
+      case Op::kSShr: e = call("s_shr", {a, b}); break;
+      case Op::kUShr: e = call("u_shr", {a, b}); break;
+      case Op::kBitAnd: e = tcall("bit_and", dtype, {a, b}); break;
+      case Op::kBitOr: e = tcall("bit_or", dtype, {a, b}); break;
+      case Op::kBitXor: e = tcall("bit_xor", dtype, {a, b}); break;
+      case Op::kBitNot: e = tcall("bit_not", dtype, {a}); break;
+      case Op::kSLt:
+      case Op::kULt: e = "(" + a + " < " + b + ")"; break;
+      case Op::kSLe:
+      case Op::kULe: e = "(" + a + " <= " + b + ")"; break;
+      case Op::kSGt:
+      case Op::kUGt: e = "(" + a + " > " + b + ")"; break;
+      case Op::kSGe:
+      case Op::kUGe: e = "(" + a + " >= " + b + ")"; break;
+      // Operands may differ in signedness ("n"): compare the 32-bit patterns.
+      case Op::kIEq: e = "(uint32_t(" + a + ") == uint32_t(" + b + "))"; break;
+      case Op::kINe: e = "(uint32_t(" + a + ") != uint32_t(" + b + "))"; break;
+      case Op::kBAnd: e = "(" + a + " && " + b + ")"; break;
+      case Op::kBOr: e = "(" + a + " || " + b + ")"; break;
+      case Op::kBXor:
+      case Op::kBEq: e = "(" + a + (i.op == Op::kBXor ? " != " : " == ") + b + ")"; break;
+      case Op::kBNot: e = "!" + a; break;
+      case Op::kF2S: e = call("f2s", {a}); break;
+      case Op::kF2U: e = call("f2u", {a}); break;
+      case Op::kS2F:
+      case Op::kU2F: e = "float(" + a + ")"; break;
+      case Op::kB2F: e = "(" + a + " ? 1.0f : 0.0f)"; break;
+      case Op::kB2N: e = dtype + "(" + a + " ? 1 : 0)"; break;
+      case Op::kF2B: e = "(" + a + " != 0.0f)"; break;
+      case Op::kN2B: e = "(uint32_t(" + a + ") != 0u)"; break;
+      case Op::kF2Half: e = call("f2half", {a}); break;
+      case Op::kHalf2F: e = call("half2f", {a}); break;
+      // A function called on its own has no quad to difference over (docs/codegen-header.md).
+      case Op::kDFdx:
+      case Op::kDFdy: e = "0.0f"; break;
+      case Op::kLoadIdx: {
+        const Place& p = places_.at(Reg(i.imm));
+        if (p.kind != Kind::kGroup) throw std::logic_error("indexed load outside a register range");
+        const Group& g = groups_[size_t(p.group)];
+        e = std::string(kRt) + "load_index(" + g.name + ", " + std::to_string(p.offset) + "u, " +
+            std::to_string(i.imm2) + "u, uint32_t(" + a + "))";
+        if (g.words) e = std::string(kRt) + "from_bits<" + dtype + ">(" + e + ")";
+        break;
+      }
+      case Op::kStoreIdx:
+      case Op::kSample: break;  // handled above
+    }
+    write(i.dst, e, out);
+  }
+
+  // ---------------------------------------------------------------- results
+  std::string epilogue() {
+    std::string out;
+    indent_ = 1;
+    std::string result;
+    for (const ir::InterfaceVar& o : m_.outputs) {
+      std::string target;
+      if (o.name == "return") {
+        result = names_.unique("result");
+        line(out, cpp_type(o.type) + " " + result + "{};");
+        target = result;
+      } else {
+        target = identifier(o.name);
+      }
+      for (uint32_t k = 0; k < o.type.slot_count(); ++k)
+        line(out, element_path(target, o.type, k) + " = " + read(o.first + k) + ";");
+    }
+    if (!result.empty()) line(out, "return " + result + ";");
+    return out;
+  }
+
+  struct ReturnTarget {
+    int id;
+    bool used;
+  };
+
+  const frontend::FunctionModule& f_;
+  const ir::Module& m_;
+  const EmitContext& ctx_;
+  NameTable names_;
+  std::map<Reg, std::string> fixed_paths_;
+  std::vector<Group> groups_;
+  std::vector<Place> places_;
+  std::string declarations_;
+  std::string executed_;
+  bool has_loops_ = false;
+  int indent_ = 1;
+  int loop_depth_ = 0;
+  int next_label_ = 0;
+  uint32_t last_line_ = 0;
+  std::vector<Breakable> breakables_;
+  std::vector<ReturnTarget> returns_;
+};
+
+}  // namespace
+
+bool reads_uniforms(const frontend::FunctionModule& f) {
+  for (const ir::InterfaceVar& u : f.module.uniforms)
+    if (u.used && !u.type.is_sampler()) return true;
+  return false;
+}
+
+std::string function_signature(const frontend::FunctionModule& f, const EmitContext& ctx) {
+  std::string s = cpp_type(f.return_type) + " " + identifier(f.name) + "(";
+  bool first = true;
+  for (const frontend::FunctionParam& p : f.params) {
+    s += first ? "" : ", ";
+    first = false;
+    bool by_ref = p.qualifier != frontend::FunctionParam::Qualifier::kIn;
+    s += "[[maybe_unused]] " + cpp_type(p.type) + (by_ref ? "& " : " ") + identifier(p.name);
+  }
+  if (reads_uniforms(f)) s += std::string(first ? "" : ", ") + "const " + ctx.uniforms_type + "& uniforms";
+  return s + ")";
+}
+
+std::string emit_function(const frontend::FunctionModule& f, const EmitContext& ctx) {
+  return FunctionEmitter(f, ctx).run();
+}
+
+}  // namespace fragcheck::codegen::header
