@@ -56,6 +56,7 @@ int run_emit_cpp_command(const EmitCppOptions& opts) {
   hopts.namespace_name = ns;
   hopts.source_name = opts.shader.substr(opts.shader.find_last_of('/') == std::string::npos ? 0 : opts.shader.find_last_of('/') + 1);
   hopts.source_text = text.str();
+  hopts.entry_table = opts.entry_table;
   codegen::header::HeaderResult h = codegen::header::emit_header(r.functions, hopts);
   for (const std::string& s : h.skipped) std::fprintf(stderr, "%s: note: not generated: %s\n", opts.shader.c_str(), s.c_str());
   if (h.generated == 0) {

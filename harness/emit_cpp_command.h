@@ -1,4 +1,5 @@
-// `fragcheck emit-cpp SHADER [-o FILE.hpp] [--namespace NAME] [--stage vertex|fragment]`:
+// `fragcheck emit-cpp SHADER [-o FILE.hpp] [--namespace NAME] [--stage vertex|fragment]
+// [--entry-table]`:
 // writes the C++/GLM header of a shader's functions (codegen/header, docs/codegen-header.md).
 #pragma once
 
@@ -11,6 +12,7 @@ struct EmitCppOptions {
   std::string output;          // empty: standard output
   std::string namespace_name;  // empty: from the file name
   std::string stage;           // empty: from the extension (.vert = vertex, else fragment)
+  bool entry_table = false;    // also emit word-level entry points (for differential tests)
 };
 
 /// 0 on success; 1 when the shader does not compile or no function can be generated (with

@@ -119,6 +119,7 @@ int main(int argc, char** argv) {
   emit_cmd->add_option("-o,--output", eopts.output, "header to write (default: standard output)");
   emit_cmd->add_option("--namespace", eopts.namespace_name, "C++ namespace (default: the file's name)");
   emit_cmd->add_option("--stage", eopts.stage, "vertex or fragment")->check(CLI::IsMember({"vertex", "fragment"}));
+  emit_cmd->add_flag("--entry-table", eopts.entry_table, "also emit word-level entry points (differential tests)");
 
   CLI11_PARSE(app, argc, argv);
   if (!engines_csv.empty()) {

@@ -6,6 +6,7 @@ target_compile_definitions(fragcheck_tests PRIVATE
   FRAGCHECK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 target_compile_definitions(fragcheck_tests PRIVATE FRAGCHECK_MESA_WORKER="$<TARGET_FILE:fragcheck-mesa-worker>")
 add_dependencies(fragcheck_tests fragcheck-mesa-worker)
+include(codegen/generated_headers.cmake)  # headers emitted by `fragcheck emit-cpp` at build time
 # One ctest test per GoogleTest suite (register_suites.cmake.in says why); run a single test
 # with `build/tests/fragcheck_tests --gtest_filter=Suite.Name`.
 set(FRAGCHECK_TESTS_EXE "$<TARGET_FILE:fragcheck_tests>")

@@ -9,5 +9,5 @@ add_custom_command(
   DEPENDS ${FRAGCHECK_RUNTIME_HEADER} ${CMAKE_CURRENT_SOURCE_DIR}/embed_runtime.cmake
   COMMENT "Embedding the glsl_scalar runtime")
 add_library(fragcheck_codegen_header STATIC
-  cpp_types.cpp function_emitter.cpp header_emitter.cpp ${FRAGCHECK_RUNTIME_TEXT})
+  cpp_types.cpp entry_table.cpp function_emitter.cpp header_emitter.cpp ${FRAGCHECK_RUNTIME_TEXT})
 target_link_libraries(fragcheck_codegen_header PUBLIC fragcheck_frontend PRIVATE fragcheck_warnings)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "codegen/header/cpp_types.h"
+#include "codegen/header/entry_table.h"
 #include "codegen/header/function_emitter.h"
 
 namespace fragcheck::codegen::header {
@@ -81,6 +82,7 @@ HeaderResult emit_header(const std::vector<frontend::FunctionModule>& functions,
     t += "};\n";
   }
   t += functions_text;
+  if (opts.entry_table) t += emit_entry_table(chosen, ctx);
   if (!r.skipped.empty()) {
     t += "\n// Not generated:\n";
     for (const std::string& s : r.skipped) t += "//   " + s + "\n";

@@ -14,6 +14,7 @@ struct HeaderOptions {
   std::string namespace_name;  // C++ namespace of the functions ("lighting")
   std::string source_name;     // the shader's file name, for comments
   std::string source_text;     // the shader, for one comment per source line
+  bool entry_table = false;    // also emit word-level entry points (entry_table.h)
 };
 
 struct HeaderResult {

@@ -1,0 +1,6 @@
+// Compiles every header the codegen tests emit with -Wall -Wextra -Wpedantic -Werror
+// (generated_headers.cmake): emitted code must be warning-free for its users.
+#include "codegen_generated/control.hpp"
+#include "codegen_generated/data.hpp"
+#include "codegen_generated/float_ops.hpp"
+#include "codegen_generated/int_ops.hpp"
