@@ -85,6 +85,8 @@ TEST(HeaderCall, StructsArraysMatricesAndUniforms) {
   glm::mat2x3 o = gen_data::outer(glm::vec3(1, 2, 3), glm::vec2(4, 5));
   EXPECT_EQ(o, glm::outerProduct(glm::vec3(1, 2, 3), glm::vec2(4, 5)));
   EXPECT_EQ(gen_data::const_table(4), 5.5f);
+  EXPECT_EQ(gen_data::scaled(2.0f), 2.0f * 3.0f + 1.0f);
+  EXPECT_EQ(gen_data::scaled(2.0f), 2.0f * 3.0f + 1.0f) << "globals restart from their initializers";
 }
 
 TEST(HeaderCall, DerivativesAreZero) {

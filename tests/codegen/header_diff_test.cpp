@@ -156,7 +156,7 @@ TEST(HeaderDiff, ControlFlowMatchesTheInterpreterBitForBit) {
 }
 
 TEST(HeaderDiff, AggregatesMatchTheInterpreterBitForBit) {
-  EXPECT_EQ(compare_shader("data.frag", entries_of(gen_data::entries::kAll)), 11);
+  EXPECT_EQ(compare_shader("data.frag", entries_of(gen_data::entries::kAll)), 12);
 }
 
 }  // namespace

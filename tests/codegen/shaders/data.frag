@@ -38,3 +38,10 @@ float const_table(int i) {
   const float table[5] = float[5](1.5, 2.5, 3.5, 4.5, 5.5);
   return table[i];
 }
+float g_scale = 2.0;
+int g_calls;
+float scaled(float x) {
+  g_scale += 1.0;  // globals start from their initializers on every call
+  g_calls += 1;
+  return x * g_scale + float(g_calls);
+}
