@@ -190,19 +190,26 @@ class FunctionEmitter {
   }
 
   void place_registers(const std::vector<bool>& referenced) {
-    for (Reg r = 0; r < m_.regs.size(); ++r) {
-      if (!referenced[r] || places_[r].kind != Kind::kNone) continue;
-      std::string v = fixed_value(r);
-      if (!v.empty()) {
-        places_[r] = Place{m_.regs[r].cls == ir::RegClass::kConstant ? Kind::kLiteral : Kind::kReadOnly, v, -1, 0};
-        continue;
+    // Named registers first, so GLSL variables keep their plain names and temporaries
+    // ("t", "t_2", ...) take what is left.
+    for (int pass = 0; pass < 2; ++pass)
+      for (Reg r = 0; r < m_.regs.size(); ++r) {
+        bool named = m_.regs[r].var >= 0 || m_.regs[r].cls == ir::RegClass::kOutput;
+        if (named == (pass == 0)) place_register(r, referenced);
       }
-      std::string name = names_.unique(local_base(r));
-      places_[r] = Place{Kind::kLocal, name, -1, 0};
-      ScalarType t = m_.regs[r].type;
-      declarations_ += "  [[maybe_unused]] " + cpp_scalar(t) + " " + name + " = " +
-                       literal(t, 0) + ";\n";
+  }
+
+  void place_register(Reg r, const std::vector<bool>& referenced) {
+    if (!referenced[r] || places_[r].kind != Kind::kNone) return;
+    std::string v = fixed_value(r);
+    if (!v.empty()) {
+      places_[r] = Place{m_.regs[r].cls == ir::RegClass::kConstant ? Kind::kLiteral : Kind::kReadOnly, v, -1, 0};
+      return;
     }
+    std::string name = names_.unique(local_base(r));
+    places_[r] = Place{Kind::kLocal, name, -1, 0};
+    ScalarType t = m_.regs[r].type;
+    declarations_ += "  [[maybe_unused]] " + cpp_scalar(t) + " " + name + " = " + literal(t, 0) + ";\n";
   }
 
   std::string read(Reg r) {
