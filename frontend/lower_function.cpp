@@ -146,12 +146,14 @@ bool Lowerer::run_function(const std::string& mangled, FunctionModule& out, Diag
       out.params.push_back(std::move(p));
     }
     out.return_type = convert_type(def->getType(), def->getLoc());
-    VarInfo& rv = frames_.back().return_var;
+    // A copy: lowering the body pushes frames, which may move frames_'s elements.
+    VarInfo rv;
     if (out.return_type.slot_count() > 0) {
       rv.type = out.return_type;
       rv.precision = convert_precision(def->getType().getQualifier());
       rv.first = builder_.new_variable(out.name + ".return", rv.type, rv.precision);
     }
+    frames_.back().return_var = rv;
     ir::ScopeStmt scope;
     scope.function = out.name;
     scope.loc = builder_.loc();

@@ -104,7 +104,8 @@ std::string identifier(const std::string& glsl_name) {
       "requires", "short", "signed", "sizeof", "static", "static_assert", "static_cast",
       "template", "this", "thread_local", "throw", "try", "typedef", "typeid", "typename",
       "union", "unsigned", "using", "virtual", "volatile", "wchar_t", "xor", "xor_eq",
-      "glm", "std", "fragcheck_glsl", "int32_t", "uint32_t", "uint64_t", "size_t"};
+      "glm", "std", "fragcheck_glsl", "int32_t", "uint32_t", "uint64_t", "size_t",
+      "uniforms"};  // the name of the Uniforms parameter
   std::string s;
   for (char c : glsl_name) s += (isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
   if (s.empty() || isdigit(static_cast<unsigned char>(s[0]))) s = "v_" + s;

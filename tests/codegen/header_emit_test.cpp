@@ -36,18 +36,19 @@ TEST(HeaderEmit, RefusesTexturesDiscardAndStageInterfacesWithAReason) {
   frontend::FunctionsResult r =
       frontend::lower_functions({read(shader_path("refused.frag")), "refused.frag"}, ir::Stage::kFragment, {});
   ASSERT_TRUE(r.ok);
-  ASSERT_EQ(r.functions.size(), 5u) << "main is never a function module";
+  ASSERT_EQ(r.functions.size(), 6u) << "main is never a function module";
   EXPECT_EQ(find(r, "lookup")->cannot_generate, "cannot generate: uses texture lookups");
   EXPECT_EQ(find(r, "kill")->cannot_generate, "cannot generate: uses discard");
   EXPECT_EQ(find(r, "varying_reader")->cannot_generate, "cannot generate: reads the stage input 'v_uv'");
   EXPECT_EQ(find(r, "writer")->cannot_generate, "cannot generate: writes the stage output 'o_colour'");
+  EXPECT_EQ(find(r, "coord_reader")->cannot_generate, "cannot generate: reads the stage input 'gl_FragCoord'");
   EXPECT_EQ(find(r, "fine")->cannot_generate, "");
   codegen::header::HeaderOptions o;
   o.namespace_name = "refused";
   o.source_name = "refused.frag";
   codegen::header::HeaderResult h = codegen::header::emit_header(r.functions, o);
   EXPECT_EQ(h.generated, 1);
-  ASSERT_EQ(h.skipped.size(), 4u);
+  ASSERT_EQ(h.skipped.size(), 5u);
   EXPECT_EQ(h.skipped[0], "lookup (line 9): cannot generate: uses texture lookups");
   EXPECT_NE(h.text.find("inline float fine([[maybe_unused]] float x)"), std::string::npos) << h.text;
   EXPECT_NE(h.text.find("//   kill (line 10): cannot generate: uses discard"), std::string::npos);
@@ -75,6 +76,26 @@ TEST(HeaderEmit, FunctionModuleInterfaceFollowsTheParameters) {
   ASSERT_EQ(g->module.outputs.size(), 2u);
   EXPECT_EQ(g->module.outputs[0].name, "return");
   EXPECT_EQ(g->module.outputs[1].name, "total");
+}
+
+TEST(HeaderEmit, VertexStageFunctionsAreGenerated) {
+  const char* vs =
+      "#version 300 es\nuniform mat4 u_mvp;\nin vec4 a_position;\n"
+      "vec4 project(vec3 p) { return u_mvp * vec4(p, 1.0); }\n"
+      "void main() { gl_Position = project(a_position.xyz); }\n";
+  frontend::FunctionsResult r = frontend::lower_functions({vs, "project.vert"}, ir::Stage::kVertex, {});
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.functions.size(), 1u);
+  EXPECT_EQ(r.functions[0].cannot_generate, "");
+  EXPECT_EQ(r.functions[0].module.stage, ir::Stage::kVertex);
+  codegen::header::HeaderOptions o;
+  o.namespace_name = "vs";
+  o.source_name = "project.vert";
+  codegen::header::HeaderResult h = codegen::header::emit_header(r.functions, o);
+  EXPECT_NE(h.text.find("inline glm::vec4 project([[maybe_unused]] glm::vec3 p, const Uniforms& uniforms)"),
+            std::string::npos)
+      << h.text;
+  EXPECT_NE(h.text.find("  glm::mat4 u_mvp{};"), std::string::npos);
 }
 
 TEST(HeaderEmit, BrokenShaderGivesFileLineAndNonZeroExit) {

@@ -12,3 +12,4 @@ vec2 varying_reader() { return v_uv * 2.0; }
 void writer(vec4 c) { o_colour = c; }
 float fine(float x) { return x * 3.0; }
 void main() { o_colour = lookup(v_uv) + vec4(kill(1.0) + fine(varying_reader().x)); writer(o_colour); }
+float coord_reader() { return gl_FragCoord.x; }
