@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+namespace fragcheck::interp {
+class KernelProvider;  // interp/renderer.h
+}
+
 namespace fragcheck::conformance {
 
 enum class Outcome { kPass, kFail, kSkip };
@@ -20,6 +24,7 @@ struct CaseResult {
 
 struct RunOptions {
   int threads = 1;  // renderer threads per draw
+  const interp::KernelProvider* kernels = nullptr;  // set: the cpp engine (codegen/cpp_engine.h)
 };
 
 /// dEQP shader-library file: every case expanded (both -> _vertex and _fragment).

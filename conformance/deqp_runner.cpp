@@ -270,6 +270,7 @@ Verdict render_rows(const CaseSpec& spec, Variant variant, interp::Program& prog
   interp::Framebuffer fb(kViewportSize, kViewportSize, program.draw_buffer_count());
   interp::RenderState state;
   state.threads = opts.threads;
+  state.kernels = opts.kernels;
 
   for (int row = 0; row < passes; ++row) {
     const std::string where = "row " + std::to_string(row + 1) + "/" + std::to_string(passes);

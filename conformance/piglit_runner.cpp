@@ -397,6 +397,7 @@ LineResult Runner::draw(interp::Topology topo, uint32_t first, uint32_t count,
   // Without `depthbuffer` the FBO has no depth attachment, so the depth test does nothing.
   state.depth_test = depth_test_ && cfg_.depth_buffer;
   state.threads = opts_.threads;
+  state.kernels = opts_.kernels;
   interp::DrawResult r = interp::draw(*program_, call, state, fb_);
   if (!r.ok) return fail("draw failed:\n" + format_diagnostics(r.diagnostics));
   return pass();

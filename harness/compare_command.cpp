@@ -1,5 +1,7 @@
 #include "harness/compare_command.h"
 
+#include "codegen/cpp_engine.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,6 +48,7 @@ EngineRun run_engine(const std::string& engine, const Scene& scene, const Prepar
     *captured = capture && !capture->covered.empty();
     return r;
   }
+  if (engine == "cpp") return run_interpreter(scene, prepared, opts.threads, nullptr, &codegen::cpp_engine());
   if (is_mesa(engine)) {
     auto renderer = make_mesa(engine, opts.mesa_timeout_s);
     return run_gl(*renderer, scene, prepared);
@@ -262,8 +265,8 @@ int run_sweep(const Scene& base, const CompareOptions& opts, const std::vector<s
 }  // namespace
 
 const std::vector<std::string>& compare_engine_names() {
-  static const std::vector<std::string> names = {"interp",        "mesa-llvmpipe", "mesa-llvmpipe-exact",
-                                                 "mesa-softpipe", "phong",         "phong-raycast"};
+  static const std::vector<std::string> names = {"interp",        "cpp",   "mesa-llvmpipe", "mesa-llvmpipe-exact",
+                                                 "mesa-softpipe", "phong", "phong-raycast"};
   return names;
 }
 

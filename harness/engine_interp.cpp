@@ -32,7 +32,8 @@ bool interp_texture(const PreparedTexture& t, interp::Texture* out, std::string*
 }  // namespace
 
 InterpDraw draw_with_interpreter(const Scene& scene, const PreparedScene& prepared, int threads,
-                                 interp::FragmentCapture* capture, interp::Framebuffer* fb) {
+                                 interp::FragmentCapture* capture, interp::Framebuffer* fb,
+                                 const interp::KernelProvider* kernels) {
   const interp::Program& program = *prepared.program;
   interp::UniformStore store(program);
   for (const PreparedUniform& u : prepared.uniforms) store.set(u.name, u.values);
@@ -61,21 +62,23 @@ InterpDraw draw_with_interpreter(const Scene& scene, const PreparedScene& prepar
   *fb = interp::Framebuffer(scene.width, scene.height, program.draw_buffer_count());
   fb->clear_color(scene.clear_color);
   InterpDraw out;
-  out.result = interp::draw(program, call, render_state(scene, prepared, threads), *fb);
+  interp::RenderState state = render_state(scene, prepared, threads);
+  state.kernels = kernels;
+  out.result = interp::draw(program, call, state, *fb);
   return out;
 }
 
 EngineRun run_interpreter(const Scene& scene, const PreparedScene& prepared, int threads,
-                          interp::FragmentCapture* capture) {
+                          interp::FragmentCapture* capture, const interp::KernelProvider* kernels) {
   EngineRun run;
-  run.name = "interp";
-  run.detail = "fp32, " + std::to_string(threads) + " thread(s)" + (threads == 0 ? " (one per core)" : "");
+  run.name = kernels ? "cpp" : "interp";
+  run.detail = std::string(kernels ? "compiled C++ kernels, " : "") + "fp32, " + std::to_string(threads) + " thread(s)" + (threads == 0 ? " (one per core)" : "");
   run.setup_ms = prepared.read_ms + prepared.textures_ms;
   run.compile_ms = prepared.compile_ms;
   interp::Framebuffer fb;
   interp::FragmentCapture coverage;  // coverage only: cheap, and every comparison wants it
   auto t0 = Clock::now();
-  InterpDraw d = draw_with_interpreter(scene, prepared, threads, &coverage, &fb);
+  InterpDraw d = draw_with_interpreter(scene, prepared, threads, &coverage, &fb, kernels);
   run.render_ms = ms_since(t0);
   if (!d.result.ok) {
     for (const Diagnostic& x : d.result.diagnostics) run.error += (run.error.empty() ? "" : "\n") + x.str();
@@ -91,7 +94,7 @@ EngineRun run_interpreter(const Scene& scene, const PreparedScene& prepared, int
   run.total_ms = run.setup_ms + run.compile_ms + run.render_ms + run.readback_ms;
   if (capture) {
     interp::Framebuffer again;
-    InterpDraw c = draw_with_interpreter(scene, prepared, threads, capture, &again);
+    InterpDraw c = draw_with_interpreter(scene, prepared, threads, capture, &again, kernels);
     if (!c.result.ok) capture->covered.clear();  // the oracle reports it has no inputs
   }
   run.ok = true;

@@ -32,13 +32,15 @@ struct InterpDraw {
 
 /// Draw the prepared scene with the interpreter into `fb` (created at the scene's size), with
 /// an optional per-pixel capture of fragment inputs.
+/// `kernels` set: the stages run as compiled kernels (the cpp engine, codegen/cpp_engine.h).
 InterpDraw draw_with_interpreter(const Scene& scene, const PreparedScene& prepared, int threads,
-                                 interp::FragmentCapture* capture, interp::Framebuffer* fb);
+                                 interp::FragmentCapture* capture, interp::Framebuffer* fb,
+                                 const interp::KernelProvider* kernels = nullptr);
 
 /// The interpreter as an engine. When `capture` is given, a second, untimed draw records the
 /// fragment inputs it names (the same pixels: rendering is deterministic).
 EngineRun run_interpreter(const Scene& scene, const PreparedScene& prepared, int threads,
-                          interp::FragmentCapture* capture);
+                          interp::FragmentCapture* capture, const interp::KernelProvider* kernels = nullptr);
 
 /// The scene as a GL implementation receives it: the shader texts as written, vertex arrays,
 /// uniform leaves, textures by unit.

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "codegen/cpp_engine.h"
 #include "frontend/frontend.h"
 #include "harness/compare_command.h"
 #include "harness/image_io.h"
@@ -41,7 +42,7 @@ int cmd_ir(const std::string& file, const std::string& stage_name, bool no_opt) 
   return 0;
 }
 
-int cmd_render(const std::string& scene_path, const std::string& out, int threads) {
+int cmd_render(const std::string& scene_path, const std::string& out, int threads, const std::string& engine) {
   harness::Scene scene;
   Diagnostics diags;
   if (!harness::load_scene(scene_path, &scene, &diags)) {
@@ -50,7 +51,8 @@ int cmd_render(const std::string& scene_path, const std::string& out, int thread
   }
   interp::Framebuffer fb;
   harness::StageTimes t;
-  bool ok = harness::render_scene(scene, threads, &fb, &t, &diags);
+  const codegen::CppKernelProvider* cpp = engine == "cpp" ? &codegen::cpp_engine() : nullptr;
+  bool ok = harness::render_scene(scene, threads, &fb, &t, &diags, cpp);
   print_diags(diags);
   if (!ok) return 1;
   std::string err;
@@ -64,6 +66,12 @@ int cmd_render(const std::string& scene_path, const std::string& out, int thread
   std::printf("rendered %dx%d  compile %.2f ms  textures %.2f ms  vertex %.2f ms  raster+fragment %.2f ms (%.1f Mpixels/s)  write %.2f ms\n",
               fb.width, fb.height, t.compile_ms, t.textures_ms, t.vertex_ms, t.fragment_ms,
               t.fragment_ms > 0 ? px / (t.fragment_ms * 1000.0) : 0.0, write_ms);
+  if (cpp) {
+    codegen::CppEngineStats s = cpp->stats();
+    std::printf("engine cpp: %llu program(s), %llu cold (host compiler %.1f ms), %llu cached, emit %.2f ms\n",
+                static_cast<unsigned long long>(s.programs), static_cast<unsigned long long>(s.cold), s.compile_ms,
+                static_cast<unsigned long long>(s.cached), s.emit_ms);
+  }
   if (!out.empty()) std::printf("wrote %s\n", out.c_str());
   return 0;
 }
@@ -87,6 +95,9 @@ int main(int argc, char** argv) {
   render_cmd->add_option("scene", scene_path, "scene JSON file")->required();
   render_cmd->add_option("-o,--output", out_path, "output image (.png RGBA8, .exr float)");
   render_cmd->add_option("--threads", threads, "threads (0 = one per core)");
+  std::string render_engine = "interp";
+  render_cmd->add_option("--engine", render_engine, "interp, or cpp: the stages compiled to C++ by the host compiler")
+      ->check(CLI::IsMember({"interp", "cpp"}));
 
   harness::TestOptions topts;
   auto* test_cmd = app.add_subcommand("test", "run dEQP .test, piglit .shader_test and texture case .json files");
@@ -97,13 +108,15 @@ int main(int argc, char** argv) {
   test_cmd->add_option("--threads", topts.threads, "renderer threads per draw");
   test_cmd->add_option("--results", topts.results, "texture cases: write the per-case engine table (.md or .json)");
   test_cmd->add_option("--mesa-timeout", topts.mesa_timeout_s, "texture cases: seconds before a Mesa render is killed");
+  test_cmd->add_option("--engine", topts.engine, "interp, or cpp: the stages compiled to C++ by the host compiler")
+      ->check(CLI::IsMember({"interp", "cpp"}));
 
   harness::CompareOptions copts;
   std::string engines_csv;
   auto* compare_cmd = app.add_subcommand("compare", "render a scene on several engines and compare them");
   compare_cmd->add_option("scene", copts.scene, "scene JSON file")->required();
   compare_cmd->add_option("--engines", engines_csv,
-                          "comma-separated: interp, mesa-llvmpipe, mesa-llvmpipe-exact, mesa-softpipe, phong, "
+                          "comma-separated: interp, cpp, mesa-llvmpipe, mesa-llvmpipe-exact, mesa-softpipe, phong, "
                           "phong-raycast (default: all that apply)");
   compare_cmd->add_option("--against", copts.against, "reference engine (default: phong, else mesa-softpipe)");
   compare_cmd->add_option("--out", copts.out_dir, "directory for images, report.json and error_vs_time.svg");
@@ -120,7 +133,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*ir_cmd) return cmd_ir(ir_file, ir_stage, ir_no_opt);
-    if (*render_cmd) return cmd_render(scene_path, out_path, threads);
+    if (*render_cmd) return cmd_render(scene_path, out_path, threads, render_engine);
     if (*test_cmd) return harness::run_test_command(topts);
     if (*compare_cmd) return harness::run_compare_command(copts);
   } catch (const InternalError& e) {

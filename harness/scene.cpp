@@ -148,12 +148,12 @@ bool load_scene_json(const std::string& path, const std::string& text, const jso
 }
 
 bool render_scene(const Scene& scene, int threads, interp::Framebuffer* fb, StageTimes* times,
-                  Diagnostics* diags) {
+                  Diagnostics* diags, const interp::KernelProvider* kernels) {
   PreparedScene prepared;
   if (!prepare_scene(scene, &prepared, diags)) return false;
   times->compile_ms = prepared.compile_ms;
   times->textures_ms = prepared.textures_ms;
-  InterpDraw d = draw_with_interpreter(scene, prepared, threads, nullptr, fb);
+  InterpDraw d = draw_with_interpreter(scene, prepared, threads, nullptr, fb, kernels);
   times->vertex_ms = d.result.stats.vertex_ms;
   times->fragment_ms = d.result.stats.fragment_ms;
   diags->insert(diags->end(), d.result.diagnostics.begin(), d.result.diagnostics.end());

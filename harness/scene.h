@@ -147,7 +147,8 @@ struct StageTimes {
 };
 
 /// Compile the scene's shaders, bind everything and draw into `fb` (sized by the scene).
+/// `kernels` set: the cpp engine (codegen/cpp_engine.h).
 bool render_scene(const Scene& scene, int threads, interp::Framebuffer* fb, StageTimes* times,
-                  Diagnostics* diags);
+                  Diagnostics* diags, const interp::KernelProvider* kernels = nullptr);
 
 }  // namespace fragcheck::harness

@@ -1,5 +1,7 @@
 #include "harness/test_command.h"
 
+#include "codegen/cpp_engine.h"
+
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -66,10 +68,12 @@ bool read_expected(const std::string& path, std::map<std::string, std::string>* 
 }  // namespace
 
 std::vector<CaseResult> run_test_files(const std::vector<std::string>& files, int threads,
-                                       std::vector<TextureCaseRow>* texture_rows, double mesa_timeout_s) {
+                                       std::vector<TextureCaseRow>* texture_rows, double mesa_timeout_s,
+                                       const interp::KernelProvider* kernels) {
   std::vector<CaseResult> all;
   conformance::RunOptions ro;
   ro.threads = threads;
+  ro.kernels = kernels;
   // Texture case files run together, so that the Mesa renderers are made once for all of them.
   std::vector<std::string> texture_files;
   for (const std::string& f : files) {
@@ -93,6 +97,7 @@ std::vector<CaseResult> run_test_files(const std::vector<std::string>& files, in
     TextureRunOptions to;
     to.threads = threads;
     to.mesa_timeout_s = mesa_timeout_s;
+    to.kernels = kernels;
     std::vector<CaseResult> r = run_texture_case_files(texture_files, to, texture_rows);
     all.insert(all.end(), r.begin(), r.end());
   }
@@ -132,7 +137,9 @@ int run_test_command(const TestOptions& opts) {
   std::map<std::string, std::string> expected;
   if (!opts.expected_fail.empty() && !read_expected(opts.expected_fail, &expected)) return 2;
   std::vector<TextureCaseRow> texture_rows;
-  std::vector<CaseResult> results = run_test_files(opts.files, opts.threads, &texture_rows, opts.mesa_timeout_s);
+  const interp::KernelProvider* kernels = opts.engine == "cpp" ? &codegen::cpp_engine() : nullptr;
+  std::vector<CaseResult> results =
+      run_test_files(opts.files, opts.threads, &texture_rows, opts.mesa_timeout_s, kernels);
   int passed = 0, failed = 0, skipped = 0, expected_failed = 0, unexpected_pass = 0;
   std::set<std::string> seen;
   for (const CaseResult& r : results) {

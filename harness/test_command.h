@@ -8,6 +8,10 @@
 
 #include "conformance/case_result.h"
 
+namespace fragcheck::interp {
+class KernelProvider;  // interp/renderer.h
+}
+
 namespace fragcheck::harness {
 
 struct TestOptions {
@@ -18,6 +22,7 @@ struct TestOptions {
   int threads = 1;
   std::string results;         // texture cases: per-case agreement table (.md or .json), or empty
   double mesa_timeout_s = 60;  // texture cases: seconds before a Mesa render is killed
+  std::string engine = "interp";  // or "cpp": compiled C++ kernels (codegen/cpp_engine.h)
 };
 
 /// Returns the process exit code: 0 when nothing failed unexpectedly.
@@ -27,7 +32,8 @@ struct TextureCaseRow;  // harness/texture_case.h
 /// `texture_rows` (optional) receives the texture cases' per-engine rows.
 std::vector<conformance::CaseResult> run_test_files(const std::vector<std::string>& files, int threads,
                                                     std::vector<TextureCaseRow>* texture_rows = nullptr,
-                                                    double mesa_timeout_s = 60);
+                                                    double mesa_timeout_s = 60,
+                                                    const interp::KernelProvider* kernels = nullptr);
 bool write_junit(const std::string& path, const std::vector<conformance::CaseResult>& results);
 
 }  // namespace fragcheck::harness

@@ -436,7 +436,7 @@ TextureCaseRow run_case(const TextureCase& c, const TextureRunOptions& opts, std
 
   interp::FragmentCapture capture;
   capture.inputs = texture_capture_inputs(c.spec);
-  EngineRun interp_run = run_interpreter(scene, prepared, opts.threads, &capture);
+  EngineRun interp_run = run_interpreter(scene, prepared, opts.threads, &capture, opts.kernels);
   if (!interp_run.ok) return fail("interp: " + interp_run.error);
   if (capture.covered.empty()) return fail("interp: capturing the lookup's inputs failed");
   EngineRun ref = run_texture_reference(scene, prepared, c.spec, capture);

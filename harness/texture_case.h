@@ -128,6 +128,7 @@ struct TextureRunOptions {
   int threads = 1;
   double mesa_timeout_s = 60;
   bool mesa = true;  // false: interp and texture-reference only
+  const interp::KernelProvider* kernels = nullptr;  // set: the cpp engine replaces interp
 };
 
 /// Runs every case of every file: one renderer per Mesa engine for the whole run.

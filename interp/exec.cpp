@@ -39,8 +39,61 @@ uint64_t Executor<P>::run(uint64_t active) {
   executed_ = 0;
   breakables_.clear();
   returns_.clear();
+  if (kernel_) return run_kernel(active);
   block(stage_.body);
   return active & ~killed_;
+}
+
+template <class P>
+int32_t Executor<P>::kernel_sample(KernelContext* ctx, int32_t tex_op, uint32_t dst) {
+  auto* self = static_cast<Executor<P>*>(ctx->executor);
+  try {
+    ir::Inst i;
+    i.op = Op::kSample;
+    i.dst = dst;
+    i.imm = tex_op;
+    FC_CHECK(tex_op >= 0 && size_t(tex_op) < self->stage_.tex_ops.size() && dst + 4 <= self->stage_.slot_count);
+    self->sample(i);
+    return 0;
+  } catch (...) {
+    // Exceptions do not cross the kernel's frames: the kernel returns and run_kernel rethrows.
+    self->kernel_failure_ = std::current_exception();
+    return 1;
+  }
+}
+
+// A compiled kernel runs the same body with the same masks and budgets; its budget errors
+// become the interpreter's RuntimeErrors, message and location alike.
+template <class P>
+uint64_t Executor<P>::run_kernel(uint64_t active) {
+  KernelContext ctx{};
+  ctx.file = file_.data();
+  ctx.active = active;
+  ctx.max_loop_iterations = budget_.max_loop_iterations;
+  ctx.max_instructions = budget_.max_instructions;
+  ctx.executor = this;
+  ctx.sample = &Executor<P>::kernel_sample;
+  kernel_failure_ = nullptr;
+  int32_t status = kernel_(&ctx);
+  ir::SourceLoc loc;
+  loc.file = uint16_t(ctx.error_file);
+  loc.line = ctx.error_line;
+  loc.column = ctx.error_column;
+  switch (status) {
+    case kKernelOk: return active & ~ctx.killed;
+    case kKernelLoopBudget:
+      throw RuntimeError("loop ran more than " + std::to_string(budget_.max_loop_iterations) +
+                             " iterations (endless loop?)",
+                         loc);
+    case kKernelInstructionBudget:
+      throw RuntimeError("instruction budget of " + std::to_string(budget_.max_instructions) +
+                             " exceeded (endless loop?)",
+                         loc);
+    case kKernelCallbackFailed:
+      if (kernel_failure_) std::rethrow_exception(kernel_failure_);
+      break;
+  }
+  throw std::runtime_error("compiled kernel returned status " + std::to_string(status));
 }
 
 template <class P>

@@ -5,12 +5,14 @@
 
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "interp/compiled_stage.h"
 #include "interp/renderer.h"
+#include "interp/stage_kernel.h"
 #include "interp/texture.h"
 #include "interp/texture_sample.h"
 
@@ -40,6 +42,9 @@ class Executor {
     rules_ = api == Api::kGles2 ? es2_rules() : api == Api::kGles3 ? es3_rules() : desktop_rules();
   }
 
+  /// Runs the body through a compiled kernel instead of interpreting it (nullptr: interpret).
+  void set_kernel(StageKernelFn k) { kernel_ = k; }
+
   /// Zero the variables and run the stage for the lanes in `active`. Returns the lanes that
   /// were not discarded.
   uint64_t run(uint64_t active);
@@ -62,6 +67,8 @@ class Executor {
   uint32_t* slot(uint32_t s) { return &file_[size_t(s) * kLanes]; }
   float* fslot(uint32_t s) { return reinterpret_cast<float*>(slot(s)); }
   void count(const ir::SourceLoc& loc, uint64_t n);
+  uint64_t run_kernel(uint64_t active);
+  static int32_t kernel_sample(KernelContext* ctx, int32_t tex_op, uint32_t dst);
 
   const CompiledStage& stage_;
   Budget budget_;
@@ -75,6 +82,8 @@ class Executor {
   std::vector<Breakable> breakables_;
   std::vector<uint64_t> returns_;
   uint64_t executed_ = 0;
+  StageKernelFn kernel_ = nullptr;
+  std::exception_ptr kernel_failure_;  // what a kernel callback threw
 };
 
 }  // namespace fragcheck::interp

@@ -67,9 +67,10 @@ Diagnostic runtime_diag(const ir::Module& m, const RuntimeError& e) {
 
 bool run_vertices(const Program& prog, const DrawCall& call, const RenderState& state,
                   const std::vector<uint32_t>& vertex_ids, StageIo& io, std::vector<Vertex>& out,
-                  DrawResult& result) {
+                  DrawResult& result, StageKernelFn kernel) {
   const ir::Module& vs = prog.vertex();
   Executor<Fp32Policy> ex(prog.compiled_vertex(), state.budget);
+  ex.set_kernel(kernel);
   bind_uniforms(ex, vs, call.uniforms);
   ex.set_textures(&call.textures, state.api);
   for (const ir::InterfaceVar& o : vs.outputs) {
@@ -291,6 +292,16 @@ FRAGCHECK_KERNEL_CLONES void perspective_weights(const Tri& tri, const float (*b
 
 DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& state, Framebuffer& fb) {
   DrawResult result;
+  StageKernels kernels;  // built (or found) before the clock starts: stage times stay shading times
+  if (state.kernels) {
+    std::string why;
+    if (!state.kernels->kernels_for(prog, &kernels, &why)) {
+      result.ok = false;
+      const ir::Module& fs = prog.fragment();
+      result.diagnostics.push_back(Diagnostic{Severity::kError, fs.files.empty() ? "" : fs.files[0], 0, 0, why});
+      return result;
+    }
+  }
   auto t0 = Clock::now();
   // Vertex ids in draw order.
   std::vector<uint32_t> ids;
@@ -305,7 +316,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
   StageIo io;
   std::vector<Vertex> shaded;
-  if (!run_vertices(prog, call, state, unique, io, shaded, result)) return result;
+  if (!run_vertices(prog, call, state, unique, io, shaded, result, kernels.vertex)) return result;
   auto vertex_of = [&](uint32_t id) -> const Vertex& {
     return shaded[size_t(std::lower_bound(unique.begin(), unique.end(), id) - unique.begin())];
   };
@@ -558,6 +569,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   auto worker = [&](int band, int tid) {
     if (!executors[size_t(tid)]) {
       auto e = std::make_unique<Executor<Fp32Policy>>(prog.compiled_fragment(), state.budget);
+      e->set_kernel(kernels.fragment);
       bind_uniforms(*e, fs, call.uniforms);
       e->set_textures(&call.textures, state.api);
       for (ir::Reg r : unwritten) std::fill_n(e->reg(r), kLanes, 0u);

@@ -10,6 +10,7 @@
 
 #include "interp/framebuffer.h"
 #include "interp/program.h"
+#include "interp/stage_kernel.h"
 #include "interp/texture.h"
 #include "interp/uniforms.h"
 #include "ir/diagnostic.h"
@@ -62,6 +63,20 @@ struct Budget {
 /// Mipmap completeness (levels base..q with the halving sizes) applies in all three.
 enum class Api : uint8_t { kGles2, kGles3, kDesktopGl };
 
+/// Compiled kernels of a program's two stages (nullptr: that stage is interpreted).
+struct StageKernels {
+  StageKernelFn vertex = nullptr, fragment = nullptr;
+};
+
+/// Supplies compiled kernels for a program (codegen/'s host compiler, `--engine cpp`); the
+/// interpreter does not know how they are made. Called once per draw; must be thread-safe.
+class KernelProvider {
+ public:
+  virtual ~KernelProvider() = default;
+  /// False with a message (an internal error naming the shader) when it cannot provide them.
+  virtual bool kernels_for(const Program& program, StageKernels* out, std::string* error) const = 0;
+};
+
 struct RenderState {
   Api api = Api::kGles2;
   int viewport_x = 0, viewport_y = 0, viewport_w = -1, viewport_h = -1;  // -1: whole framebuffer
@@ -71,6 +86,7 @@ struct RenderState {
   bool front_ccw = true;
   int threads = 1;  // 0 = one per core; output is bit-identical for any count
   Budget budget;
+  const KernelProvider* kernels = nullptr;  // set: run the stages as compiled kernels
 };
 
 struct RenderStats {

@@ -1,0 +1,265 @@
+// Host compiler driver: posix_spawn in its own process group (so a timeout kills cc1plus and
+// as too), stderr to a file, atomic rename into the cache, dlopen.
+#include "codegen/host_compiler.h"
+
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+extern char** environ;
+
+#ifndef FRAGCHECK_HOST_CXX
+#define FRAGCHECK_HOST_CXX "c++"
+#endif
+#ifndef FRAGCHECK_CODEGEN_INCLUDE
+#define FRAGCHECK_CODEGEN_INCLUDE "."
+#endif
+
+namespace fragcheck::codegen {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+std::vector<std::string> split_words(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+uint64_t fnv1a(const std::string& s, uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+struct ChildResult {
+  bool started = false, timed_out = false;
+  int status = -1;
+  std::string error;
+};
+
+/// Runs argv with stdout and stderr to `output`, killing its process group after `timeout_s`.
+ChildResult run_child(const std::vector<std::string>& argv, const std::string& output, double timeout_s) {
+  ChildResult r;
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  pid_t pid = 0;
+  int rc = posix_spawnp(&pid, args[0], &fa, &attr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&attr);
+  if (rc != 0) {
+    r.error = "cannot run '" + argv[0] + "': " + std::strerror(rc);
+    return r;
+  }
+  r.started = true;
+  auto t0 = Clock::now();
+  for (;;) {
+    int status = 0;
+    pid_t w = waitpid(pid, &status, WNOHANG);
+    if (w == pid) {
+      r.status = status;
+      return r;
+    }
+    if (w < 0 && errno != EINTR) {
+      r.error = std::string("waitpid: ") + std::strerror(errno);
+      return r;
+    }
+    if (ms_since(t0) > timeout_s * 1000.0) {
+      kill(-pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      r.timed_out = true;
+      return r;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+std::string tail(const std::string& s, size_t max) { return s.size() <= max ? s : "..." + s.substr(s.size() - max); }
+
+std::mutex g_mutex;
+std::map<std::string, void*> g_loaded;  // cache path -> dlopen handle, this process
+std::map<std::string, std::string> g_versions;
+std::atomic<uint64_t> g_counter{0};
+
+}  // namespace
+
+void* LoadedObject::symbol(const char* name) const { return handle ? dlsym(handle, name) : nullptr; }
+
+std::vector<std::string> host_compiler_command(const HostCompilerOptions& opts) {
+  std::string c = opts.compiler;
+  if (c.empty()) {
+    const char* env = std::getenv("CXX");
+    c = env && *env ? env : FRAGCHECK_HOST_CXX;
+  }
+  std::vector<std::string> words = split_words(c);
+  if (words.empty()) words.push_back("c++");
+  return words;
+}
+
+std::vector<std::string> host_compile_flags() {
+  // -ffp-contract=off and no fast-math: each float op is the one IEEE operation the
+  // interpreter performs. -fno-math-errno only lets sqrt inline and vectorize; no value changes.
+  return {"-std=c++20", "-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-fast-math", "-fno-math-errno",
+          "-fno-strict-aliasing", "-w", "-I" FRAGCHECK_CODEGEN_INCLUDE};
+}
+
+std::string host_compiler_version(const HostCompilerOptions& opts) {
+  std::vector<std::string> cmd = host_compiler_command(opts);
+  std::string key;
+  for (const std::string& w : cmd) key += w + " ";
+  {
+    std::lock_guard<std::mutex> lock(g_mutex);
+    auto it = g_versions.find(key);
+    if (it != g_versions.end()) return it->second;
+  }
+  std::string out = (std::filesystem::temp_directory_path() /
+                     ("fragcheck-cxx-version-" + std::to_string(getpid()) + "-" + std::to_string(g_counter++)))
+                        .string();
+  cmd.push_back("--version");
+  ChildResult r = run_child(cmd, out, 30);
+  std::string text = r.started && !r.timed_out && WIFEXITED(r.status) && WEXITSTATUS(r.status) == 0 ? read_file(out) : "";
+  std::remove(out.c_str());
+  std::string line = text.substr(0, text.find('\n'));
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_versions[key] = line;
+  return line;
+}
+
+std::string cache_directory(const HostCompilerOptions& opts) {
+  if (!opts.cache_dir.empty()) return opts.cache_dir;
+  if (const char* d = std::getenv("FRAGCHECK_CACHE_DIR"); d && *d) return d;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/fragcheck";
+  const char* home = std::getenv("HOME");
+  return std::string(home && *home ? home : "/tmp") + "/.cache/fragcheck";
+}
+
+LoadedObject compile_and_load(const std::string& source, const std::string& name, const HostCompilerOptions& opts) {
+  LoadedObject out;
+  auto fail = [&](const std::string& what) {
+    out.ok = false;
+    out.error = "internal error: compiling '" + name + "' to C++: " + what;
+    return out;
+  };
+  std::string version = host_compiler_version(opts);
+  if (version.empty()) return fail("the host compiler '" + host_compiler_command(opts)[0] + "' does not run");
+  // The key covers everything that decides the object's bits: the source, the headers it
+  // includes, the command and flags, the compiler's version.
+  std::string key_text = source;
+  for (const char* h : {"/codegen/runtime/fragcheck_lanes.h", "/interp/stage_kernel.h", "/ir/semantics.h"})
+    key_text += read_file(std::string(FRAGCHECK_CODEGEN_INCLUDE) + h);
+  for (const std::string& w : host_compiler_command(opts)) key_text += "\n" + w;
+  for (const std::string& f : host_compile_flags()) key_text += "\n" + f;
+  key_text += "\n" + version;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(key_text)));
+  std::string dir = cache_directory(opts);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return fail("cannot create the cache directory " + dir + ": " + ec.message());
+  out.path = dir + "/" + hex + ".so";
+  {
+    std::lock_guard<std::mutex> lock(g_mutex);
+    auto it = g_loaded.find(out.path);
+    if (it != g_loaded.end()) {
+      out.ok = true;
+      out.cached = true;
+      out.handle = it->second;
+      return out;
+    }
+  }
+  auto load = [&]() -> bool {
+    auto t = Clock::now();
+    out.handle = dlopen(out.path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    out.load_ms = ms_since(t);
+    return out.handle != nullptr;
+  };
+  struct stat st {};
+  if (stat(out.path.c_str(), &st) == 0 && load()) {
+    out.cached = true;
+  } else {
+    // Write the source and build next to the cache entry under unique names, then rename:
+    // concurrent fragcheck processes never see a half-written object.
+    std::string unique = out.path + "." + std::to_string(getpid()) + "." + std::to_string(g_counter++);
+    std::string src = unique + ".cpp", obj = unique + ".tmp.so", log = unique + ".log";
+    {
+      std::ofstream f(src, std::ios::binary);
+      f << source;
+      if (!f) return fail("cannot write " + src);
+    }
+    std::vector<std::string> cmd = host_compiler_command(opts);
+    for (const std::string& f : host_compile_flags()) cmd.push_back(f);
+    cmd.insert(cmd.end(), {"-x", "c++", src, "-o", obj});
+    auto t = Clock::now();
+    ChildResult r = run_child(cmd, log, opts.timeout_s);
+    out.compile_ms = ms_since(t);
+    std::string messages = read_file(log);
+    std::remove(log.c_str());
+    if (!r.started) {
+      std::remove(src.c_str());
+      return fail(r.error);
+    }
+    if (r.timed_out) {
+      std::remove(src.c_str());
+      std::remove(obj.c_str());
+      return fail("the host compiler did not finish within " + std::to_string(int(opts.timeout_s)) + " s (killed)");
+    }
+    if (!WIFEXITED(r.status) || WEXITSTATUS(r.status) != 0) {
+      std::remove(obj.c_str());
+      // The source stays for inspection.
+      return fail("the host compiler failed (source kept in " + src + "):\n" + tail(messages, 4000));
+    }
+    std::remove(src.c_str());
+    if (std::rename(obj.c_str(), out.path.c_str()) != 0) {
+      std::remove(obj.c_str());
+      return fail("cannot move the object into the cache: " + std::string(std::strerror(errno)));
+    }
+    if (!load()) return fail(std::string("dlopen: ") + dlerror());
+  }
+  const auto* abi = static_cast<const int32_t*>(dlsym(out.handle, "fragcheck_kernel_abi"));
+  if (!abi) return fail("the object exports no fragcheck_kernel_abi");
+  std::lock_guard<std::mutex> lock(g_mutex);
+  g_loaded[out.path] = out.handle;
+  out.ok = true;
+  return out;
+}
+
+}  // namespace fragcheck::codegen

@@ -1,0 +1,42 @@
+// Building emitted C++ with the host compiler: fixed flags (strict IEEE, no fast-math), a
+// child process under a timeout (killed on expiry: an error, never a hang), an on-disk cache
+// of shared objects keyed by a hash of source, flags, runtime headers and compiler version,
+// and dlopen/dlsym. Objects stay loaded for the life of the process.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace fragcheck::codegen {
+
+struct HostCompilerOptions {
+  std::string compiler;    // empty: $CXX, else the compiler CMake built fragcheck with
+  std::string cache_dir;   // empty: $FRAGCHECK_CACHE_DIR, else ${XDG_CACHE_HOME:-~/.cache}/fragcheck
+  double timeout_s = 120;  // per compile
+};
+
+/// A loaded shared object; `handle` is dlopen's.
+struct LoadedObject {
+  bool ok = false;
+  std::string error;       // "internal error: ..." naming the shader, with the compiler's stderr
+  void* handle = nullptr;
+  std::string path;        // the cached .so
+  bool cached = false;     // found in the cache (disk or this process), no compile ran
+  double compile_ms = 0;   // host compiler wall time when it ran
+  double load_ms = 0;      // dlopen
+  void* symbol(const char* name) const;
+};
+
+/// The compiler command (first word the program, any further words its leading arguments).
+std::vector<std::string> host_compiler_command(const HostCompilerOptions& opts);
+/// The fixed flags every kernel is built with.
+std::vector<std::string> host_compile_flags();
+/// The first line of `<compiler> --version` (part of the cache key); empty if it cannot run.
+std::string host_compiler_version(const HostCompilerOptions& opts);
+std::string cache_directory(const HostCompilerOptions& opts);
+
+/// Compiles `source` (or finds it in the cache) and loads it. `name` names the shader in
+/// error messages.
+LoadedObject compile_and_load(const std::string& source, const std::string& name, const HostCompilerOptions& opts = {});
+
+}  // namespace fragcheck::codegen
