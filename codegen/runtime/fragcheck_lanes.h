@@ -1,30 +1,118 @@
 // Runtime header of the emitted batch kernels (codegen/emit_batch.cpp): the per-lane meaning
-// of every IR op on 32-bit slot words, written to match interp/exec.cpp's kernels bit for bit
-// (the scalar rules themselves come from ir/semantics.h, which the interpreter and the
-// constant folder share). Emitted code includes only this header and interp/stage_kernel.h;
-// it links against nothing of fragcheck's. Compiled with -ffp-contract=off and without
-// -ffast-math, so each float op is the one IEEE operation the interpreter performs.
+// of every IR op on 32-bit slot words, written to match interp/exec.cpp's kernels bit for bit.
+// It includes nothing heavier than <cstdint>: <cmath> alone triples the host compiler's time
+// per shader, so the float functions are GCC's builtins, which are what the std:: float
+// overloads the interpreter calls expand to (floor of a float is __builtin_floorf, sin is
+// sinf, ...). The scalar rules of ir/semantics.h are restated below in the same words;
+// tests/codegen/lanes_semantics_test.cpp checks every op here against ir/semantics.h and the
+// interpreter's expressions on edge cases and random words, so the two cannot drift apart.
+// Compiled with -ffp-contract=off and without -ffast-math, so each float op is the one IEEE
+// operation the interpreter performs. Emitted code links against nothing of fragcheck's.
 #pragma once
 
-#include <bit>
-#include <cmath>
 #include <cstdint>
 
 #include "interp/stage_kernel.h"
-#include "ir/semantics.h"
 
 namespace fc {
 
-namespace sem = fragcheck::ir::sem;
 using fragcheck::interp::KernelContext;
 
 constexpr int kLanes = 64;
 
-inline float F(uint32_t x) { return std::bit_cast<float>(x); }
+inline float F(uint32_t x) { return __builtin_bit_cast(float, x); }
 inline int32_t I(uint32_t x) { return int32_t(x); }
-inline uint32_t U(float x) { return std::bit_cast<uint32_t>(x); }
+inline uint32_t U(float x) { return __builtin_bit_cast(uint32_t, x); }
 inline uint32_t U(int32_t x) { return uint32_t(x); }
 inline uint32_t B(bool x) { return x ? 1u : 0u; }
+
+/// ir/semantics.h, restated (see the file comment).
+namespace sem {
+inline float f_sign(float x) { return x > 0.0f ? 1.0f : (x < 0.0f ? -1.0f : 0.0f * x); }
+inline float f_fract(float x) { return x - __builtin_floorf(x); }
+inline float f_min(float x, float y) { return y < x ? y : x; }
+inline float f_max(float x, float y) { return x < y ? y : x; }
+inline float f_round(float x) { return __builtin_roundf(x); }
+inline float f_round_even(float x) { return __builtin_nearbyintf(x); }
+inline float f_invsqrt(float x) { return 1.0f / __builtin_sqrtf(x); }
+constexpr int32_t kIntMin = -2147483647 - 1;
+inline int32_t s_div(int32_t a, int32_t b) {
+  if (b == 0) return a < 0 ? 1 : -1;
+  if (a == kIntMin && b == -1) return a;
+  return a / b;
+}
+inline int32_t s_mod(int32_t a, int32_t b) {
+  if (b == 0 || (a == kIntMin && b == -1)) return 0;
+  return a % b;
+}
+inline uint32_t u_div(uint32_t a, uint32_t b) { return b == 0 ? 0xffffffffu : a / b; }
+inline uint32_t u_mod(uint32_t a, uint32_t b) { return b == 0 ? a : a % b; }
+inline uint32_t i_add(uint32_t a, uint32_t b) { return a + b; }
+inline uint32_t i_sub(uint32_t a, uint32_t b) { return a - b; }
+inline uint32_t i_mul(uint32_t a, uint32_t b) { return a * b; }
+inline uint32_t shl(uint32_t a, uint32_t n) { return a << (n & 31u); }
+inline int32_t s_shr(int32_t a, uint32_t n) { return a >> (n & 31u); }
+inline uint32_t u_shr(uint32_t a, uint32_t n) { return a >> (n & 31u); }
+inline int32_t s_abs(int32_t a) { return a < 0 ? int32_t(0u - uint32_t(a)) : a; }
+inline int32_t s_sign(int32_t a) { return a > 0 ? 1 : (a < 0 ? -1 : 0); }
+inline int32_t f2s(float x) {
+  if (!(x == x)) return 0;
+  if (x >= 2147483648.0f) return 2147483647;
+  if (x <= -2147483648.0f) return kIntMin;
+  return static_cast<int32_t>(x);
+}
+inline uint32_t f2u(float x) {
+  if (!(x == x) || x <= 0.0f) return 0;
+  if (x >= 4294967296.0f) return 0xffffffffu;
+  return static_cast<uint32_t>(x);
+}
+inline uint32_t f2half(float f) {
+  uint32_t x = __builtin_bit_cast(uint32_t, f);
+  uint32_t sign = (x >> 16) & 0x8000u;
+  uint32_t exp = (x >> 23) & 0xffu;
+  uint32_t man = x & 0x7fffffu;
+  if (exp == 0xffu) return sign | 0x7c00u | (man ? 0x200u | (man >> 13) : 0u);
+  int32_t e = int32_t(exp) - 127 + 15;
+  if (e >= 31) return sign | 0x7c00u;
+  if (e <= 0) {
+    if (e < -10) return sign;
+    man |= 0x800000u;
+    uint32_t shift = uint32_t(14 - e);
+    uint32_t half = man >> shift;
+    uint32_t rem = man & ((1u << shift) - 1u);
+    uint32_t mid = 1u << (shift - 1u);
+    if (rem > mid || (rem == mid && (half & 1u))) ++half;
+    return sign | half;
+  }
+  uint32_t half = sign | (uint32_t(e) << 10) | (man >> 13);
+  uint32_t rem = man & 0x1fffu;
+  if (rem > 0x1000u || (rem == 0x1000u && (half & 1u))) ++half;
+  return half;
+}
+inline float half2f(uint32_t h) {
+  uint32_t sign = (h & 0x8000u) << 16;
+  uint32_t exp = (h >> 10) & 0x1fu;
+  uint32_t man = h & 0x3ffu;
+  uint32_t bits;
+  if (exp == 0) {
+    if (man == 0) {
+      bits = sign;
+    } else {
+      int e = -1;
+      do {
+        ++e;
+        man <<= 1;
+      } while ((man & 0x400u) == 0);
+      bits = sign | (uint32_t(127 - 15 - e) << 23) | ((man & 0x3ffu) << 13);
+    }
+  } else if (exp == 31) {
+    bits = sign | 0x7f800000u | (man << 13);
+  } else {
+    bits = sign | ((exp - 15 + 127) << 23) | (man << 13);
+  }
+  return __builtin_bit_cast(float, bits);
+}
+}  // namespace sem
 
 // Data movement
 inline uint32_t Mov(uint32_t a) { return a; }
@@ -37,38 +125,38 @@ inline uint32_t FSub(uint32_t a, uint32_t b) { return U(F(a) - F(b)); }
 inline uint32_t FMul(uint32_t a, uint32_t b) { return U(F(a) * F(b)); }
 inline uint32_t FDiv(uint32_t a, uint32_t b) { return U(F(a) / F(b)); }
 inline uint32_t FNeg(uint32_t a) { return U(-F(a)); }
-inline uint32_t FAbs(uint32_t a) { return U(std::fabs(F(a))); }
+inline uint32_t FAbs(uint32_t a) { return U(__builtin_fabsf(F(a))); }
 inline uint32_t FSign(uint32_t a) { return U(sem::f_sign(F(a))); }
-inline uint32_t FFloor(uint32_t a) { return U(std::floor(F(a))); }
-inline uint32_t FCeil(uint32_t a) { return U(std::ceil(F(a))); }
+inline uint32_t FFloor(uint32_t a) { return U(__builtin_floorf(F(a))); }
+inline uint32_t FCeil(uint32_t a) { return U(__builtin_ceilf(F(a))); }
 inline uint32_t FFract(uint32_t a) { return U(sem::f_fract(F(a))); }
-inline uint32_t FTrunc(uint32_t a) { return U(std::trunc(F(a))); }
+inline uint32_t FTrunc(uint32_t a) { return U(__builtin_truncf(F(a))); }
 inline uint32_t FRound(uint32_t a) { return U(sem::f_round(F(a))); }
 inline uint32_t FRoundEven(uint32_t a) { return U(sem::f_round_even(F(a))); }
 inline uint32_t FMin(uint32_t a, uint32_t b) { return U(sem::f_min(F(a), F(b))); }
 inline uint32_t FMax(uint32_t a, uint32_t b) { return U(sem::f_max(F(a), F(b))); }
-inline uint32_t FSqrt(uint32_t a) { return U(std::sqrt(F(a))); }
+inline uint32_t FSqrt(uint32_t a) { return U(__builtin_sqrtf(F(a))); }
 inline uint32_t FInvSqrt(uint32_t a) { return U(sem::f_invsqrt(F(a))); }
-inline uint32_t FExp(uint32_t a) { return U(std::exp(F(a))); }
-inline uint32_t FExp2(uint32_t a) { return U(std::exp2(F(a))); }
-inline uint32_t FLog(uint32_t a) { return U(std::log(F(a))); }
-inline uint32_t FLog2(uint32_t a) { return U(std::log2(F(a))); }
-inline uint32_t FPow(uint32_t a, uint32_t b) { return U(std::pow(F(a), F(b))); }
-inline uint32_t FSin(uint32_t a) { return U(std::sin(F(a))); }
-inline uint32_t FCos(uint32_t a) { return U(std::cos(F(a))); }
-inline uint32_t FTan(uint32_t a) { return U(std::tan(F(a))); }
-inline uint32_t FAsin(uint32_t a) { return U(std::asin(F(a))); }
-inline uint32_t FAcos(uint32_t a) { return U(std::acos(F(a))); }
-inline uint32_t FAtan(uint32_t a) { return U(std::atan(F(a))); }
-inline uint32_t FAtan2(uint32_t y, uint32_t x) { return U(std::atan2(F(y), F(x))); }
-inline uint32_t FSinh(uint32_t a) { return U(std::sinh(F(a))); }
-inline uint32_t FCosh(uint32_t a) { return U(std::cosh(F(a))); }
-inline uint32_t FTanh(uint32_t a) { return U(std::tanh(F(a))); }
-inline uint32_t FAsinh(uint32_t a) { return U(std::asinh(F(a))); }
-inline uint32_t FAcosh(uint32_t a) { return U(std::acosh(F(a))); }
-inline uint32_t FAtanh(uint32_t a) { return U(std::atanh(F(a))); }
-inline uint32_t FIsNan(uint32_t a) { return B(std::isnan(F(a))); }
-inline uint32_t FIsInf(uint32_t a) { return B(std::isinf(F(a))); }
+inline uint32_t FExp(uint32_t a) { return U(__builtin_expf(F(a))); }
+inline uint32_t FExp2(uint32_t a) { return U(__builtin_exp2f(F(a))); }
+inline uint32_t FLog(uint32_t a) { return U(__builtin_logf(F(a))); }
+inline uint32_t FLog2(uint32_t a) { return U(__builtin_log2f(F(a))); }
+inline uint32_t FPow(uint32_t a, uint32_t b) { return U(__builtin_powf(F(a), F(b))); }
+inline uint32_t FSin(uint32_t a) { return U(__builtin_sinf(F(a))); }
+inline uint32_t FCos(uint32_t a) { return U(__builtin_cosf(F(a))); }
+inline uint32_t FTan(uint32_t a) { return U(__builtin_tanf(F(a))); }
+inline uint32_t FAsin(uint32_t a) { return U(__builtin_asinf(F(a))); }
+inline uint32_t FAcos(uint32_t a) { return U(__builtin_acosf(F(a))); }
+inline uint32_t FAtan(uint32_t a) { return U(__builtin_atanf(F(a))); }
+inline uint32_t FAtan2(uint32_t y, uint32_t x) { return U(__builtin_atan2f(F(y), F(x))); }
+inline uint32_t FSinh(uint32_t a) { return U(__builtin_sinhf(F(a))); }
+inline uint32_t FCosh(uint32_t a) { return U(__builtin_coshf(F(a))); }
+inline uint32_t FTanh(uint32_t a) { return U(__builtin_tanhf(F(a))); }
+inline uint32_t FAsinh(uint32_t a) { return U(__builtin_asinhf(F(a))); }
+inline uint32_t FAcosh(uint32_t a) { return U(__builtin_acoshf(F(a))); }
+inline uint32_t FAtanh(uint32_t a) { return U(__builtin_atanhf(F(a))); }
+inline uint32_t FIsNan(uint32_t a) { return B(__builtin_isnan(F(a))); }
+inline uint32_t FIsInf(uint32_t a) { return B(__builtin_isinf(F(a))); }
 inline uint32_t FLt(uint32_t a, uint32_t b) { return B(F(a) < F(b)); }
 inline uint32_t FLe(uint32_t a, uint32_t b) { return B(F(a) <= F(b)); }
 inline uint32_t FGt(uint32_t a, uint32_t b) { return B(F(a) > F(b)); }
