@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 PRESET ?= release
 
-.PHONY: all bootstrap configure build demo test sanitize bench texture-conformance clean
+.PHONY: all bootstrap configure build demo test sanitize bench texture-conformance differential clean
 
 all: build
 
@@ -39,6 +39,13 @@ bench: build
 # (docs/texture-conformance.md).
 texture-conformance: build
 	./$(BUILD)/fragcheck test --results $(BUILD)/texture-conformance.md conformance/cases/texture/*.json
+
+# Every dEQP and piglit case on the interpreter and on the cpp engine (compiled C++ kernels):
+# the outcomes must be the same case by case (docs/codegen.md). Cold, this compiles ~8800
+# programs (about 0.2 s each); the objects are cached in $(BUILD)/codegen-cache.
+differential: build
+	FRAGCHECK_CACHE_DIR=$(CURDIR)/$(BUILD)/codegen-cache tests/conformance/run_differential.sh \
+	  ./$(BUILD)/fragcheck ../shared all tests/conformance/expected full
 
 clean:
 	rm -rf build build-asan

@@ -247,7 +247,8 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
       // The source stays for inspection.
       return fail("the host compiler failed (source kept in " + src + "):\n" + tail(messages, 4000));
     }
-    std::remove(src.c_str());
+    // The source stays next to its object (<hash>.cpp) for reading what ran.
+    std::rename(src.c_str(), (out.path.substr(0, out.path.size() - 3) + ".cpp").c_str());
     if (std::rename(obj.c_str(), out.path.c_str()) != 0) {
       std::remove(obj.c_str());
       return fail("cannot move the object into the cache: " + std::string(std::strerror(errno)));

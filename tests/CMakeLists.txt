@@ -29,3 +29,13 @@ add_test(NAME texture_conformance
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run_texture_set.sh $<TARGET_FILE:fragcheck>
           ${CMAKE_SOURCE_DIR}/conformance/cases/texture ${CMAKE_BINARY_DIR}/texture-conformance.md)
 set_tests_properties(texture_conformance PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance TIMEOUT 300)
+
+# The cpp engine (compiled C++ kernels, docs/codegen.md) against the interpreter: every case of a
+# fixed subset of each external suite must get the same outcome on both and meet the same
+# expected-failure list. `make differential` runs every file (compiling ~8800 programs cold
+# takes far longer than `make test` may). Objects are cached in the build directory.
+add_test(NAME differential_cpp
+  COMMAND ${CMAKE_COMMAND} -E env FRAGCHECK_CACHE_DIR=${CMAKE_BINARY_DIR}/codegen-cache
+          ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run_differential.sh $<TARGET_FILE:fragcheck>
+          ${CMAKE_SOURCE_DIR}/../shared all ${CMAKE_CURRENT_SOURCE_DIR}/conformance/expected subset)
+set_tests_properties(differential_cpp PROPERTIES SKIP_RETURN_CODE 77 LABELS "conformance;differential" TIMEOUT 1500)
