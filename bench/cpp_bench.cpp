@@ -2,6 +2,9 @@
 // bench/ shaders, one thread, next to interp_bench.cpp's interpreter rows in the same run.
 // The kernels are built (or found in the cache) before timing starts. Counter "Mpix/s".
 #include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include "bench/bench_scene.h"
 #include "codegen/cpp_engine.h"
@@ -61,8 +64,33 @@ void run_cpp(benchmark::State& state, const char* fs_name) {
       benchmark::Counter(double(state.iterations()) * 1024 * 1024 / 1e6, benchmark::Counter::kIsRate);
 }
 
+/// Cold compile latency of a program: emit, host compiler, load, each time into a fresh cache.
+void compile_cold(benchmark::State& state, const char* fs_name) {
+  frontend::BuildResult b = frontend::build_program({bench::read_bench_file("quad.vert"), "quad.vert"},
+                                                    {bench::read_bench_file(fs_name), fs_name},
+                                                    frontend::CompileOptions{});
+  if (!b.ok()) {
+    state.SkipWithError(format_diagnostics(b.diagnostics).c_str());
+    return;
+  }
+  interp::Program prog(std::move(b.vertex), std::move(b.fragment));
+  std::string dir = (std::filesystem::temp_directory_path() / ("fragcheck-bench-cold-" + std::to_string(getpid()))).string();
+  int n = 0;
+  for (auto _ : state) {
+    codegen::CppKernelProvider p(codegen::HostCompilerOptions{"", dir + "/" + std::to_string(n++), 120});
+    interp::StageKernels k;
+    std::string why;
+    if (!p.kernels_for(prog, &k, &why)) {
+      state.SkipWithError(why.c_str());
+      break;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(compile_cold, cpp_compile_cold_phong, "phong.frag")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK_CAPTURE(run_cpp, cpp_flat_1thread, "flat.frag")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run_cpp, cpp_phong_1thread, "phong.frag")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run_cpp, cpp_phong_tex_1thread, "phong_tex.frag")->Unit(benchmark::kMillisecond)->UseRealTime();

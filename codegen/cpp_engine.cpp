@@ -28,6 +28,8 @@ bool CppKernelProvider::kernels_for(const interp::Program& program, interp::Stag
     stats_.emit_ms += emit_ms;
     if (obj.ok) (obj.cached ? stats_.cached : stats_.cold)++;
     stats_.compile_ms += obj.compile_ms;
+    stats_.load_ms += obj.load_ms;
+    stats_.total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   if (!obj.ok) {
     *error = obj.error;

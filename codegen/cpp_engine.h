@@ -16,6 +16,8 @@ struct CppEngineStats {
   uint64_t programs = 0, cold = 0, cached = 0;
   double compile_ms = 0;  // host compiler wall time, cold builds
   double emit_ms = 0;     // IR -> C++ source
+  double load_ms = 0;     // dlopen of objects found on disk or just built
+  double total_ms = 0;    // everything kernels_for did: emit, hash, compile or find, load, dlsym
 };
 
 class CppKernelProvider : public interp::KernelProvider {

@@ -113,6 +113,25 @@ ChildResult run_child(const std::vector<std::string>& argv, const std::string& o
   }
 }
 
+/// The compiler program's path on $PATH (or as given) and its size and mtime, which stand in
+/// for its version across processes: running `--version` costs ~10 ms per process.
+std::string program_identity(const std::string& program) {
+  std::string path = program;
+  if (program.find('/') == std::string::npos) {
+    const char* env = std::getenv("PATH");
+    std::istringstream dirs(env ? env : "");
+    for (std::string d; std::getline(dirs, d, ':');)
+      if (!d.empty() && access((d + "/" + program).c_str(), X_OK) == 0) {
+        path = d + "/" + program;
+        break;
+      }
+  }
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) return "";
+  return path + " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
+         std::to_string(st.st_mtim.tv_nsec);
+}
+
 std::string tail(const std::string& s, size_t max) { return s.size() <= max ? s : "..." + s.substr(s.size() - max); }
 
 std::mutex g_mutex;
@@ -179,7 +198,25 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
     out.error = "internal error: compiling '" + name + "' to C++: " + what;
     return out;
   };
-  std::string version = host_compiler_version(opts);
+  std::string dir = cache_directory(opts);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return fail("cannot create the cache directory " + dir + ": " + ec.message());
+  // The version line is remembered in the cache under the program's identity.
+  std::string version;
+  std::string identity = program_identity(host_compiler_command(opts)[0]);
+  char idhex[17];
+  std::snprintf(idhex, sizeof idhex, "%016llx", static_cast<unsigned long long>(fnv1a(identity)));
+  std::string version_file = dir + "/compiler-" + idhex + ".version";
+  if (!identity.empty()) version = read_file(version_file);
+  if (version.empty()) {
+    version = host_compiler_version(opts);
+    if (!version.empty() && !identity.empty()) {
+      std::string tmp = version_file + "." + std::to_string(getpid()) + "." + std::to_string(g_counter++);
+      std::ofstream(tmp, std::ios::binary) << version;
+      std::rename(tmp.c_str(), version_file.c_str());
+    }
+  }
   if (version.empty()) return fail("the host compiler '" + host_compiler_command(opts)[0] + "' does not run");
   // The key covers everything that decides the object's bits: the source, the headers it
   // includes, the command and flags, the compiler's version.
@@ -191,10 +228,6 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
   key_text += "\n" + version;
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(fnv1a(key_text)));
-  std::string dir = cache_directory(opts);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return fail("cannot create the cache directory " + dir + ": " + ec.message());
   out.path = dir + "/" + hex + ".so";
   {
     std::lock_guard<std::mutex> lock(g_mutex);

@@ -68,9 +68,10 @@ int cmd_render(const std::string& scene_path, const std::string& out, int thread
               t.fragment_ms > 0 ? px / (t.fragment_ms * 1000.0) : 0.0, write_ms);
   if (cpp) {
     codegen::CppEngineStats s = cpp->stats();
-    std::printf("engine cpp: %llu program(s), %llu cold (host compiler %.1f ms), %llu cached, emit %.2f ms\n",
+    std::printf("engine cpp: %llu program(s), %llu cold (host compiler %.1f ms), %llu cached; emit %.2f ms, load %.2f ms, "
+                "total %.1f ms\n",
                 static_cast<unsigned long long>(s.programs), static_cast<unsigned long long>(s.cold), s.compile_ms,
-                static_cast<unsigned long long>(s.cached), s.emit_ms);
+                static_cast<unsigned long long>(s.cached), s.emit_ms, s.load_ms, s.total_ms);
   }
   if (!out.empty()) std::printf("wrote %s\n", out.c_str());
   return 0;
