@@ -75,6 +75,19 @@ EngineRun run_interpreter(const Scene& scene, const PreparedScene& prepared, int
   run.detail = std::string(kernels ? "compiled C++ kernels, " : "") + "fp32, " + std::to_string(threads) + " thread(s)" + (threads == 0 ? " (one per core)" : "");
   run.setup_ms = prepared.read_ms + prepared.textures_ms;
   run.compile_ms = prepared.compile_ms;
+  if (kernels) {
+    // The host compiler's time is compile time: build (or load) the kernels before the render
+    // clock starts; the draw then finds them in this process.
+    auto tc = Clock::now();
+    interp::StageKernels k;
+    std::string why;
+    bool built = kernels->kernels_for(*prepared.program, &k, &why);
+    run.compile_ms += ms_since(tc);
+    if (!built) {
+      run.error = why;
+      return run;
+    }
+  }
   interp::Framebuffer fb;
   interp::FragmentCapture coverage;  // coverage only: cheap, and every comparison wants it
   auto t0 = Clock::now();
