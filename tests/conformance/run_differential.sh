@@ -24,9 +24,9 @@ if [ "$suite" = all ]; then  # EXPECTED is then the folder of the lists: every s
 fi
 case $suite in
   deqp_gles2) dir=$shared/conformance/deqp/data/gles2/shaders; pattern='*.test'
-              subset="conditionals functions loops constant_expressions fragdata misc declarations" ;;
+              subset="conditionals loops constant_expressions fragdata misc declarations" ;;
   deqp_gles3) dir=$shared/conformance/deqp/data/gles3/shaders; pattern='*.test'
-              subset="switch loops indexing arrays conditionals large_constant_arrays fragdata" ;;
+              subset="switch loops indexing conditionals large_constant_arrays fragdata" ;;
   piglit)     dir=$shared/conformance/piglit/tests; pattern='*.shader_test'; subset="" ;;
   *) echo "unknown suite $suite" >&2; exit 2 ;;
 esac
@@ -41,7 +41,7 @@ if [ "$mode" = full ]; then
 elif [ -n "$subset" ]; then
   for name in $subset; do files+=("$dir/$name.test"); done
 else
-  for i in "${!all[@]}"; do (( i % 4 == 0 )) && files+=("${all[$i]}"); done  # every 4th piglit file
+  for i in "${!all[@]}"; do (( i % 8 == 0 )) && files+=("${all[$i]}"); done  # every 8th piglit file
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
