@@ -23,6 +23,8 @@
 #include <sstream>
 #include <thread>
 
+#include "interp/stage_kernel.h"
+
 extern char** environ;
 
 #ifndef FRAGCHECK_HOST_CXX
@@ -290,6 +292,9 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
   }
   const auto* abi = static_cast<const int32_t*>(dlsym(out.handle, "fragcheck_kernel_abi"));
   if (!abi) return fail("the object exports no fragcheck_kernel_abi");
+  if (*abi != interp::kStageKernelAbi)
+    return fail("the object was built for kernel ABI " + std::to_string(*abi) + ", not " +
+                std::to_string(interp::kStageKernelAbi));
   std::lock_guard<std::mutex> lock(g_mutex);
   g_loaded[out.path] = out.handle;
   out.ok = true;
