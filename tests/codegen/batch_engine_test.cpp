@@ -16,6 +16,7 @@
 #include "codegen/emit_batch.h"
 #include "codegen/host_compiler.h"
 #include "frontend/frontend.h"
+#include "harness/scene.h"
 #include "interp/compiled_stage.h"
 #include "tests/support/render.h"
 
@@ -296,6 +297,40 @@ out vec4 o;
 void main() { o = vec4(v_uv, v_w, 1.0); }
 )",
               {}, vs);
+}
+
+TEST(CppEngine, ManyThreadsGiveTheSameWords) {
+  testing::DrawSpec spec;
+  spec.width = 72;
+  spec.height = 40;
+  spec.threads = 2;
+  expect_same(std::string(kHeader) + R"(
+void main() {
+  float s = 0.0;
+  for (int i = 0; i < int(gl_FragCoord.x) % 7; ++i) s += pow(v_uv.x + float(i), 1.7);
+  if (fract(gl_FragCoord.y * 0.37) > 0.6) discard;
+  o = vec4(s, dFdx(s), v_uv);
+}
+)",
+              spec);
+}
+
+TEST(CppEngine, BundledScenesRenderTheSameWords) {
+  for (const char* name : {"phong", "gouraud", "textured-sphere"}) {
+    SCOPED_TRACE(name);
+    std::string path = std::string(FRAGCHECK_SOURCE_DIR) + "/examples/" + name + "/scene.json";
+    harness::Scene scene;
+    Diagnostics diags;
+    ASSERT_TRUE(harness::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
+    interp::Framebuffer a, b;
+    harness::StageTimes t;
+    ASSERT_TRUE(harness::render_scene(scene, 1, &a, &t, &diags)) << format_diagnostics(diags);
+    ASSERT_TRUE(harness::render_scene(scene, 1, &b, &t, &diags, &provider())) << format_diagnostics(diags);
+    ASSERT_EQ(a.color.size(), b.color.size());
+    for (size_t k = 0; k < a.color.size(); ++k)
+      EXPECT_EQ(0, std::memcmp(a.color[k].data(), b.color[k].data(), a.color[k].size() * sizeof(float)));
+    EXPECT_EQ(0, std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)));
+  }
 }
 
 TEST(CppEngine, EmittedSourceNamesTheShaderLines) {
