@@ -75,7 +75,7 @@ void compile_cold(benchmark::State& state, const char* fs_name) {
   }
   interp::Program prog(std::move(b.vertex), std::move(b.fragment));
   std::string dir = (std::filesystem::temp_directory_path() / ("fragcheck-bench-cold-" + std::to_string(getpid()))).string();
-  int n = 0;
+  static int n = 0;  // a new cache directory every iteration of every repetition: always cold
   for (auto _ : state) {
     codegen::CppKernelProvider p(codegen::HostCompilerOptions{"", dir + "/" + std::to_string(n++), 120});
     interp::StageKernels k;

@@ -166,7 +166,7 @@ class Emitter {
   std::string run(const std::string& symbol) {
     o_ << "// " << ir::stage_name(m_.stage) << " stage of " << (m_.files.empty() ? "<shader>" : m_.files[0])
        << ": " << c_.slot_count << " slots\n";
-    o_ << "extern \"C\" int32_t " << symbol << "(fc::KernelContext* ctx) {\n";
+    o_ << "extern \"C\" FC_KERNEL_CLONES int32_t " << symbol << "(fc::KernelContext* ctx) {\n";
     o_ << "  uint32_t* __restrict F = ctx->file;\n";
     o_ << "  const uint64_t batch = ctx->active;\n";
     o_ << "  uint64_t exec = batch, killed = 0, executed = 0;\n";

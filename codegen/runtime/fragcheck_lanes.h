@@ -14,6 +14,15 @@
 
 #include "interp/stage_kernel.h"
 
+// As interp/kernel_clones.h does for the interpreter's loops: an AVX2 copy of each kernel,
+// chosen at load time where the CPU has it. The same IEEE operations run on wider registers
+// (-ffp-contract=off forbids FMA contraction), so results do not change.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define FC_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define FC_KERNEL_CLONES
+#endif
+
 namespace fc {
 
 using fragcheck::interp::KernelContext;

@@ -340,7 +340,7 @@ TEST(CppEngine, EmittedSourceNamesTheShaderLines) {
   interp::CompiledStage c = interp::compile_stage(r.module);
   std::string src = codegen::emit_batch_kernel(c, "k");
   EXPECT_NE(src.find("// lines.frag:7"), std::string::npos) << src;
-  EXPECT_NE(src.find("extern \"C\" int32_t k(fc::KernelContext* ctx)"), std::string::npos);
+  EXPECT_NE(src.find("extern \"C\" FC_KERNEL_CLONES int32_t k(fc::KernelContext* ctx)"), std::string::npos);
 }
 
 // ---- host compiler --------------------------------------------------------------------------
