@@ -19,7 +19,13 @@ bool CppKernelProvider::kernels_for(const interp::Program& program, interp::Stag
       return false;
     }
   auto t0 = std::chrono::steady_clock::now();
-  std::string source = emit_program_source(program.compiled_vertex(), program.compiled_fragment());
+  std::string source;
+  try {
+    source = emit_program_source(program.compiled_vertex(), program.compiled_fragment());
+  } catch (const std::exception& e) {  // an emitter check: reported as this draw's error
+    *error = "internal error: cannot emit C++ for '" + name + "': " + e.what();
+    return false;
+  }
   double emit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   LoadedObject obj = compile_and_load(source, name, opts_);
   {
