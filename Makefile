@@ -28,7 +28,7 @@ test: build
 # Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer.
 sanitize: bootstrap
 	@cmake --preset asan >/dev/null
-	@cmake --build --preset asan -j $(JOBS) --target fragcheck_tests
+	@cmake --build --preset asan -j $(JOBS) --target fragcheck_tests lighting_unit_test
 	ctest --preset asan -j $(JOBS) -L unit
 
 bench: build
