@@ -6,81 +6,28 @@
 
 #include <filesystem>
 
-#include "bench/bench_scene.h"
+#include "bench/bench_draw.h"
 #include "codegen/cpp_engine.h"
-#include "frontend/frontend.h"
-#include "interp/program.h"
-#include "interp/renderer.h"
-#include "interp/uniforms.h"
 
 namespace {
 
 using namespace fragcheck;
 
 void run_cpp(benchmark::State& state, const char* fs_name) {
-  frontend::BuildResult b = frontend::build_program({bench::read_bench_file("quad.vert"), "quad.vert"},
-                                                    {bench::read_bench_file(fs_name), fs_name},
-                                                    frontend::CompileOptions{});
-  if (!b.ok()) {
-    state.SkipWithError(format_diagnostics(b.diagnostics).c_str());
-    return;
-  }
-  interp::Program prog(std::move(b.vertex), std::move(b.fragment));
-  interp::UniformStore u(prog);
-  for (const bench::BenchUniform& x : bench::bench_uniforms()) u.set(x.name, x.values);
-  std::vector<uint8_t> texels = bench::bench_texels();
-  interp::Texture tex = interp::Texture::from_unorm8(256, 256, 4, texels.data());
-  tex.sampler.min_filter = interp::Filter::kLinear;
-  if (bench::bench_mipmapped(fs_name)) {
-    for (const interp::MipImage8& m : interp::generate_mipmaps(texels.data(), 256, 256))
-      tex.add_level_unorm8(m.width, m.height, m.rgba8.data());
-    tex.sampler.min_filter = interp::Filter::kLinearMipmapLinear;
-  }
-  tex.sampler.mag_filter = interp::Filter::kLinear;
-  interp::DrawCall call;
-  call.uniforms = &u;
-  call.textures[0] = &tex;
-  call.attribs = bench::bench_attributes();
-  call.indices = bench::bench_indices();
-  call.count = 6;
-  interp::Framebuffer fb(1024, 1024);
-  interp::RenderState rs;
-  rs.threads = 1;
-  rs.kernels = &codegen::cpp_engine();
-  interp::DrawResult warm = interp::draw(prog, call, rs, fb);  // compile or load outside the timing
-  if (!warm.ok) {
-    state.SkipWithError(format_diagnostics(warm.diagnostics).c_str());
-    return;
-  }
-  for (auto _ : state) {
-    interp::DrawResult r = interp::draw(prog, call, rs, fb);
-    if (!r.ok) {
-      state.SkipWithError(format_diagnostics(r.diagnostics).c_str());
-      return;
-    }
-    benchmark::DoNotOptimize(fb.color[0].data());
-  }
-  state.counters["Mpix/s"] =
-      benchmark::Counter(double(state.iterations()) * 1024 * 1024 / 1e6, benchmark::Counter::kIsRate);
+  bench::time_draws(state, fs_name, 1, &codegen::cpp_engine());
 }
 
 /// Cold compile latency of a program: emit, host compiler, load, each time into a fresh cache.
 void compile_cold(benchmark::State& state, const char* fs_name) {
-  frontend::BuildResult b = frontend::build_program({bench::read_bench_file("quad.vert"), "quad.vert"},
-                                                    {bench::read_bench_file(fs_name), fs_name},
-                                                    frontend::CompileOptions{});
-  if (!b.ok()) {
-    state.SkipWithError(format_diagnostics(b.diagnostics).c_str());
-    return;
-  }
-  interp::Program prog(std::move(b.vertex), std::move(b.fragment));
+  std::optional<interp::Program> prog = bench::bench_program(state, fs_name);
+  if (!prog) return;
   std::string dir = (std::filesystem::temp_directory_path() / ("fragcheck-bench-cold-" + std::to_string(getpid()))).string();
   static int n = 0;  // a new cache directory every iteration of every repetition: always cold
   for (auto _ : state) {
     codegen::CppKernelProvider p(codegen::HostCompilerOptions{"", dir + "/" + std::to_string(n++), 120});
     interp::StageKernels k;
     std::string why;
-    if (!p.kernels_for(prog, &k, &why)) {
+    if (!p.kernels_for(*prog, &k, &why)) {
       state.SkipWithError(why.c_str());
       break;
     }
