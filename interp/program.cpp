@@ -31,8 +31,33 @@ Program::Program(ir::Module vertex, ir::Module fragment)
 }
 
 Program::~Program() = default;
-Program::Program(Program&& o) noexcept = default;
-Program& Program::operator=(Program&& o) noexcept = default;
+// The compiled stages point at their modules, which move with the Program: re-point them
+// (a defaulted move left them at the moved-from object's modules).
+Program::Program(Program&& o) noexcept
+    : vertex_(std::move(o.vertex_)),
+      fragment_(std::move(o.fragment_)),
+      cvertex_(std::move(o.cvertex_)),
+      cfragment_(std::move(o.cfragment_)),
+      uniforms_(std::move(o.uniforms_)),
+      draw_buffers_(o.draw_buffers_) {
+  repoint_compiled_stages();
+}
+
+Program& Program::operator=(Program&& o) noexcept {
+  vertex_ = std::move(o.vertex_);
+  fragment_ = std::move(o.fragment_);
+  cvertex_ = std::move(o.cvertex_);
+  cfragment_ = std::move(o.cfragment_);
+  uniforms_ = std::move(o.uniforms_);
+  draw_buffers_ = o.draw_buffers_;
+  repoint_compiled_stages();
+  return *this;
+}
+
+void Program::repoint_compiled_stages() {
+  if (cvertex_) cvertex_->module = &vertex_;
+  if (cfragment_) cfragment_->module = &fragment_;
+}
 
 const ProgramUniform* Program::find_uniform(const std::string& name) const {
   for (const auto& u : uniforms_)

@@ -36,6 +36,8 @@ class Program {
   int draw_buffer_count() const { return draw_buffers_; }
 
  private:
+  void repoint_compiled_stages();
+
   ir::Module vertex_, fragment_;
   std::unique_ptr<CompiledStage> cvertex_, cfragment_;
   std::vector<ProgramUniform> uniforms_;
