@@ -248,27 +248,44 @@ class Emitter {
     }
     indent(d);
     o_ << "{  // " << where(first.loc) << "\n";
-    if (any_masked) {
+    if (!any_masked) {
+      lane_loop(mb, cb, begin, end, false, d + 1);
+    } else {
+      // Masked slot writes blend with the old value; when every lane is written (no divergent
+      // control flow around the region, the common case) a second copy of the loop stores
+      // directly, with no loads of the old values and no mask words.
       indent(d + 1);
+      o_ << "if (fc::write_mask(exec, batch) == ~0ull) {\n";
+      lane_loop(mb, cb, begin, end, false, d + 2);
+      indent(d + 1);
+      o_ << "} else {\n";
+      indent(d + 2);
       o_ << "alignas(64) uint32_t wm[64];\n";
-      indent(d + 1);
+      indent(d + 2);
       o_ << "fc::expand_mask(fc::write_mask(exec, batch), wm);\n";
+      lane_loop(mb, cb, begin, end, true, d + 2);
+      indent(d + 1);
+      o_ << "}\n";
     }
-    indent(d + 1);
+    indent(d);
+    o_ << "}\n";
+  }
+
+  /// One lane loop over instructions [begin, end); `blend`: masked slots keep the lanes off `wm`.
+  void lane_loop(const ir::Block& mb, const ir::Block& cb, size_t begin, size_t end, bool blend, int d) {
+    indent(d);
     o_ << "for (int l = 0; l < 64; ++l) {\n";
-    uint32_t last_line = first.loc.line;
+    uint32_t last_line = std::get<ir::Inst>(cb[begin].node).loc.line;
     for (size_t k = begin; k < end; ++k) {
       const auto& mi = std::get<ir::Inst>(mb[k].node);
       const auto& ci = std::get<ir::Inst>(cb[k].node);
       if (ci.loc.line != last_line) {
-        indent(d + 2);
+        indent(d + 1);
         o_ << "// " << where(ci.loc) << "\n";
         last_line = ci.loc.line;
       }
-      lane_inst(mi, ci, d + 2);
+      lane_inst(mi, ci, blend, d + 1);
     }
-    indent(d + 1);
-    o_ << "}\n";
     indent(d);
     o_ << "}\n";
   }
@@ -278,7 +295,7 @@ class Emitter {
                  "indexed range outside the slot file");
   }
 
-  void lane_inst(const ir::Inst& mi, const ir::Inst& ci, int d) {
+  void lane_inst(const ir::Inst& mi, const ir::Inst& ci, bool blend, int d) {
     const int n = ir::op_info(ci.op).operand_count;
     for (int k = 0; k < n; ++k)
       if (ci.op != Op::kStoreIdx || k < 2 || ci.src[2] != ir::kNoReg)
@@ -306,7 +323,7 @@ class Emitter {
     }
     if (local_[mi.dst]) {
       o_ << "const uint32_t r" << mi.dst << " = " << value << ";\n";
-    } else if (c_.masked[ci.dst]) {
+    } else if (blend && c_.masked[ci.dst]) {
       o_ << "{ const uint32_t v = " << value << "; " << slot_lane(ci.dst) << " = (v & wm[l]) | (" << slot_lane(ci.dst)
          << " & ~wm[l]); }\n";
     } else {

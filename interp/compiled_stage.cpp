@@ -7,6 +7,9 @@
 #include "interp/compiled_stage.h"
 
 #include <algorithm>
+#include <variant>
+
+#include "ir/op.h"
 
 namespace fragcheck::interp {
 
@@ -137,6 +140,52 @@ void mark(const ir::Module& m, const ir::Block& b, Marks& k) {
   }
 }
 
+/// Zeroing a variable slot per batch is wasted when the body's straight-line start writes
+/// it before anything reads it: there every lane is active (exec == batch), so the write
+/// reaches all 64 lanes and no zero survives. The walk stops at the first statement that is
+/// not a plain instruction (control flow, jumps, texture lookups), where masks may narrow.
+struct FirstWrites {
+  const CompiledStage& c;
+  std::vector<uint8_t> written, read_first;
+
+  explicit FirstWrites(const CompiledStage& stage)
+      : c(stage), written(stage.slot_count, 0), read_first(stage.slot_count, 0) {}
+
+  void read(uint32_t s) {
+    if (s < written.size() && !written[s]) read_first[s] = 1;
+  }
+  void read_range(int32_t first, int32_t count) {
+    for (int32_t k = 0; k < count; ++k) read(uint32_t(first + k));
+  }
+  // Returns false where the walk must stop.
+  bool block(const ir::Block& b) {
+    for (const ir::Stmt& st : b) {
+      if (const auto* scope = std::get_if<ir::ScopeStmt>(&st.node)) {
+        block(scope->body);
+        return false;  // a return inside the scope may have narrowed exec after it
+      }
+      const auto* i = std::get_if<ir::Inst>(&st.node);
+      if (!i || i->op == ir::Op::kSample) return false;
+      const int n = ir::op_info(i->op).operand_count;
+      for (int k = 0; k < n; ++k)
+        if (i->src[size_t(k)] != ir::kNoReg) read(i->src[size_t(k)]);
+      if (i->op == ir::Op::kLoadIdx || i->op == ir::Op::kStoreIdx) {
+        // an indexed store writes one element of some lanes: the range counts as read
+        read_range(i->imm, i->imm2);
+        continue;
+      }
+      if (i->dst != ir::kNoReg && i->dst < written.size()) written[i->dst] = 1;
+    }
+    return true;
+  }
+};
+
+void drop_zeroing_of_slots_written_first(CompiledStage& c) {
+  FirstWrites w(c);
+  w.block(c.body);
+  std::erase_if(c.zeroed, [&](uint32_t s) { return s < w.written.size() && w.written[s] && !w.read_first[s]; });
+}
+
 }  // namespace
 
 CompiledStage compile_stage(const ir::Module& m) {
@@ -242,6 +291,7 @@ CompiledStage compile_stage(const ir::Module& m) {
   c.tex_ops = m.tex_ops;
   Remapper rm{c.slot_of};
   for (ir::TexOp& t : c.tex_ops) ir::for_each_tex_operand(t, [&](Reg& r) { rm.reg(r); });
+  drop_zeroing_of_slots_written_first(c);
   return c;
 }
 

@@ -12,6 +12,10 @@
 #include <mutex>
 #include <thread>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 #include "interp/executor.h"
 #include "interp/kernel_clones.h"
 #include "interp/policy.h"
@@ -223,7 +227,8 @@ void edge_steps(const Tri& tri, const int* lane_x, const int* lane_y, EdgeSteps*
 }
 
 /// Coverage of one 8x8 tile by `tri` (GL top-left rule at pixel centres, depth clipping) and
-/// the screen-space barycentrics and window z of all 64 lanes. Edge functions are exact
+/// the screen-space barycentrics and window z of all 64 lanes (left unset when no lane is
+/// covered). Edge functions are exact
 /// integers in 24.8 fixed point, summed in double, which holds them exactly, so the loop
 /// vectorizes without changing a bit.
 FRAGCHECK_KERNEL_CLONES uint64_t cover_tile(const Tri& tri, const EdgeSteps& es, int tx, int ty,
@@ -236,6 +241,14 @@ FRAGCHECK_KERNEL_CLONES uint64_t cover_tile(const Tri& tri, const EdgeSteps& es,
     base[e] = double(es.edx[e] * (oy - tri.y[i0]) - es.edy[e] * (ox - tri.x[i0]));
   }
   int x0 = tx * 8, y0 = ty * 8;
+  // A tile whose four corner pixels are all strictly outside one edge has no pixel inside it
+  // (the edge function is linear over the tile): most tiles of a triangle's bounding box that
+  // are not covered leave here, before any per-lane work.
+  for (int e = 0; e < 3; ++e) {
+    bool outside = true;
+    for (int c = 0; c < 4; ++c) outside = outside && base[e] + es.step[e][es.corner_lane[c]] < 0.0;
+    if (outside) return 0;
+  }
   // Barycentrics and window z of every lane: plain double/float loops that vectorize.
   for (int e = 0; e < 3; ++e)
     for (int l = 0; l < kLanes; ++l) b[e][l] = float((base[e] + es.step[e][l]) * tri.inv_area);
@@ -285,6 +298,30 @@ FRAGCHECK_KERNEL_CLONES void perspective_weights(const Tri& tri, const float (*b
     pw[1][l] = s1 * inv;
     pw[2][l] = s2 * inv;
     fw[l] = sum;
+  }
+}
+
+/// Writes one fully covered, fully live 8x8 tile of float outputs row by row: `src[k]` holds
+/// component k of the 64 lanes, `lane_of_pixel[y * 8 + x]` the lane of pixel (x, y). Four
+/// components go out as streaming stores: a row is 128 contiguous bytes that nothing reads
+/// during the draw, so fetching its cache lines first (what a plain store does) is wasted
+/// memory traffic. The caller fences once its band is done.
+FRAGCHECK_KERNEL_CLONES void write_full_tile(float* row0, size_t row_stride, const float* const* src,
+                                             uint32_t count, const uint8_t* lane_of_pixel) {
+  for (int y = 0; y < 8; ++y) {
+    float* row = row0 + size_t(y) * row_stride;
+    const uint8_t* lanes = lane_of_pixel + y * 8;
+#if defined(__SSE2__)
+    if (count == 4) {
+      for (int x = 0; x < 8; ++x) {
+        int l = lanes[x];
+        _mm_stream_ps(row + x * 4, _mm_setr_ps(src[0][l], src[1][l], src[2][l], src[3][l]));
+      }
+      continue;
+    }
+#endif
+    for (int x = 0; x < 8; ++x)
+      for (uint32_t k = 0; k < count; ++k) row[x * 4 + k] = src[k][lanes[x]];
   }
 }
 
@@ -530,6 +567,16 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     lane_x[l] = (q % 4) * 2 + (sub & 1);
     lane_y[l] = (q / 4) * 2 + (sub >> 1);
   }
+  uint8_t lane_of_pixel[kLanes];
+  for (int l = 0; l < kLanes; ++l) lane_of_pixel[lane_y[l] * 8 + lane_x[l]] = uint8_t(l);
+  // Whole tiles are written row by row when nothing between the shader and the framebuffer
+  // looks at single fragments: no depth test, no gl_FragDepth, no capture, float outputs only.
+  bool float_outputs = true;
+  for (const OutputSlot& o : outputs) {
+    for (uint32_t k = 0; k < o.count; ++k) float_outputs = float_outputs && o.type[k] == ir::ScalarType::kFloat;
+    float_outputs = float_outputs && (reinterpret_cast<uintptr_t>(fb.color[size_t(o.buffer)].data()) & 15) == 0;
+  }
+  const bool whole_tile_writes = float_outputs && !state.depth_test && frag_depth == ir::kNoReg && !call.capture;
 
   // The fragment stage's per-lane inputs, in one list: each varying slot, then gl_FragCoord
   // (x, y, z, w) and gl_FrontFacing when read. A batch of 16 quads is assembled from these
@@ -564,6 +611,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     std::vector<uint32_t> in; // input_slots.size() * kLanes
     int px[kLanes], py[kLanes];
     float fz[kLanes];
+    int tile_x = 0, tile_y = 0;  // of a whole tile shaded directly (px and py not filled)
   };
 
   auto worker = [&](int band, int tid) {
@@ -585,6 +633,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     auto steps_store = std::make_unique<EdgeSteps>();
     EdgeSteps& steps = *steps_store;
     bool failed = false;
+    std::vector<const uint32_t*> out_src(outputs.size() * 4);
 
     // Shade one batch and write its surviving fragments; a runtime error stops the band.
     // `loaded`: the inputs are already in the executor's registers (a full tile shaded directly).
@@ -623,6 +672,25 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
         return;
       }
       per_thread[size_t(tid)].batches++;
+      if (loaded && live == ~0ull && whole_tile_writes) {
+        for (const OutputSlot& o : outputs) {
+          const float* src[4];
+          for (uint32_t k = 0; k < o.count; ++k) src[k] = ex.freg(o.reg[k]);
+          write_full_tile(fb.pixel(batch.tile_x * 8, batch.tile_y * 8, o.buffer), size_t(fb.width) * 4, src,
+                          o.count, lane_of_pixel);
+        }
+        per_thread[size_t(tid)].fragments += kLanes;
+        return;
+      }
+      if (loaded) {
+        for (int l = 0; l < kLanes; ++l) {
+          batch.px[l] = batch.tile_x * 8 + lane_x[l];
+          batch.py[l] = batch.tile_y * 8 + lane_y[l];
+        }
+      }
+      // Register of each output component, looked up once per batch.
+      for (size_t oi = 0; oi < outputs.size(); ++oi)
+        for (uint32_t k = 0; k < outputs[oi].count; ++k) out_src[oi * 4 + k] = ex.reg(outputs[oi].reg[k]);
       for (int l = 0; l < lanes; ++l) {
         if (!((live >> l) & 1)) continue;
         int px = batch.px[l], py = batch.py[l];
@@ -641,10 +709,11 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
           for (const auto& [slot, index] : captured_slots)
             rec[index] = std::bit_cast<float>(batch.in[slot * kLanes + size_t(l)]);
         }
-        for (const OutputSlot& o : outputs) {
+        for (size_t oi = 0; oi < outputs.size(); ++oi) {
+          const OutputSlot& o = outputs[oi];
           float* dst = fb.pixel(px, py, o.buffer);
           for (uint32_t k = 0; k < o.count; ++k) {
-            uint32_t bits = ex.reg(o.reg[k])[l];
+            uint32_t bits = out_src[oi * 4 + k][l];
             dst[k] = o.type[k] == ir::ScalarType::kFloat ? std::bit_cast<float>(bits)
                      : o.type[k] == ir::ScalarType::kInt ? float(int32_t(bits))
                                                          : float(bits);
@@ -663,10 +732,14 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
           if (!cover) continue;
           perspective_weights(tri, b, pw, fw);
           Batch& batch = rows[size_t(ty - ty0)];
-          // A fully covered tile meeting an empty batch is a batch by itself, lane for lane what
-          // packing would build: its inputs go straight into the registers (the capture reads
-          // them from the batch, so it takes the packing path).
-          bool direct = cover == ~0ull && batch.quads == 0 && !call.capture;
+          // A fully covered tile is a batch by itself, lane for lane what packing would build:
+          // its inputs go straight into the registers (the capture reads them from the batch,
+          // so it takes the packing path).
+          bool direct = cover == ~0ull && !call.capture;
+          // Quads still waiting in the row's batch come from earlier triangles: shading them
+          // first keeps GL's primitive order and lets this tile go straight to the registers.
+          if (direct && batch.quads > 0) flush(batch, false);
+          if (failed) break;
           // Every input of the whole tile, then the covered quads move into the row's batch.
           for (size_t k = 0; k < input_slots.size(); ++k) {
             float* r = direct ? ex.freg(input_slots[k].reg) : &tile_in[k * kLanes];
@@ -697,11 +770,9 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
           }
           if (direct) {
             batch.first_key = (uint64_t(ti) << 32) | uint64_t(ty * 65536 + tx);
-            for (int l = 0; l < kLanes; ++l) {
-              batch.px[l] = tx * 8 + lane_x[l];
-              batch.py[l] = ty * 8 + lane_y[l];
-              batch.fz[l] = fz[l];
-            }
+            batch.tile_x = tx;
+            batch.tile_y = ty;
+            std::copy_n(fz, kLanes, batch.fz);
             batch.cover = ~0ull;
             batch.quads = 16;
             flush(batch, true);
@@ -725,6 +796,9 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
         }
     }
     for (Batch& r : rows) flush(r, false);
+#if defined(__SSE2__)
+    _mm_sfence();  // streaming stores (write_full_tile) are visible before the band counts as done
+#endif
   };
   pool.run(bands, threads, worker);
   for (const RenderStats& s : per_thread) {

@@ -235,7 +235,12 @@ inline uint64_t mask_of(const uint32_t* c) {
 /// Per-lane all-ones/zero words of a lane mask, so masked writes are blends the compiler can
 /// vectorize: d = (v & m) | (d & ~m) stores the old word where a lane is off.
 inline void expand_mask(uint64_t mask, uint32_t* words) {
-  for (int l = 0; l < kLanes; ++l) words[l] = 0u - uint32_t((mask >> l) & 1u);
+  // Two 32-lane halves with 32-bit shifts: a per-lane variable shift the AVX2 clone does eight
+  // lanes at a time (a 64-bit shift per lane stays scalar, and its narrow stores then stall
+  // the wide loads of the loop that reads the words).
+  const uint32_t halves[2] = {uint32_t(mask), uint32_t(mask >> 32)};
+  for (int h = 0; h < 2; ++h)
+    for (int l = 0; l < 32; ++l) words[32 * h + l] = 0u - ((halves[h] >> l) & 1u);
 }
 
 /// The lanes a masked slot write reaches (Executor::inst): every lane when the whole batch is
