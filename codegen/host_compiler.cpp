@@ -18,6 +18,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <cctype>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -193,6 +195,65 @@ std::string cache_directory(const HostCompilerOptions& opts) {
   return std::string(home && *home ? home : "/tmp") + "/.cache/fragcheck";
 }
 
+namespace {
+
+int64_t cache_limit(const HostCompilerOptions& opts) {
+  if (opts.cache_max_bytes != 0) return opts.cache_max_bytes;
+  if (const char* mb = std::getenv("FRAGCHECK_CACHE_MAX_MB"); mb && *mb) {
+    char* end = nullptr;
+    long long v = std::strtoll(mb, &end, 10);
+    if (end && *end == 0 && v >= 0) return v == 0 ? -1 : int64_t(v) * 1024 * 1024;
+  }
+  return int64_t(1024) * 1024 * 1024;
+}
+
+/// A cache entry's name: 16 hex digits and ".so" (what compile_and_load writes; anything else
+/// in the folder, a user's file or another process's temporary, is left alone).
+bool is_entry_name(const std::string& f) {
+  if (f.size() != 19 || f.compare(16, 3, ".so") != 0) return false;
+  return std::all_of(f.begin(), f.begin() + 16, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+}
+
+}  // namespace
+
+size_t prune_cache(const std::string& dir, int64_t max_bytes, const std::string& keep) {
+  namespace fs = std::filesystem;
+  if (max_bytes < 0) return 0;
+  struct Entry {
+    fs::path so, cpp;
+    fs::file_time_type used;
+    int64_t bytes;
+  };
+  std::vector<Entry> entries;
+  int64_t total = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path& p = it->path();
+    if (!is_entry_name(p.filename().string())) continue;
+    Entry e{p, fs::path(p).replace_extension(".cpp"), fs::last_write_time(p, ec), 0};
+    if (ec) continue;
+    std::error_code size_ec;
+    e.bytes = int64_t(fs::file_size(e.so, size_ec));
+    if (size_ec) continue;
+    uintmax_t cpp = fs::file_size(e.cpp, size_ec);
+    if (!size_ec) e.bytes += int64_t(cpp);
+    total += e.bytes;
+    entries.push_back(std::move(e));
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.used < b.used; });
+  size_t removed = 0;
+  for (const Entry& e : entries) {
+    if (total <= max_bytes) break;
+    if (e.so == fs::path(keep)) continue;
+    std::error_code rm;
+    fs::remove(e.so, rm);
+    fs::remove(e.cpp, rm);
+    total -= e.bytes;
+    ++removed;
+  }
+  return removed;
+}
+
 LoadedObject compile_and_load(const std::string& source, const std::string& name, const HostCompilerOptions& opts) {
   LoadedObject out;
   auto fail = [&](const std::string& what) {
@@ -250,6 +311,9 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
   struct stat st {};
   if (stat(out.path.c_str(), &st) == 0 && load()) {
     out.cached = true;
+    // A hit counts as a use: pruning removes the least recently used entries first.
+    std::error_code ec;
+    std::filesystem::last_write_time(out.path, std::filesystem::file_time_type::clock::now(), ec);
   } else {
     // Write the source and build next to the cache entry under unique names, then rename:
     // concurrent fragcheck processes never see a half-written object.
@@ -289,6 +353,7 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
       return fail("cannot move the object into the cache: " + std::string(std::strerror(errno)));
     }
     if (!load()) return fail(std::string("dlopen: ") + dlerror());
+    prune_cache(dir, cache_limit(opts), out.path);
   }
   const auto* abi = static_cast<const int32_t*>(dlsym(out.handle, "fragcheck_kernel_abi"));
   if (!abi) return fail("the object exports no fragcheck_kernel_abi");

@@ -13,6 +13,10 @@ struct HostCompilerOptions {
   std::string compiler;    // empty: $CXX, else the compiler CMake built fragcheck with
   std::string cache_dir;   // empty: $FRAGCHECK_CACHE_DIR, else ${XDG_CACHE_HOME:-~/.cache}/fragcheck
   double timeout_s = 120;  // per compile
+  /// Size the cache is kept under: after each new object, the least recently used entries go
+  /// until it is back under. 0: $FRAGCHECK_CACHE_MAX_MB megabytes, else 1024 MB; a negative
+  /// value (or FRAGCHECK_CACHE_MAX_MB=0) keeps everything.
+  int64_t cache_max_bytes = 0;
 };
 
 /// A loaded shared object; `handle` is dlopen's.
@@ -34,6 +38,11 @@ std::vector<std::string> host_compile_flags();
 /// The first line of `<compiler> --version` (part of the cache key); empty if it cannot run.
 std::string host_compiler_version(const HostCompilerOptions& opts);
 std::string cache_directory(const HostCompilerOptions& opts);
+/// Removes least recently used cache entries (<hash>.so with its <hash>.cpp) until the ones
+/// left take at most `max_bytes`; `keep` (the entry just built) is never removed. Entries a
+/// process has loaded stay valid for it (unlinking does not unmap), and one that another
+/// process was about to load is rebuilt by that process. Returns the number removed.
+size_t prune_cache(const std::string& dir, int64_t max_bytes, const std::string& keep);
 
 /// Compiles `source` (or finds it in the cache) and loads it. `name` names the shader in
 /// error messages.

@@ -131,6 +131,9 @@ class Lowerer {
   void set_loc(const glslang::TSourceLoc& loc);
   [[noreturn]] void unsupported(const std::string& what, const glslang::TSourceLoc& loc);
   [[noreturn]] void fail(const std::string& what, const glslang::TSourceLoc& loc);
+  /// A diagnostic in this shader at `loc`, or at the statement being lowered when glslang
+  /// gave no location.
+  Diagnostic diagnostic_at(const std::string& msg, const glslang::TSourceLoc& loc) const;
   ir::Reg emit(ir::Op op, ir::ScalarType t, ir::Precision p, ir::Reg a, ir::Reg c2 = ir::kNoReg,
                ir::Reg c3 = ir::kNoReg) {
     ir::Reg r = builder_.emit(op, t, p, a, c2, c3);

@@ -60,15 +60,17 @@ void Lowerer::check_limits(const glslang::TSourceLoc& loc) {
   fail("shader is too large: it needs more than " + what + " after inlining" + chain, loc);
 }
 
+Diagnostic Lowerer::diagnostic_at(const std::string& msg, const glslang::TSourceLoc& loc) const {
+  Diagnostic d;
+  d.file = file_name_;
+  d.line = loc.line > 0 ? loc.line : int(builder_.loc().line);
+  d.column = loc.line > 0 ? loc.column : int(builder_.loc().column);
+  d.message = msg;
+  return d;
+}
+
 bool Lowerer::run(Diagnostics& diags) {
-  auto report = [&](const std::string& msg, const glslang::TSourceLoc& loc) {
-    Diagnostic d;
-    d.file = file_name_;
-    d.line = loc.line > 0 ? loc.line : int(builder_.loc().line);
-    d.column = loc.line > 0 ? loc.column : int(builder_.loc().column);
-    d.message = msg;
-    diags.push_back(d);
-  };
+  auto report = [&](const std::string& msg, const glslang::TSourceLoc& loc) { diags.push_back(diagnostic_at(msg, loc)); };
   try {
     m_.files.push_back(file_name_);
     TIntermNode* root = intermediate_.getTreeRoot();

@@ -80,12 +80,7 @@ void zero_derivatives(ir::Block& b, ir::Builder& builder, bool& discards) {
 
 bool Lowerer::run_function(const std::string& mangled, FunctionModule& out, Diagnostics& diags) {
   auto report = [&](const std::string& msg, const glslang::TSourceLoc& loc) {
-    Diagnostic d;
-    d.file = file_name_;
-    d.line = loc.line > 0 ? loc.line : int(builder_.loc().line);
-    d.column = loc.line > 0 ? loc.column : int(builder_.loc().column);
-    d.message = msg;
-    diags.push_back(d);
+    diags.push_back(diagnostic_at(msg, loc));
     out.cannot_generate = msg;
   };
   try {

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <bit>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -379,6 +380,41 @@ TEST(HostCompiler, TimeoutKillsTheCompiler) {
   EXPECT_NE(obj.error.find("did not finish"), std::string::npos) << obj.error;
   EXPECT_LT(s, 10.0);
   std::filesystem::remove_all(dir);
+}
+
+TEST(HostCompiler, CacheKeepsUnderItsSizeDroppingLeastRecentlyUsed) {
+  namespace fs = std::filesystem;
+  std::string dir = fresh_dir("prune");
+  std::string base = codegen::emit_preamble() + "extern \"C\" int32_t probe(fc::KernelContext*) { return 7; }\n";
+  // No limit: three entries stay.
+  codegen::HostCompilerOptions keep_all{"", dir, 60, -1};
+  std::vector<std::string> paths;
+  for (int k = 0; k < 3; ++k) {
+    codegen::LoadedObject o = codegen::compile_and_load(base + "// " + std::to_string(k) + "\n", "p.frag", keep_all);
+    ASSERT_TRUE(o.ok) << o.error;
+    paths.push_back(o.path);
+  }
+  for (const std::string& p : paths) EXPECT_TRUE(fs::exists(p)) << p;
+  // Last used: entry 1 two hours ago, entry 2 one hour ago, entry 0 just now.
+  fs::last_write_time(paths[1], fs::file_time_type::clock::now() - std::chrono::hours(2));
+  fs::last_write_time(paths[2], fs::file_time_type::clock::now() - std::chrono::hours(1));
+  // Room for about two entries: the least recently used goes, the others stay.
+  int64_t one = int64_t(fs::file_size(paths[0]) + fs::file_size(fs::path(paths[0]).replace_extension(".cpp")));
+  std::ofstream(dir + "/notes.txt") << "not a cache entry";
+  EXPECT_EQ(codegen::prune_cache(dir, 2 * one + one / 2, ""), 1u);
+  EXPECT_FALSE(fs::exists(paths[1]));
+  EXPECT_FALSE(fs::exists(fs::path(paths[1]).replace_extension(".cpp")));
+  EXPECT_TRUE(fs::exists(paths[0]));
+  EXPECT_TRUE(fs::exists(paths[2]));
+  EXPECT_TRUE(fs::exists(dir + "/notes.txt"));
+  // A new build under a tiny limit keeps only itself.
+  codegen::HostCompilerOptions tiny{"", dir, 60, 1};
+  codegen::LoadedObject fresh = codegen::compile_and_load(base + "// new\n", "p.frag", tiny);
+  ASSERT_TRUE(fresh.ok) << fresh.error;
+  EXPECT_TRUE(fs::exists(fresh.path));
+  EXPECT_FALSE(fs::exists(paths[0]));
+  EXPECT_FALSE(fs::exists(paths[2]));
+  fs::remove_all(dir);
 }
 
 TEST(HostCompiler, SecondBuildIsACacheHit) {
