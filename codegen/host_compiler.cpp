@@ -284,7 +284,7 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
   // The key covers everything that decides the object's bits: the source, the headers it
   // includes, the command and flags, the compiler's version.
   std::string key_text = source;
-  for (const char* h : {"/codegen/runtime/fragcheck_lanes.h", "/interp/stage_kernel.h"})
+  for (const char* h : {"/codegen/runtime/fragcheck_lanes.h", "/interp/stage_kernel.h", "/ir/semantics.h"})
     key_text += read_file(std::string(FRAGCHECK_CODEGEN_INCLUDE) + h);
   for (const std::string& w : host_compiler_command(opts)) key_text += "\n" + w;
   for (const std::string& f : host_compile_flags()) key_text += "\n" + f;

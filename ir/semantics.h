@@ -2,31 +2,39 @@
 // policy so a folded constant is bit-identical to what the interpreter would have computed.
 // Integer ops are total: GLSL leaves x/0, INT_MIN/-1 and oversized shifts undefined, and an
 // evaluator of untrusted shaders must not trap on them (see docs/semantics.md).
-#pragma once
+//
+// The batch kernels' runtime (codegen/runtime/fragcheck_lanes.h) includes this file and the
+// emitted C++/GLM headers carry a copy of it (codegen/header/embed_runtime.cmake), so every
+// engine computes these rules from one text. Hence: nothing but <cstdint> (the host compiler
+// builds a kernel three times faster without <cmath>), GCC/Clang builtins for floor, round and
+// sqrt (the same correctly rounded operations std:: calls), and an include guard, since
+// several emitted headers may share one translation unit.
+#ifndef FRAGCHECK_IR_SEMANTICS_H
+#define FRAGCHECK_IR_SEMANTICS_H
 
-#include <bit>
-#include <cmath>
 #include <cstdint>
-#include <limits>
 
 namespace fragcheck::ir::sem {
 
+inline constexpr int32_t kIntMin = -2147483647 - 1;
+inline constexpr int32_t kIntMax = 2147483647;
+
 inline float f_sign(float x) { return x > 0.0f ? 1.0f : (x < 0.0f ? -1.0f : 0.0f * x); }
-inline float f_fract(float x) { return x - std::floor(x); }
+inline float f_fract(float x) { return x - __builtin_floorf(x); }
 // GLSL min/max are defined as y < x ? y : x and x < y ? y : x.
 inline float f_min(float x, float y) { return y < x ? y : x; }
 inline float f_max(float x, float y) { return x < y ? y : x; }
-inline float f_round(float x) { return std::round(x); }
-inline float f_round_even(float x) { return std::nearbyint(x); }
-inline float f_invsqrt(float x) { return 1.0f / std::sqrt(x); }
+inline float f_round(float x) { return __builtin_roundf(x); }  // halfway away from zero
+inline float f_round_even(float x) { return __builtin_nearbyintf(x); }
+inline float f_invsqrt(float x) { return 1.0f / __builtin_sqrtf(x); }
 
 inline int32_t s_div(int32_t a, int32_t b) {
   if (b == 0) return a < 0 ? 1 : -1;  // what most GPUs return; undefined in GLSL
-  if (a == std::numeric_limits<int32_t>::min() && b == -1) return a;
+  if (a == kIntMin && b == -1) return a;
   return a / b;
 }
 inline int32_t s_mod(int32_t a, int32_t b) {
-  if (b == 0 || (a == std::numeric_limits<int32_t>::min() && b == -1)) return 0;
+  if (b == 0 || (a == kIntMin && b == -1)) return 0;
   return a % b;
 }
 inline uint32_t u_div(uint32_t a, uint32_t b) { return b == 0 ? 0xffffffffu : a / b; }
@@ -43,8 +51,8 @@ inline int32_t s_sign(int32_t a) { return a > 0 ? 1 : (a < 0 ? -1 : 0); }
 // Float to integer: truncate toward zero, saturate at the type's range, NaN gives 0.
 inline int32_t f2s(float x) {
   if (!(x == x)) return 0;
-  if (x >= 2147483648.0f) return std::numeric_limits<int32_t>::max();
-  if (x <= -2147483648.0f) return std::numeric_limits<int32_t>::min();
+  if (x >= 2147483648.0f) return kIntMax;
+  if (x <= -2147483648.0f) return kIntMin;
   return static_cast<int32_t>(x);
 }
 inline uint32_t f2u(float x) {
@@ -55,7 +63,7 @@ inline uint32_t f2u(float x) {
 
 /// binary32 -> binary16 bits, round to nearest even, overflow to infinity, NaN kept.
 inline uint32_t f2half(float f) {
-  uint32_t x = std::bit_cast<uint32_t>(f);
+  uint32_t x = __builtin_bit_cast(uint32_t, f);
   uint32_t sign = (x >> 16) & 0x8000u;
   uint32_t exp = (x >> 23) & 0xffu;
   uint32_t man = x & 0x7fffffu;
@@ -99,7 +107,9 @@ inline float half2f(uint32_t h) {
   } else {
     bits = sign | ((exp - 15 + 127) << 23) | (man << 13);
   }
-  return std::bit_cast<float>(bits);
+  return __builtin_bit_cast(float, bits);
 }
 
 }  // namespace fragcheck::ir::sem
+
+#endif  // FRAGCHECK_IR_SEMANTICS_H

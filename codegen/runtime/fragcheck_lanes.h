@@ -3,9 +3,9 @@
 // It includes nothing heavier than <cstdint>: <cmath> alone triples the host compiler's time
 // per shader, so the float functions are GCC's builtins, which are what the std:: float
 // overloads the interpreter calls expand to (floor of a float is __builtin_floorf, sin is
-// sinf, ...). The scalar rules of ir/semantics.h are restated below in the same words;
+// sinf, ...). The scalar rules come from ir/semantics.h itself, which is written the same way;
 // tests/codegen/lanes_semantics_test.cpp checks every op here against ir/semantics.h and the
-// interpreter's expressions on edge cases and random words, so the two cannot drift apart.
+// interpreter's expressions on edge cases and random words.
 // Compiled with -ffp-contract=off and without -ffast-math, so each float op is the one IEEE
 // operation the interpreter performs. Emitted code links against nothing of fragcheck's.
 #pragma once
@@ -13,6 +13,7 @@
 #include <cstdint>
 
 #include "interp/stage_kernel.h"
+#include "ir/semantics.h"
 
 // As interp/kernel_clones.h does for the interpreter's loops: an AVX2 copy of each kernel,
 // chosen at load time where the CPU has it. The same IEEE operations run on wider registers
@@ -35,93 +36,8 @@ inline uint32_t U(float x) { return __builtin_bit_cast(uint32_t, x); }
 inline uint32_t U(int32_t x) { return uint32_t(x); }
 inline uint32_t B(bool x) { return x ? 1u : 0u; }
 
-/// ir/semantics.h, restated (see the file comment).
-namespace sem {
-inline float f_sign(float x) { return x > 0.0f ? 1.0f : (x < 0.0f ? -1.0f : 0.0f * x); }
-inline float f_fract(float x) { return x - __builtin_floorf(x); }
-inline float f_min(float x, float y) { return y < x ? y : x; }
-inline float f_max(float x, float y) { return x < y ? y : x; }
-inline float f_round(float x) { return __builtin_roundf(x); }
-inline float f_round_even(float x) { return __builtin_nearbyintf(x); }
-inline float f_invsqrt(float x) { return 1.0f / __builtin_sqrtf(x); }
-constexpr int32_t kIntMin = -2147483647 - 1;
-inline int32_t s_div(int32_t a, int32_t b) {
-  if (b == 0) return a < 0 ? 1 : -1;
-  if (a == kIntMin && b == -1) return a;
-  return a / b;
-}
-inline int32_t s_mod(int32_t a, int32_t b) {
-  if (b == 0 || (a == kIntMin && b == -1)) return 0;
-  return a % b;
-}
-inline uint32_t u_div(uint32_t a, uint32_t b) { return b == 0 ? 0xffffffffu : a / b; }
-inline uint32_t u_mod(uint32_t a, uint32_t b) { return b == 0 ? a : a % b; }
-inline uint32_t i_add(uint32_t a, uint32_t b) { return a + b; }
-inline uint32_t i_sub(uint32_t a, uint32_t b) { return a - b; }
-inline uint32_t i_mul(uint32_t a, uint32_t b) { return a * b; }
-inline uint32_t shl(uint32_t a, uint32_t n) { return a << (n & 31u); }
-inline int32_t s_shr(int32_t a, uint32_t n) { return a >> (n & 31u); }
-inline uint32_t u_shr(uint32_t a, uint32_t n) { return a >> (n & 31u); }
-inline int32_t s_abs(int32_t a) { return a < 0 ? int32_t(0u - uint32_t(a)) : a; }
-inline int32_t s_sign(int32_t a) { return a > 0 ? 1 : (a < 0 ? -1 : 0); }
-inline int32_t f2s(float x) {
-  if (!(x == x)) return 0;
-  if (x >= 2147483648.0f) return 2147483647;
-  if (x <= -2147483648.0f) return kIntMin;
-  return static_cast<int32_t>(x);
-}
-inline uint32_t f2u(float x) {
-  if (!(x == x) || x <= 0.0f) return 0;
-  if (x >= 4294967296.0f) return 0xffffffffu;
-  return static_cast<uint32_t>(x);
-}
-inline uint32_t f2half(float f) {
-  uint32_t x = __builtin_bit_cast(uint32_t, f);
-  uint32_t sign = (x >> 16) & 0x8000u;
-  uint32_t exp = (x >> 23) & 0xffu;
-  uint32_t man = x & 0x7fffffu;
-  if (exp == 0xffu) return sign | 0x7c00u | (man ? 0x200u | (man >> 13) : 0u);
-  int32_t e = int32_t(exp) - 127 + 15;
-  if (e >= 31) return sign | 0x7c00u;
-  if (e <= 0) {
-    if (e < -10) return sign;
-    man |= 0x800000u;
-    uint32_t shift = uint32_t(14 - e);
-    uint32_t half = man >> shift;
-    uint32_t rem = man & ((1u << shift) - 1u);
-    uint32_t mid = 1u << (shift - 1u);
-    if (rem > mid || (rem == mid && (half & 1u))) ++half;
-    return sign | half;
-  }
-  uint32_t half = sign | (uint32_t(e) << 10) | (man >> 13);
-  uint32_t rem = man & 0x1fffu;
-  if (rem > 0x1000u || (rem == 0x1000u && (half & 1u))) ++half;
-  return half;
-}
-inline float half2f(uint32_t h) {
-  uint32_t sign = (h & 0x8000u) << 16;
-  uint32_t exp = (h >> 10) & 0x1fu;
-  uint32_t man = h & 0x3ffu;
-  uint32_t bits;
-  if (exp == 0) {
-    if (man == 0) {
-      bits = sign;
-    } else {
-      int e = -1;
-      do {
-        ++e;
-        man <<= 1;
-      } while ((man & 0x400u) == 0);
-      bits = sign | (uint32_t(127 - 15 - e) << 23) | ((man & 0x3ffu) << 13);
-    }
-  } else if (exp == 31) {
-    bits = sign | 0x7f800000u | (man << 13);
-  } else {
-    bits = sign | ((exp - 15 + 127) << 23) | (man << 13);
-  }
-  return __builtin_bit_cast(float, bits);
-}
-}  // namespace sem
+/// The scalar rules: ir/semantics.h itself, the file the interpreter and the folder use.
+namespace sem = fragcheck::ir::sem;
 
 // Data movement
 inline uint32_t Mov(uint32_t a) { return a; }
