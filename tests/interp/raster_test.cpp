@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -691,6 +692,108 @@ TEST(Raster, DepthTestLessKeepsTheNearerTriangleInBothOrders) {
     s.clear(0.0f);
     ASSERT_TRUE(s.draw(both, both_attr, interp::Topology::kTriangles, st).ok);
     check(a_first ? "one draw, A first" : "one draw, B first");
+  }
+}
+
+// Primitive order when a whole tile meets quads still waiting in its row's batch: A covers a
+// corner of tile (0, 0) only, so its quads wait for more; B, drawn after A in the same call,
+// covers every tile whole and goes straight to the registers. A's waiting quads must still be
+// written first (B wins everywhere), whatever the thread count.
+TEST(Raster, WholeTileOfALaterTriangleLandsAfterWaitingQuadsOfAnEarlierOne) {
+  constexpr int kW = 32;
+  Scene s(kAttrFS, kW, kW);
+  ASSERT_TRUE(s.ok) << s.log;
+  std::vector<float> pos, attr = flat_attr(3, 1.0f);
+  add_tri(pos, {0.25, 0.25}, {5.75, 0.25}, {0.25, 5.75}, kW, kW);       // A: pixels of tile (0, 0)
+  add_tri(pos, {-40, -40}, {120, -40}, {-40, 120}, kW, kW);            // B: the whole target
+  std::vector<float> b_attr = flat_attr(3, 2.0f);
+  attr.insert(attr.end(), b_attr.begin(), b_attr.end());
+  // The same two triangles B first: A's quads, waiting at the end of the call, land last.
+  std::vector<float> pos_ba(pos.begin() + 12, pos.end()), attr_ba = b_attr;
+  pos_ba.insert(pos_ba.end(), pos.begin(), pos.begin() + 12);
+  attr_ba.insert(attr_ba.end(), attr.begin(), attr.begin() + 12);
+  auto in_a = [](int x, int y) { return covers({0.25, 0.25}, {5.75, 0.25}, {0.25, 5.75}, {x + 0.5, y + 0.5}); };
+  for (int threads : {1, 2}) {
+    interp::RenderState st;
+    st.threads = threads;
+    for (bool a_first : {true, false}) {
+      s.clear(0.0f);
+      ASSERT_TRUE(s.draw(a_first ? pos : pos_ba, a_first ? attr : attr_ba, interp::Topology::kTriangles, st).ok);
+      for (int y = 0; y < kW; ++y)
+        for (int x = 0; x < kW; ++x) {  // interpolated: 1 or 2 within rounding
+          float want = !a_first && in_a(x, y) ? 1.0f : 2.0f;
+          ASSERT_NEAR(s.px(x, y)[0], want, 1e-5f) << x << "," << y << ", " << threads << " threads, A "
+                                                  << (a_first ? "first" : "last");
+        }
+    }
+    // C covers tile columns 1-3 whole but not tile (0, 0): A's waiting quads are elsewhere in
+    // the row and must survive C's whole tiles.
+    std::vector<float> pos_ac(pos.begin(), pos.begin() + 12), attr_ac = attr;
+    add_tri(pos_ac, {8, -200}, {300, 50}, {8, 300}, kW, kW);
+    s.clear(0.0f);
+    ASSERT_TRUE(s.draw(pos_ac, attr_ac, interp::Topology::kTriangles, st).ok);
+    for (int y = 0; y < kW; ++y)
+      for (int x = 0; x < kW; ++x) {
+        float want = x >= 8 ? 2.0f : in_a(x, y) ? 1.0f : 0.0f;
+        ASSERT_NEAR(s.px(x, y)[0], want, 1e-5f) << x << "," << y << ", " << threads << " threads, A then C";
+      }
+  }
+}
+
+// Whole tiles are written row by row (streaming stores); a capture, a discard or a depth test
+// sends the same fragments down the per-lane path. Both must leave the same framebuffer words.
+TEST(Raster, WholeTileWritesMatchThePerLanePath) {
+  constexpr int kW = 40;  // not a multiple of 8: the last tile column and row are partial
+  constexpr const char* kDiscardFS = R"(#version 300 es
+precision highp float;
+in vec4 v_attr;
+uniform float cut;
+out vec4 o;
+void main() {
+  if (v_attr.x > cut) discard;
+  o = vec4(v_attr.x, v_attr.y * 3.0, gl_FragCoord.x, 1.0 / (1.0 + v_attr.z));
+}
+)";
+  std::vector<float> pos, attr;
+  add_tri(pos, {-3.3, -2.1}, {47.9, 1.7}, {5.2, 45.6}, kW, kW);
+  add_tri(pos, {47.9, 1.7}, {44.1, 43.3}, {5.2, 45.6}, kW, kW);
+  for (float a : {0.1f, 0.7f, 0.3f, 0.9f, 0.2f, 0.4f, 0.5f, 0.8f, 0.6f, 0.15f, 0.35f, 0.55f,
+                  0.9f, 0.1f, 0.25f, 0.45f, 0.3f, 0.6f, 0.7f, 0.05f, 0.2f, 0.8f, 0.4f, 0.65f})
+    attr.push_back(a);
+  auto render = [&](float cut, bool capture, bool depth) {
+    frontend::BuildResult b = frontend::build_program({std::string(kVS), "t.vert"}, {std::string(kDiscardFS), "t.frag"},
+                                                      frontend::CompileOptions{});
+    EXPECT_TRUE(b.ok()) << format_diagnostics(b.diagnostics);
+    interp::Program prog(std::move(b.vertex), std::move(b.fragment));
+    interp::UniformStore u(prog);
+    u.set("cut", {cut});
+    interp::Framebuffer fb(kW, kW);
+    fb.clear_color({-1, -1, -1, -1});
+    fb.clear_depth(1.0f);
+    interp::DrawCall call;
+    call.count = 6;
+    call.uniforms = &u;
+    call.attribs = {{"position", 4, pos}, {"attr", 4, attr}};
+    interp::FragmentCapture cap;
+    if (capture) call.capture = &cap;
+    interp::RenderState st;
+    st.depth_test = depth;
+    EXPECT_TRUE(interp::draw(prog, call, st, fb).ok);
+    return fb.color[0];
+  };
+  for (float cut : {2.0f, 0.5f}) {  // 2.0: nothing discarded; 0.5: about half of the pixels
+    SCOPED_TRACE(cut);
+    std::vector<float> whole = render(cut, false, false);
+    int written = 0;
+    for (size_t k = 0; k < whole.size(); k += 4) written += whole[k + 3] != -1.0f;
+    EXPECT_GT(written, cut > 1.0f ? kW * kW * 9 / 10 : kW * kW / 5);
+    for (auto [capture, depth] : {std::pair{true, false}, std::pair{false, true}}) {
+      std::vector<float> per_lane = render(cut, capture, depth);
+      ASSERT_EQ(per_lane.size(), whole.size());
+      for (size_t k = 0; k < whole.size(); ++k)
+        ASSERT_EQ(std::bit_cast<uint32_t>(per_lane[k]), std::bit_cast<uint32_t>(whole[k]))
+            << "word " << k << (capture ? " (capture)" : " (depth test)");
+    }
   }
 }
 
