@@ -690,12 +690,39 @@ void sample(const SamplePlan& plan, const SampleRequest& req, float out[4]) {
   }
 }
 
+#if defined(__SSE2__)
+/// LINEAR on one level, four lanes at a time: linear4 on level 0 of a one-level "chain"
+/// (k = 0, scale 1, so its sizes are the level's), the scalar form's operations in its order.
+template <Wrap WS, Wrap WT>
+void linear_lanes4(const LevelView& lv, const float* s, const float* t, int ox, int oy, float* const out[4]) {
+  const float* data[1] = {lv.texels};
+  const __m128i level0 = _mm_setzero_si128();
+  const __m128 unit = _mm_set1_ps(1.0f), w = _mm_set1_ps(float(lv.width)), h = _mm_set1_ps(float(lv.height));
+  for (int l = 0; l < 64; l += 4) {
+    __m128 r[4];
+    linear4<WS, WT>(data, level0, unit, w, h, s + l, t + l, ox, oy, r);
+    for (int n = 0; n < 4; ++n) _mm_storeu_ps(out[n] + l, r[n]);
+  }
+}
+#endif
+
 void sample_2d_lanes(const Texture& tex, const float* s, const float* t, int offset_x, int offset_y,
                      float* const out[4]) {
   // Only called when the mag and min filters agree and no mipmap is read: the LOD cannot matter.
   LevelView lv = tex.level(std::clamp(tex.sampler.base_level, 0, tex.level_count() - 1));
   bool linear = is_linear(tex.sampler.mag_filter);
   with_wraps(tex.sampler, [&]<Wrap WS, Wrap WT>() {
+#if defined(__SSE2__)
+    // The four-lane form where its address arithmetic is the scalar one: REPEAT as a mask
+    // needs a POT side, and j * width stays exact in floats up to 2^24 texels.
+    if constexpr (WS != Wrap::kMirroredRepeat && WT != Wrap::kMirroredRepeat) {
+      if (linear && (WS != Wrap::kRepeat || is_pot(lv.width)) && (WT != Wrap::kRepeat || is_pot(lv.height)) &&
+          double(lv.width) * double(lv.height) <= double(1 << 24)) {
+        linear_lanes4<WS, WT>(lv, s, t, offset_x, offset_y, out);
+        return;
+      }
+    }
+#endif
     if (linear) lanes<WS, WT, true>(lv, s, t, offset_x, offset_y, out);
     else lanes<WS, WT, false>(lv, s, t, offset_x, offset_y, out);
   });

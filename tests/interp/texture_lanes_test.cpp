@@ -1,5 +1,6 @@
 // The batched 2D lookups (sample_2d_lod_lanes, which takes the four-lane trilinear path for
-// POT chains) against the one-lane sample_2d, bit for bit: every filter pair, wrap pair, POT
+// POT chains, and sample_2d_lanes, which takes the four-lane LINEAR path where REPEAT sides are
+// POT) against the one-lane sample_2d, bit for bit: every filter pair, wrap pair, POT
 // and NPOT chains, level_base / max_level / LOD ranges, texel offsets, and awkward lane inputs
 // (NaN, infinities, huge and negative coordinates and LODs, -0 texels).
 #include <gtest/gtest.h>
@@ -104,6 +105,50 @@ TEST(TextureLanes, LodLanesMatchOneLaneSamplingBitForBit) {
               }
             }
   EXPECT_GT(checked, 1000);
+}
+
+TEST(TextureLanes, SingleLevelLanesMatchOneLaneSamplingBitForBit) {
+  std::mt19937 rng(4321);
+  const Wrap wraps[] = {Wrap::kRepeat, Wrap::kClampToEdge, Wrap::kMirroredRepeat};
+  const int sizes[][2] = {{16, 16}, {32, 8}, {1, 64}, {12, 20}, {256, 2}, {7, 1}};
+  int checked = 0;
+  for (auto [w, h] : sizes)
+    for (Filter f : {Filter::kNearest, Filter::kLinear})
+      for (Wrap ws : wraps)
+        for (Wrap wt : wraps)
+          for (int base : {0, 1}) {
+            Texture tex = chain(w, h, rng);
+            tex.sampler.min_filter = tex.sampler.mag_filter = f;
+            tex.sampler.wrap_s = ws;
+            tex.sampler.wrap_t = wt;
+            tex.sampler.base_level = base;
+            alignas(64) float s[64], t[64], o[4][64];
+            float* out[4] = {o[0], o[1], o[2], o[3]};
+            for (int round = 0; round < 4; ++round) {
+              int ox = int(rng() % 5) - 2, oy = int(rng() % 5) - 2;
+              for (int l = 0; l < 64; ++l) {
+                s[l] = lane_value(rng, -3.0f, 3.0f);
+                t[l] = lane_value(rng, -3.0f, 3.0f);
+              }
+              interp::sample_2d_lanes(tex, s, t, ox, oy, out);
+              for (int l = 0; l < 64; ++l) {
+                interp::SampleRequest r;
+                r.s = s[l];
+                r.t = t[l];
+                r.offset_x = ox;
+                r.offset_y = oy;
+                float want[4];
+                interp::sample_2d(tex, r, want);
+                for (int k = 0; k < 4; ++k)
+                  ASSERT_EQ(std::bit_cast<uint32_t>(o[k][l]), std::bit_cast<uint32_t>(want[k]))
+                      << w << "x" << h << " filter " << int(f) << " wraps " << int(ws) << "," << int(wt) << " base "
+                      << base << " lane " << l << " s " << s[l] << " t " << t[l] << " offset " << ox << "," << oy
+                      << " channel " << k;
+              }
+              ++checked;
+            }
+          }
+  EXPECT_GT(checked, 800);
 }
 
 }  // namespace
