@@ -255,14 +255,16 @@ class Emitter {
       // control flow around the region, the common case) a second copy of the loop stores
       // directly, with no loads of the old values and no mask words.
       indent(d + 1);
-      o_ << "if (fc::write_mask(exec, batch) == ~0ull) {\n";
+      o_ << "const uint64_t write = fc::write_mask(exec, batch);\n";
+      indent(d + 1);
+      o_ << "if (write == ~0ull) {\n";
       lane_loop(mb, cb, begin, end, false, d + 2);
       indent(d + 1);
       o_ << "} else {\n";
       indent(d + 2);
       o_ << "alignas(64) uint32_t wm[64];\n";
       indent(d + 2);
-      o_ << "fc::expand_mask(fc::write_mask(exec, batch), wm);\n";
+      o_ << "fc::expand_mask(write, wm);\n";
       lane_loop(mb, cb, begin, end, true, d + 2);
       indent(d + 1);
       o_ << "}\n";

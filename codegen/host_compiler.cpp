@@ -10,16 +10,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
-#include <cctype>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -242,9 +242,10 @@ size_t prune_cache(const std::string& dir, int64_t max_bytes, const std::string&
   }
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.used < b.used; });
   size_t removed = 0;
+  const fs::path kept(keep);
   for (const Entry& e : entries) {
     if (total <= max_bytes) break;
-    if (e.so == fs::path(keep)) continue;
+    if (e.so == kept) continue;
     std::error_code rm;
     fs::remove(e.so, rm);
     fs::remove(e.cpp, rm);

@@ -145,11 +145,9 @@ void mark(const ir::Module& m, const ir::Block& b, Marks& k) {
 /// reaches all 64 lanes and no zero survives. The walk stops at the first statement that is
 /// not a plain instruction (control flow, jumps, texture lookups), where masks may narrow.
 struct FirstWrites {
-  const CompiledStage& c;
-  std::vector<uint8_t> written, read_first;
+  std::vector<uint8_t> written, read_first;  // per slot
 
-  explicit FirstWrites(const CompiledStage& stage)
-      : c(stage), written(stage.slot_count, 0), read_first(stage.slot_count, 0) {}
+  explicit FirstWrites(uint32_t slot_count) : written(slot_count, 0), read_first(slot_count, 0) {}
 
   void read(uint32_t s) {
     if (s < written.size() && !written[s]) read_first[s] = 1;
@@ -181,7 +179,7 @@ struct FirstWrites {
 };
 
 void drop_zeroing_of_slots_written_first(CompiledStage& c) {
-  FirstWrites w(c);
+  FirstWrites w(c.slot_count);
   w.block(c.body);
   std::erase_if(c.zeroed, [&](uint32_t s) { return s < w.written.size() && w.written[s] && !w.read_first[s]; });
 }

@@ -241,12 +241,18 @@ FRAGCHECK_KERNEL_CLONES uint64_t cover_tile(const Tri& tri, const EdgeSteps& es,
     base[e] = double(es.edx[e] * (oy - tri.y[i0]) - es.edy[e] * (ox - tri.x[i0]));
   }
   int x0 = tx * 8, y0 = ty * 8;
-  // A tile whose four corner pixels are all strictly outside one edge has no pixel inside it
-  // (the edge function is linear over the tile): most tiles of a triangle's bounding box that
-  // are not covered leave here, before any per-lane work.
+  // Each edge function at the tile's four corner pixels; it is linear over the tile, so these
+  // bound it everywhere in the tile. All four strictly outside one edge: no pixel is inside it
+  // (most tiles of a triangle's bounding box that are not covered leave here, before any
+  // per-lane work); all strictly inside every edge: see `full` below.
+  bool inside_corners = true;
   for (int e = 0; e < 3; ++e) {
     bool outside = true;
-    for (int c = 0; c < 4; ++c) outside = outside && base[e] + es.step[e][es.corner_lane[c]] < 0.0;
+    for (int c = 0; c < 4; ++c) {
+      double v = base[e] + es.step[e][es.corner_lane[c]];
+      outside = outside && v < 0.0;
+      inside_corners = inside_corners && v > 0.0;
+    }
     if (outside) return 0;
   }
   // Barycentrics and window z of every lane: plain double/float loops that vectorize.
@@ -256,9 +262,7 @@ FRAGCHECK_KERNEL_CLONES uint64_t cover_tile(const Tri& tri, const EdgeSteps& es,
   // A tile strictly inside all three edges at its four corner pixels is inside them everywhere
   // (edge functions are linear). With the pixel bounds and every lane's depth in range too, the
   // per-lane test below would accept all 64 lanes, so it is skipped.
-  bool full = x0 >= tri.minx && x0 + 7 <= tri.maxx && y0 >= tri.miny && y0 + 7 <= tri.maxy;
-  for (int c = 0; full && c < 4; ++c)
-    for (int e = 0; e < 3; ++e) full = full && base[e] + es.step[e][es.corner_lane[c]] > 0.0;
+  bool full = inside_corners && x0 >= tri.minx && x0 + 7 <= tri.maxx && y0 >= tri.miny && y0 + 7 <= tri.maxy;
   if (full) {
     int depth_ok = 1;
     for (int l = 0; l < kLanes; ++l) depth_ok &= (fz[l] >= 0.0f) & (fz[l] <= 1.0f);
@@ -611,7 +615,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     std::vector<uint32_t> in; // input_slots.size() * kLanes
     int px[kLanes], py[kLanes];
     float fz[kLanes];
-    int tile_x = 0, tile_y = 0;  // of a whole tile shaded directly (px and py not filled)
+    int tile_x = 0, tile_y = 0;  // of a whole tile shaded directly (px, py, fz not filled)
   };
 
   auto worker = [&](int band, int tid) {
@@ -682,11 +686,12 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
         per_thread[size_t(tid)].fragments += kLanes;
         return;
       }
-      if (loaded) {
+      if (loaded) {  // a whole tile after all takes the per-lane path: its positions and depths
         for (int l = 0; l < kLanes; ++l) {
           batch.px[l] = batch.tile_x * 8 + lane_x[l];
           batch.py[l] = batch.tile_y * 8 + lane_y[l];
         }
+        std::copy_n(fz, kLanes, batch.fz);
       }
       // Register of each output component, looked up once per batch.
       for (size_t oi = 0; oi < outputs.size(); ++oi)
@@ -772,7 +777,6 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
             batch.first_key = (uint64_t(ti) << 32) | uint64_t(ty * 65536 + tx);
             batch.tile_x = tx;
             batch.tile_y = ty;
-            std::copy_n(fz, kLanes, batch.fz);
             batch.cover = ~0ull;
             batch.quads = 16;
             flush(batch, true);

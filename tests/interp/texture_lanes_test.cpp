@@ -47,6 +47,29 @@ float lane_value(std::mt19937& rng, float lo, float hi) {
   return std::uniform_real_distribution<float>(lo, hi)(rng);
 }
 
+/// Every lane and channel of `o` bit for bit equal to one-lane sampling of the same request
+/// (`one_lane(request, out)`); `lod` may be null (the single-level lookups take none).
+template <class OneLane>
+::testing::AssertionResult lanes_match(const float (*o)[64], const float* s, const float* t, const float* lod, int ox,
+                                       int oy, OneLane one_lane) {
+  for (int l = 0; l < 64; ++l) {
+    interp::SampleRequest r;
+    r.s = s[l];
+    r.t = t[l];
+    if (lod) r.lod = lod[l];
+    r.offset_x = ox;
+    r.offset_y = oy;
+    float want[4];
+    one_lane(r, want);
+    for (int k = 0; k < 4; ++k)
+      if (std::bit_cast<uint32_t>(o[k][l]) != std::bit_cast<uint32_t>(want[k]))
+        return ::testing::AssertionFailure() << "lane " << l << " s " << s[l] << " t " << t[l] << " lod "
+                                             << (lod ? lod[l] : 0.0f) << " offset " << ox << "," << oy << " channel "
+                                             << k << ": " << o[k][l] << " vs one lane " << want[k];
+  }
+  return ::testing::AssertionSuccess();
+}
+
 TEST(TextureLanes, LodLanesMatchOneLaneSamplingBitForBit) {
   std::mt19937 rng(1234);
   const Filter mins[] = {Filter::kNearest, Filter::kLinear, Filter::kNearestMipmapNearest,
@@ -86,21 +109,10 @@ TEST(TextureLanes, LodLanesMatchOneLaneSamplingBitForBit) {
                   lod[l] = lane_value(rng, -2.0f, 8.0f);
                 }
                 interp::sample_2d_lod_lanes(plan, s, t, lod, ox, oy, out);
-                for (int l = 0; l < 64; ++l) {
-                  interp::SampleRequest r;
-                  r.s = s[l];
-                  r.t = t[l];
-                  r.lod = lod[l];
-                  r.offset_x = ox;
-                  r.offset_y = oy;
-                  float want[4];
-                  interp::sample_2d(plan, r, want);
-                  for (int k = 0; k < 4; ++k)
-                    ASSERT_EQ(std::bit_cast<uint32_t>(o[k][l]), std::bit_cast<uint32_t>(want[k]))
-                        << w << "x" << h << " min " << int(mn) << " mag " << int(mg) << " wraps " << int(ws) << ","
-                        << int(wt) << " variant " << variant << " lane " << l << " s " << s[l] << " t " << t[l]
-                        << " lod " << lod[l] << " offset " << ox << "," << oy << " channel " << k;
-                }
+                ASSERT_TRUE(lanes_match(o, s, t, lod, ox, oy,
+                                        [&](const interp::SampleRequest& r, float* want) { interp::sample_2d(plan, r, want); }))
+                    << w << "x" << h << " min " << int(mn) << " mag " << int(mg) << " wraps " << int(ws) << ","
+                    << int(wt) << " variant " << variant;
                 ++checked;
               }
             }
@@ -131,20 +143,9 @@ TEST(TextureLanes, SingleLevelLanesMatchOneLaneSamplingBitForBit) {
                 t[l] = lane_value(rng, -3.0f, 3.0f);
               }
               interp::sample_2d_lanes(tex, s, t, ox, oy, out);
-              for (int l = 0; l < 64; ++l) {
-                interp::SampleRequest r;
-                r.s = s[l];
-                r.t = t[l];
-                r.offset_x = ox;
-                r.offset_y = oy;
-                float want[4];
-                interp::sample_2d(tex, r, want);
-                for (int k = 0; k < 4; ++k)
-                  ASSERT_EQ(std::bit_cast<uint32_t>(o[k][l]), std::bit_cast<uint32_t>(want[k]))
-                      << w << "x" << h << " filter " << int(f) << " wraps " << int(ws) << "," << int(wt) << " base "
-                      << base << " lane " << l << " s " << s[l] << " t " << t[l] << " offset " << ox << "," << oy
-                      << " channel " << k;
-              }
+              ASSERT_TRUE(lanes_match(o, s, t, nullptr, ox, oy,
+                                      [&](const interp::SampleRequest& r, float* want) { interp::sample_2d(tex, r, want); }))
+                  << w << "x" << h << " filter " << int(f) << " wraps " << int(ws) << "," << int(wt) << " base " << base;
               ++checked;
             }
           }
