@@ -37,6 +37,7 @@ add_compile_options(-fno-fast-math -ffp-contract=off)
 
 include_directories(${CMAKE_SOURCE_DIR})
 
+add_subdirectory(base)
 add_subdirectory(reference)
 add_subdirectory(scene)
 add_subdirectory(ir)

@@ -1,8 +1,7 @@
 // CppKernelProvider: emit, build (or find in the cache), look up the two entry points.
 #include "codegen/cpp_engine.h"
 
-#include <chrono>
-
+#include "base/stopwatch.h"
 #include "codegen/emit_batch.h"
 #include "interp/compiled_stage.h"
 
@@ -18,7 +17,7 @@ bool CppKernelProvider::kernels_for(const interp::Program& program, interp::Stag
       *error = "internal error: cannot emit C++ for '" + name + "': " + why;
       return false;
     }
-  auto t0 = std::chrono::steady_clock::now();
+  Stopwatch t0;
   std::string source;
   try {
     source = emit_program_source(program.compiled_vertex(), program.compiled_fragment());
@@ -26,7 +25,7 @@ bool CppKernelProvider::kernels_for(const interp::Program& program, interp::Stag
     *error = "internal error: cannot emit C++ for '" + name + "': " + e.what();
     return false;
   }
-  double emit_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  double emit_ms = t0.ms();
   LoadedObject obj = compile_and_load(source, name, opts_);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -35,7 +34,7 @@ bool CppKernelProvider::kernels_for(const interp::Program& program, interp::Stag
     if (obj.ok) (obj.cached ? stats_.cached : stats_.cold)++;
     stats_.compile_ms += obj.compile_ms;
     stats_.load_ms += obj.load_ms;
-    stats_.total_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    stats_.total_ms += t0.ms();
   }
   if (!obj.ok) {
     *error = obj.error;

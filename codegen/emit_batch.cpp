@@ -13,7 +13,7 @@
 #include <sstream>
 #include <variant>
 
-#include "ir/check.h"
+#include "base/check.h"
 #include "interp/stage_kernel.h"
 #include "ir/op.h"
 

@@ -25,6 +25,7 @@
 #include <sstream>
 #include <thread>
 
+#include "base/stopwatch.h"
 #include "interp/stage_kernel.h"
 
 extern char** environ;
@@ -39,9 +40,6 @@ extern char** environ;
 namespace fragcheck::codegen {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 std::vector<std::string> split_words(const std::string& s) {
   std::vector<std::string> out;
@@ -95,7 +93,7 @@ ChildResult run_child(const std::vector<std::string>& argv, const std::string& o
     return r;
   }
   r.started = true;
-  auto t0 = Clock::now();
+  Stopwatch t0;
   for (;;) {
     int status = 0;
     pid_t w = waitpid(pid, &status, WNOHANG);
@@ -107,7 +105,7 @@ ChildResult run_child(const std::vector<std::string>& argv, const std::string& o
       r.error = std::string("waitpid: ") + std::strerror(errno);
       return r;
     }
-    if (ms_since(t0) > timeout_s * 1000.0) {
+    if (t0.ms() > timeout_s * 1000.0) {
       kill(-pid, SIGKILL);
       waitpid(pid, &status, 0);
       r.timed_out = true;
@@ -304,9 +302,9 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
     }
   }
   auto load = [&]() -> bool {
-    auto t = Clock::now();
+    Stopwatch t;
     out.handle = dlopen(out.path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    out.load_ms = ms_since(t);
+    out.load_ms = t.ms();
     return out.handle != nullptr;
   };
   struct stat st {};
@@ -328,9 +326,9 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
     std::vector<std::string> cmd = host_compiler_command(opts);
     for (const std::string& f : host_compile_flags()) cmd.push_back(f);
     cmd.insert(cmd.end(), {"-x", "c++", src, "-o", obj});
-    auto t = Clock::now();
+    Stopwatch t;
     ChildResult r = run_child(cmd, log, opts.timeout_s);
-    out.compile_ms = ms_since(t);
+    out.compile_ms = t.ms();
     std::string messages = read_file(log);
     std::remove(log.c_str());
     if (!r.started) {

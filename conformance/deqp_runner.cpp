@@ -15,11 +15,13 @@
 // Names are "<file stem>.<group>...<case>[_vertex|_fragment]", i.e. dEQP's path below
 // "dEQP-GLESn.functional.shaders.", so they are unique across files and match dEQP logs.
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <optional>
 
+#include "base/check.h"
+#include "base/diagnostic.h"
+#include "base/stopwatch.h"
 #include "conformance/case_result.h"
 #include "conformance/deqp_expand.h"
 #include "conformance/deqp_parser.h"
@@ -28,8 +30,6 @@
 #include "interp/program.h"
 #include "interp/renderer.h"
 #include "interp/uniforms.h"
-#include "ir/check.h"
-#include "ir/diagnostic.h"
 
 namespace fragcheck::conformance {
 
@@ -406,7 +406,7 @@ std::vector<CaseResult> run_deqp_file(const std::string& path, const RunOptions&
       r.suite = "deqp";
       r.file = path;
       r.name = inst.name;
-      const auto t0 = std::chrono::steady_clock::now();
+      const Stopwatch t0;
       try {
         Verdict v = run_instance(inst, opts);
         r.outcome = v.outcome;
@@ -423,7 +423,7 @@ std::vector<CaseResult> run_deqp_file(const std::string& path, const RunOptions&
         r.reason = "unknown exception";
       }
       r.ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+          t0.ms();
       results.push_back(std::move(r));
     }
   } catch (const std::exception& e) {

@@ -21,7 +21,6 @@
 // - The FBO starts undefined upstream; here it starts as zeros.
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -30,6 +29,9 @@
 #include <optional>
 #include <utility>
 
+#include "base/check.h"
+#include "base/diagnostic.h"
+#include "base/stopwatch.h"
 #include "conformance/case_result.h"
 #include "conformance/piglit_parser.h"
 #include "conformance/piglit_require.h"
@@ -40,8 +42,6 @@
 #include "interp/renderer.h"
 #include "interp/texture.h"
 #include "interp/uniforms.h"
-#include "ir/check.h"
-#include "ir/diagnostic.h"
 
 namespace fragcheck::conformance {
 
@@ -862,7 +862,7 @@ std::string case_name(const std::string& path) {
 }  // namespace
 
 CaseResult run_piglit_file(const std::string& path, const RunOptions& opts) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch start;
   CaseResult result;
   result.suite = "piglit";
   result.file = path;
@@ -898,7 +898,7 @@ CaseResult run_piglit_file(const std::string& path, const RunOptions& opts) {
     result.reason = "unknown exception";
   }
   result.ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      start.ms();
   return result;
 }
 

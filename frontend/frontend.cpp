@@ -17,7 +17,7 @@
 
 #include "frontend/lower.h"
 #include "frontend/source_locate.h"
-#include "ir/check.h"
+#include "base/check.h"
 #include "ir/passes/passes.h"
 #include "ir/validate.h"
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "ir/builder.h"
-#include "ir/diagnostic.h"
+#include "base/diagnostic.h"
 #include "ir/module.h"
 
 namespace fragcheck::frontend {

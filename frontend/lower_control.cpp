@@ -5,7 +5,7 @@
 
 #include "frontend/lower.h"
 #include "frontend/source_locate.h"
-#include "ir/check.h"
+#include "base/check.h"
 
 namespace fragcheck::frontend {
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "frontend/lower.h"
-#include "ir/check.h"
+#include "base/check.h"
 
 namespace fragcheck::frontend {
 

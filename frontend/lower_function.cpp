@@ -7,7 +7,7 @@
 
 #include "frontend/frontend.h"
 #include "frontend/lower.h"
-#include "ir/check.h"
+#include "base/check.h"
 
 namespace fragcheck::frontend {
 

@@ -1,6 +1,6 @@
 // The interpreter as a compare engine.
-#include <chrono>
 
+#include "base/stopwatch.h"
 #include "harness/engines.h"
 #include "interp/texture_convert.h"
 #include "interp/uniforms.h"
@@ -8,8 +8,6 @@
 namespace fragcheck::harness {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 /// The interpreter's texture for a prepared one: the levels converted from their upload bytes
 /// (interp/texture_convert.h). False with a message naming the level for malformed data.
 bool interp_texture(const PreparedTexture& t, interp::Texture* out, std::string* error) {
@@ -78,11 +76,11 @@ EngineRun run_interpreter(const Scene& scene, const PreparedScene& prepared, int
   if (kernels) {
     // The host compiler's time is compile time: build (or load) the kernels before the render
     // clock starts; the draw then finds them in this process.
-    auto tc = Clock::now();
+    Stopwatch tc;
     interp::StageKernels k;
     std::string why;
     bool built = kernels->kernels_for(*prepared.program, &k, &why);
-    run.compile_ms += ms_since(tc);
+    run.compile_ms += tc.ms();
     if (!built) {
       run.error = why;
       return run;
@@ -90,20 +88,20 @@ EngineRun run_interpreter(const Scene& scene, const PreparedScene& prepared, int
   }
   interp::Framebuffer fb;
   interp::FragmentCapture coverage;  // coverage only: cheap, and every comparison wants it
-  auto t0 = Clock::now();
+  Stopwatch t0;
   InterpDraw d = draw_with_interpreter(scene, prepared, threads, &coverage, &fb, kernels);
-  run.render_ms = ms_since(t0);
+  run.render_ms = t0.ms();
   if (!d.result.ok) {
     for (const Diagnostic& x : d.result.diagnostics) run.error += (run.error.empty() ? "" : "\n") + x.str();
     return run;
   }
-  auto t1 = Clock::now();
+  Stopwatch t1;
   run.image.width = fb.width;
   run.image.height = fb.height;
   run.image.rgba = fb.color[0];
   run.image.rgba8 = fb.to_rgba8(0);
   run.image.covered = std::move(coverage.covered);
-  run.readback_ms = ms_since(t1);
+  run.readback_ms = t1.ms();
   run.total_ms = run.setup_ms + run.compile_ms + run.render_ms + run.readback_ms;
   if (capture) {
     interp::Framebuffer again;

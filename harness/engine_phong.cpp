@@ -1,8 +1,8 @@
 // The analytic Phong oracle as a compare engine: the scene's lights and material become
 // reference/phong's model, evaluated in double either on the interpreter's captured inputs
 // (mode a) or on the analytic surface each pixel's ray hits (mode b).
-#include <chrono>
 
+#include "base/stopwatch.h"
 #include "harness/engines.h"
 #include "interp/texture_mipmap.h"
 #include "reference/phong/phong.h"
@@ -11,9 +11,6 @@
 namespace fragcheck::harness {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 reference::Filter ref_filter(interp::Filter f) {
   switch (f) {
@@ -197,13 +194,13 @@ EngineRun run_phong_interpolated(const Scene& scene, const PreparedScene& prepar
     run.error = why;
     return run;
   }
-  auto t0 = Clock::now();
+  Stopwatch t0;
   glm::dmat4 to_space = scene.phong.eye_space ? scene.camera.view : glm::dmat4(1.0);
   glm::dvec3 eye = scene.phong.eye_space ? glm::dvec3(0.0) : scene.camera.eye;
   reference::Texture2D texture;
   reference::PhongModel model = phong_model(scene, prepared, to_space, &texture);
-  run.setup_ms = ms_since(t0);
-  auto t1 = Clock::now();
+  run.setup_ms = t0.ms();
+  Stopwatch t1;
   run.image = blank_image(scene);
   bool textured = capture.offsets.size() >= 3;
   for (int y = 0; y < scene.height; ++y)
@@ -219,7 +216,7 @@ EngineRun run_phong_interpolated(const Scene& scene, const PreparedScene& prepar
       if (textured) s.texcoord = {rec[capture.offsets[2]], rec[capture.offsets[2] + 1]};
       put(&run.image, pixel, reference::shade(model, s, eye));
     }
-  run.render_ms = ms_since(t1);
+  run.render_ms = t1.ms();
   run.total_ms = run.setup_ms + run.render_ms;
   run.ok = true;
   return run;
@@ -233,7 +230,7 @@ EngineRun run_phong_raycast(const Scene& scene, const PreparedScene& prepared) {
     run.error = why;
     return run;
   }
-  auto t0 = Clock::now();
+  Stopwatch t0;
   reference::Texture2D texture;
   reference::PhongModel model = phong_model(scene, prepared, glm::dmat4(1.0), &texture);
   reference::Camera camera{scene.camera.view, scene.camera.projection, scene.width, scene.height};
@@ -254,8 +251,8 @@ EngineRun run_phong_raycast(const Scene& scene, const PreparedScene& prepared) {
                 : scene.shape.kind == AnalyticShape::Kind::kTorus ? "torus"
                                                                   : "plane");
   std::vector<reference::AnalyticSurface> surfaces = {surface};
-  run.setup_ms = ms_since(t0);
-  auto t1 = Clock::now();
+  run.setup_ms = t0.ms();
+  Stopwatch t1;
   run.image = blank_image(scene);
   for (int y = 0; y < scene.height; ++y)
     for (int x = 0; x < scene.width; ++x) {
@@ -263,7 +260,7 @@ EngineRun run_phong_raycast(const Scene& scene, const PreparedScene& prepared) {
       if (!hit.hit) continue;
       put(&run.image, size_t(y) * scene.width + x, reference::shade(model, hit.sample, scene.camera.eye));
     }
-  run.render_ms = ms_since(t1);
+  run.render_ms = t1.ms();
   run.total_ms = run.setup_ms + run.render_ms;
   run.ok = true;
   return run;

@@ -7,11 +7,11 @@
 // boundary can still round to the other side, and judge_against_reference asks the lookup
 // verifier about them.
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
+#include "base/stopwatch.h"
 #include "harness/engines.h"
 #include "harness/texture_case.h"
 #include "interp/framebuffer.h"
@@ -23,9 +23,6 @@
 namespace fragcheck::harness {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 reference::Filter ref_filter(interp::Filter f) {
   switch (f) {
@@ -495,11 +492,11 @@ EngineRun run_texture_reference(const Scene& scene, const PreparedScene& prepare
     run.error = "the interpreter captured no fragment inputs";
     return run;
   }
-  auto t0 = Clock::now();
+  Stopwatch t0;
   try {
     Evaluator ev(prepared, spec, capture);
-    run.setup_ms = ms_since(t0);
-    auto t1 = Clock::now();
+    run.setup_ms = t0.ms();
+    Stopwatch t1;
     EngineImage& img = run.image;
     img.width = scene.width;
     img.height = scene.height;
@@ -522,7 +519,7 @@ EngineRun run_texture_reference(const Scene& scene, const PreparedScene& prepare
       }
     img.rgba8.resize(n * 4);
     for (size_t k = 0; k < n * 4; ++k) img.rgba8[k] = unorm8(img.rgba[k]);
-    run.render_ms = ms_since(t1);
+    run.render_ms = t1.ms();
   } catch (const std::exception& e) {
     run.error = e.what();
     return run;

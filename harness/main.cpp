@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/check.h"
+#include "base/stopwatch.h"
 #include "codegen/cpp_engine.h"
 #include "frontend/frontend.h"
 #include "harness/compare_command.h"
@@ -12,7 +14,6 @@
 #include "harness/image_io.h"
 #include "harness/scene.h"
 #include "harness/test_command.h"
-#include "ir/check.h"
 #include "ir/print.h"
 
 using namespace fragcheck;
@@ -57,12 +58,12 @@ int cmd_render(const std::string& scene_path, const std::string& out, int thread
   print_diags(diags);
   if (!ok) return 1;
   std::string err;
-  auto t0 = std::chrono::steady_clock::now();
+  Stopwatch t0;
   if (!out.empty() && !harness::write_image(out, fb, &err)) {
     std::fprintf(stderr, "%s\n", err.c_str());
     return 1;
   }
-  double write_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  double write_ms = t0.ms();
   double px = double(fb.width) * fb.height;
   std::printf("rendered %dx%d  compile %.2f ms  textures %.2f ms  vertex %.2f ms  raster+fragment %.2f ms (%.1f Mpixels/s)  write %.2f ms\n",
               fb.width, fb.height, t.compile_ms, t.textures_ms, t.vertex_ms, t.fragment_ms,

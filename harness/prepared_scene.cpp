@@ -1,8 +1,8 @@
 #include "harness/prepared_scene.h"
 
-#include <chrono>
 #include <functional>
 
+#include "base/stopwatch.h"
 #include "frontend/frontend.h"
 #include "harness/scene_fields.h"
 #include "harness/scene_textures.h"
@@ -13,9 +13,6 @@ using nlohmann::json;
 using namespace scene_detail;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 bool flatten(const ir::Type& t, const json& v, std::vector<double>& out, std::string* why) {
   switch (t.kind) {
@@ -96,7 +93,7 @@ std::vector<UniformLeaf> uniform_leaves(const PreparedUniform& u) {
 
 bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
   SceneErrors err{scene, diags};
-  auto t0 = Clock::now();
+  Stopwatch t0;
   if (!read_file(scene.vertex_shader, &out->vertex_text)) {
     err.error("vertex_shader", "cannot read vertex shader '" + scene.vertex_shader + "'");
     return false;
@@ -105,15 +102,15 @@ bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
     err.error("fragment_shader", "cannot read fragment shader '" + scene.fragment_shader + "'");
     return false;
   }
-  out->read_ms = ms_since(t0);
-  auto t1 = Clock::now();
+  out->read_ms = t0.ms();
+  Stopwatch t1;
   frontend::BuildResult built = frontend::build_program({out->vertex_text, scene.vertex_shader},
                                                         {out->fragment_text, scene.fragment_shader},
                                                         frontend::CompileOptions{});
   diags->insert(diags->end(), built.diagnostics.begin(), built.diagnostics.end());
   if (!built.ok()) return false;
   out->program = std::make_unique<interp::Program>(std::move(built.vertex), std::move(built.fragment));
-  out->compile_ms = ms_since(t1);
+  out->compile_ms = t1.ms();
   const interp::Program& program = *out->program;
   const ir::Module& fsm = program.fragment();
   // The texture rules of the API the shaders are written for, unless the scene says otherwise.
@@ -157,7 +154,7 @@ bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
     out->uniforms.push_back(std::move(pu));
   }
 
-  auto t2 = Clock::now();
+  Stopwatch t2;
   int unit = 0;
   for (const auto& [name, b] : scene.samplers) {
     const interp::ProgramUniform* u = program.find_uniform(name);
@@ -185,7 +182,7 @@ bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
   for (const interp::ProgramUniform& u : program.uniforms())
     if (u.type.is_sampler() && u.used && !scene.samplers.count(u.name))
       err.error("samplers", "sampler '" + u.name + "' has no texture bound; it samples (0, 0, 0, 1)", Severity::kWarning);
-  out->textures_ms = ms_since(t2);
+  out->textures_ms = t2.ms();
   return true;
 }
 

@@ -13,7 +13,7 @@
 
 #include "interp/renderer.h"
 #include "interp/texture_format.h"
-#include "ir/diagnostic.h"
+#include "base/diagnostic.h"
 
 namespace fragcheck::harness {
 

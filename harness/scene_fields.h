@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/scene.h"
-#include "ir/diagnostic.h"
+#include "base/diagnostic.h"
 
 namespace fragcheck::harness::scene_detail {
 

@@ -1,6 +1,5 @@
 #include "harness/texture_case.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "base/stopwatch.h"
 #include "harness/prepared_scene.h"
 #include "harness/scene.h"
 #include "harness/scene_fields.h"
@@ -23,9 +23,6 @@ using nlohmann::json;
 using nlohmann::ordered_json;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // Issue 4's pass criterion against softpipe.
 constexpr double kSoftpipeFraction = 0.999;
@@ -525,7 +522,7 @@ std::vector<CaseResult> run_texture_case_files(const std::vector<std::string>& f
       continue;
     }
     for (const TextureCase& c : cases) {
-      auto t0 = Clock::now();
+      Stopwatch t0;
       TextureCaseRow row;
       try {
         row = run_case(c, opts, mesa);
@@ -534,7 +531,7 @@ std::vector<CaseResult> run_texture_case_files(const std::vector<std::string>& f
         row.outcome = Outcome::kFail;
         row.reason = std::string("error: ") + e.what();
       }
-      row.ms = ms_since(t0);
+      row.ms = t0.ms();
       CaseResult r;
       r.suite = "texture";
       r.file = f;

@@ -8,7 +8,7 @@
 #include "interp/kernel_clones.h"
 #include "interp/policy.h"
 #include "interp/texture_sample.h"
-#include "ir/check.h"
+#include "base/check.h"
 #include "ir/semantics.h"
 
 namespace fragcheck::interp {

@@ -4,7 +4,6 @@
 // output does not depend on the thread count.
 #include <algorithm>
 #include <bit>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <deque>
@@ -16,21 +15,17 @@
 #include <immintrin.h>
 #endif
 
+#include "base/check.h"
+#include "base/stopwatch.h"
 #include "interp/executor.h"
 #include "interp/kernel_clones.h"
 #include "interp/policy.h"
 #include "interp/renderer.h"
 #include "interp/thread_pool.h"
-#include "ir/check.h"
 
 namespace fragcheck::interp {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 struct StageIo {
   // vertex outputs: gl_Position then every other output, flattened
@@ -343,7 +338,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
       return result;
     }
   }
-  auto t0 = Clock::now();
+  Stopwatch t0;
   // Vertex ids in draw order.
   std::vector<uint32_t> ids;
   uint32_t count = call.count;
@@ -361,8 +356,8 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   auto vertex_of = [&](uint32_t id) -> const Vertex& {
     return shaded[size_t(std::lower_bound(unique.begin(), unique.end(), id) - unique.begin())];
   };
-  result.stats.vertex_ms = ms_since(t0);
-  auto t1 = Clock::now();
+  result.stats.vertex_ms = t0.ms();
+  Stopwatch t1;
 
   // Primitive assembly: (a, b, c) with c as GL's provoking (last) vertex.
   std::vector<std::array<uint32_t, 3>> tris;
@@ -814,7 +809,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     result.ok = false;
     result.diagnostics.push_back(errors.front().second);
   }
-  result.stats.fragment_ms = ms_since(t1);
+  result.stats.fragment_ms = t1.ms();
   return result;
 }
 

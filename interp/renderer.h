@@ -13,7 +13,7 @@
 #include "interp/stage_kernel.h"
 #include "interp/texture.h"
 #include "interp/uniforms.h"
-#include "ir/diagnostic.h"
+#include "base/diagnostic.h"
 
 namespace fragcheck::interp {
 

@@ -1,3 +1,3 @@
 file(GLOB FRAGCHECK_IR_SOURCES CONFIGURE_DEPENDS *.cpp passes/*.cpp)
 add_library(fragcheck_ir STATIC ${FRAGCHECK_IR_SOURCES})
-target_link_libraries(fragcheck_ir PRIVATE fragcheck_warnings)
+target_link_libraries(fragcheck_ir PUBLIC fragcheck_base PRIVATE fragcheck_warnings)

@@ -2,7 +2,7 @@
 
 #include <bit>
 
-#include "ir/check.h"
+#include "base/check.h"
 
 namespace fragcheck::ir {
 

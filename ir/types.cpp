@@ -1,6 +1,6 @@
 #include "ir/types.h"
 
-#include "ir/check.h"
+#include "base/check.h"
 
 namespace fragcheck::ir {
 

@@ -1,6 +1,6 @@
 #include "ir/validate.h"
 
-#include "ir/check.h"
+#include "base/check.h"
 #include "ir/print.h"
 
 namespace fragcheck::ir {

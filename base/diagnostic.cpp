@@ -1,4 +1,4 @@
-#include "ir/diagnostic.h"
+#include "base/diagnostic.h"
 
 namespace fragcheck {
 
