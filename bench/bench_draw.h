@@ -29,16 +29,16 @@ inline std::optional<interp::Program> bench_program(benchmark::State& state, con
 }
 
 /// The bench texture: LINEAR, or LINEAR_MIPMAP_LINEAR with its generated chain (bench_mipmapped).
-inline interp::Texture bench_texture(const char* fs_name) {
+inline texture::Texture bench_texture(const char* fs_name) {
   std::vector<uint8_t> texels = bench_texels();
-  interp::Texture t = interp::Texture::from_unorm8(256, 256, 4, texels.data());
-  t.sampler.min_filter = interp::Filter::kLinear;
+  texture::Texture t = texture::Texture::from_unorm8(256, 256, 4, texels.data());
+  t.sampler.min_filter = texture::Filter::kLinear;
   if (bench_mipmapped(fs_name)) {
-    for (const interp::MipImage8& m : interp::generate_mipmaps(texels.data(), 256, 256))
+    for (const texture::MipImage8& m : texture::generate_mipmaps(texels.data(), 256, 256))
       t.add_level_unorm8(m.width, m.height, m.rgba8.data());
-    t.sampler.min_filter = interp::Filter::kLinearMipmapLinear;
+    t.sampler.min_filter = texture::Filter::kLinearMipmapLinear;
   }
-  t.sampler.mag_filter = interp::Filter::kLinear;
+  t.sampler.mag_filter = texture::Filter::kLinear;
   return t;
 }
 
@@ -50,7 +50,7 @@ inline void time_draws(benchmark::State& state, const char* fs_name, int threads
   if (!prog) return;
   interp::UniformStore u(*prog);
   for (const BenchUniform& x : bench_uniforms()) u.set(x.name, x.values);
-  interp::Texture tex = bench_texture(fs_name);
+  texture::Texture tex = bench_texture(fs_name);
   interp::DrawCall call;
   call.uniforms = &u;
   call.textures[0] = &tex;

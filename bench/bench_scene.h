@@ -1,7 +1,7 @@
 // The benchmark scene, described once as plain data so that the interpreter and Mesa draw
 // exactly the same thing: a full-screen quad at 1024x1024 with position, normal and texture
 // coordinate, the Phong uniforms, and a 256x256 RGBA8 texture with LINEAR filtering (for
-// phong_trilinear.frag: LINEAR_MIPMAP_LINEAR with the chain from interp/texture_mipmap.h, which
+// phong_trilinear.frag: LINEAR_MIPMAP_LINEAR with the chain from texture/mipmap.h, which
 // Mesa receives level by level).
 #pragma once
 
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "interp/renderer.h"
-#include "interp/texture_mipmap.h"
+#include "texture/mipmap.h"
 #include "reference/gl_renderer.h"
 
 namespace fragcheck::bench {
@@ -87,7 +87,7 @@ inline reference::GlRenderRequest bench_gl_request(const char* fs_name, int repe
   std::vector<uint8_t> texels = bench_texels();
   t.levels.push_back({256, 256, texels});
   if (bench_mipmapped(fs_name)) {
-    for (interp::MipImage8& m : interp::generate_mipmaps(texels.data(), 256, 256))
+    for (texture::MipImage8& m : texture::generate_mipmaps(texels.data(), 256, 256))
       t.levels.push_back({m.width, m.height, std::move(m.rgba8)});
     t.min_filter = 0x2703;  // GL_LINEAR_MIPMAP_LINEAR
   }

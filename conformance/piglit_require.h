@@ -14,7 +14,7 @@
 namespace fragcheck::conformance::piglit {
 
 /// Texture units the emulated implementation reports; the runner checks it against
-/// interp::kMaxTextureUnits.
+/// texture::kMaxTextureUnits.
 constexpr int kEmulatedTextureUnits = 32;
 /// gl_MaxDrawBuffers as frontend::CompileOptions sets it by default.
 constexpr int kEmulatedDrawBuffers = 4;

@@ -13,7 +13,7 @@
 //
 // Approximations (the first two are also noted in the result):
 // - The desktop checkerboard texture uses CLAMP_TO_BORDER with a red border upstream;
-//   interp::Texture has no border mode, so CLAMP_TO_EDGE stands in (they differ only for
+//   texture::Texture has no border mode, so CLAMP_TO_EDGE stands in (they differ only for
 //   coordinates outside [0,1), e.g. s == 1.0 exactly with NEAREST).
 // - A file without [vertex shader] on desktop uses the fixed-function vertex stage; it is
 //   emulated by a generated shader (gl_ModelViewProjectionMatrix * gl_Vertex, plus the
@@ -40,7 +40,7 @@
 #include "interp/framebuffer.h"
 #include "interp/program.h"
 #include "interp/renderer.h"
-#include "interp/texture.h"
+#include "texture/texture.h"
 #include "interp/uniforms.h"
 
 namespace fragcheck::conformance {
@@ -49,7 +49,7 @@ namespace {
 
 using namespace piglit;
 
-static_assert(kEmulatedTextureUnits <= interp::kMaxTextureUnits,
+static_assert(kEmulatedTextureUnits <= texture::kMaxTextureUnits,
               "the emulated GL reports more texture units than the renderer has");
 
 std::string fmt_float(double v) {
@@ -135,7 +135,7 @@ class Runner {
   std::array<float, 4> tolerance_{0.01f, 0.01f, 0.01f, 0.01f};
   bool depth_test_ = false;
   Mat4 projection_ = identity4(), modelview_ = identity4();
-  std::array<std::unique_ptr<interp::Texture>, kEmulatedTextureUnits> textures_;
+  std::array<std::unique_ptr<texture::Texture>, kEmulatedTextureUnits> textures_;
   int active_unit_ = 0;
 
   // Where draw rect's positions and texcoords go (A.3), decided once after the link.
@@ -379,13 +379,13 @@ LineResult Runner::draw(interp::Topology topo, uint32_t first, uint32_t count,
   call.attribs = std::move(attribs);
   call.uniforms = &*uniforms_;
   for (int u = 0; u < kEmulatedTextureUnits; ++u) {
-    const interp::Texture* tex = textures_[u].get();
+    const texture::Texture* tex = textures_[u].get();
     // Every texture here has level 0 only, so a mipmap min filter makes it incomplete
     // (unless it is 1x1), and an incomplete texture samples (0,0,0,1), which is what the
     // renderer returns for an empty unit.
     if (tex) {
       const auto f = tex->sampler.min_filter;
-      if (f != interp::Filter::kNearest && f != interp::Filter::kLinear &&
+      if (f != texture::Filter::kNearest && f != texture::Filter::kLinear &&
           (tex->levels[0].width > 1 || tex->levels[0].height > 1))
         tex = nullptr;
     }
@@ -546,7 +546,7 @@ LineResult Runner::texture_rgbw(const Command& c) {
   const int unit = c.ints[0], w = c.ints[1], h = c.ints[2];
   if (unit < 0 || unit >= kEmulatedTextureUnits)
     return fail("invalid texture index " + std::to_string(unit), true);
-  if (w <= 0 || h <= 0 || w > interp::kMaxTextureSize || h > interp::kMaxTextureSize)
+  if (w <= 0 || h <= 0 || w > texture::kMaxTextureSize || h > texture::kMaxTextureSize)
     return fail("invalid texture size " + std::to_string(w) + "x" + std::to_string(h), true);
   // The internal format decides which channels survive; alpha is always 1 (A.6).
   bool keep_g = true, keep_b = true;
@@ -562,9 +562,9 @@ LineResult Runner::texture_rgbw(const Command& c) {
   }
   const std::vector<uint8_t> bytes = rgbw_image(w, h, keep_g, keep_b);
   auto tex =
-      std::make_unique<interp::Texture>(interp::Texture::from_unorm8(w, h, 4, bytes.data()));
-  tex->sampler.min_filter = tex->sampler.mag_filter = interp::Filter::kNearest;
-  tex->sampler.wrap_s = tex->sampler.wrap_t = interp::Wrap::kClampToEdge;
+      std::make_unique<texture::Texture>(texture::Texture::from_unorm8(w, h, 4, bytes.data()));
+  tex->sampler.min_filter = tex->sampler.mag_filter = texture::Filter::kNearest;
+  tex->sampler.wrap_s = tex->sampler.wrap_t = texture::Wrap::kClampToEdge;
   textures_[unit] = std::move(tex);
   active_unit_ = unit;
   return pass();
@@ -578,7 +578,7 @@ LineResult Runner::texture_checkerboard(const Command& c) {
     return skip("checkerboard texture level " + std::to_string(level) +
                 " (only level 0 is emulated)");
   // Upstream divides by W/2 and H/2: a 1-texel side is a division by zero (a crash).
-  if (w < 2 || h < 2 || w > interp::kMaxTextureSize || h > interp::kMaxTextureSize)
+  if (w < 2 || h < 2 || w > texture::kMaxTextureSize || h > texture::kMaxTextureSize)
     return fail("invalid checkerboard size " + std::to_string(w) + "x" + std::to_string(h), true);
   // Desktop uploads floats that the driver rounds into RGBA8; GLES truncates to bytes
   // itself, so 0.5 is 128 on desktop and 127 on GLES (A.6).
@@ -592,9 +592,9 @@ LineResult Runner::texture_checkerboard(const Command& c) {
   }
   const std::vector<uint8_t> bytes = checkerboard_image(w, h, c1, c2);
   auto tex =
-      std::make_unique<interp::Texture>(interp::Texture::from_unorm8(w, h, 4, bytes.data()));
-  tex->sampler.min_filter = tex->sampler.mag_filter = interp::Filter::kNearest;
-  tex->sampler.wrap_s = tex->sampler.wrap_t = interp::Wrap::kClampToEdge;
+      std::make_unique<texture::Texture>(texture::Texture::from_unorm8(w, h, 4, bytes.data()));
+  tex->sampler.min_filter = tex->sampler.mag_filter = texture::Filter::kNearest;
+  tex->sampler.wrap_s = tex->sampler.wrap_t = texture::Wrap::kClampToEdge;
   if (!cfg_.es)
     notes_.push_back("line " + std::to_string(c.line) +
                      ": checkerboard CLAMP_TO_BORDER (red border) approximated by CLAMP_TO_EDGE");
@@ -605,12 +605,12 @@ LineResult Runner::texture_checkerboard(const Command& c) {
 
 LineResult Runner::tex_parameter(const Command& c) {
   if (c.word != "2D") return skip("texparameter on target " + c.word + " (only 2D is emulated)");
-  interp::Texture* tex = textures_[active_unit_].get();
+  texture::Texture* tex = textures_[active_unit_].get();
   const std::string& param = c.word2;
   const std::string& value = c.word3;
   if (param == "min" || param == "mag") {
-    interp::Filter f;
-    const bool valid = interp::parse_filter(value, &f) && value.rfind("GL_", 0) != 0 &&
+    texture::Filter f;
+    const bool valid = texture::parse_filter(value, &f) && value.rfind("GL_", 0) != 0 &&
                        (param == "min" || value == "nearest" || value == "linear");
     if (!valid) return fail("bad texparameter " + param + " value " + value, true);
     if (tex) (param == "min" ? tex->sampler.min_filter : tex->sampler.mag_filter) = f;
@@ -618,8 +618,8 @@ LineResult Runner::tex_parameter(const Command& c) {
   }
   if (param == "wrap_s" || param == "wrap_t" || param == "wrap_r") {
     if (value == "clamp_to_border") return skip("CLAMP_TO_BORDER is not supported by the renderer");
-    interp::Wrap w;
-    if ((value != "repeat" && value != "clamp_to_edge") || !interp::parse_wrap(value, &w))
+    texture::Wrap w;
+    if ((value != "repeat" && value != "clamp_to_edge") || !texture::parse_wrap(value, &w))
       return fail("bad texparameter " + param + " value " + value, true);
     if (tex && param == "wrap_s") tex->sampler.wrap_s = w;
     if (tex && param == "wrap_t") tex->sampler.wrap_t = w;

@@ -6,47 +6,47 @@ namespace fragcheck::harness {
 
 namespace {
 
-uint32_t gl_filter(interp::Filter f) {
+uint32_t gl_filter(texture::Filter f) {
   switch (f) {
-    case interp::Filter::kNearest: return 0x2600;
-    case interp::Filter::kLinear: return 0x2601;
-    case interp::Filter::kNearestMipmapNearest: return 0x2700;
-    case interp::Filter::kLinearMipmapNearest: return 0x2701;
-    case interp::Filter::kNearestMipmapLinear: return 0x2702;
-    case interp::Filter::kLinearMipmapLinear: return 0x2703;
+    case texture::Filter::kNearest: return 0x2600;
+    case texture::Filter::kLinear: return 0x2601;
+    case texture::Filter::kNearestMipmapNearest: return 0x2700;
+    case texture::Filter::kLinearMipmapNearest: return 0x2701;
+    case texture::Filter::kNearestMipmapLinear: return 0x2702;
+    case texture::Filter::kLinearMipmapLinear: return 0x2703;
   }
   return 0x2601;
 }
 
-uint32_t gl_wrap(interp::Wrap w) {
+uint32_t gl_wrap(texture::Wrap w) {
   switch (w) {
-    case interp::Wrap::kRepeat: return 0x2901;
-    case interp::Wrap::kClampToEdge: return 0x812F;
-    case interp::Wrap::kMirroredRepeat: return 0x8370;
+    case texture::Wrap::kRepeat: return 0x2901;
+    case texture::Wrap::kClampToEdge: return 0x812F;
+    case texture::Wrap::kMirroredRepeat: return 0x8370;
   }
   return 0x2901;
 }
 
-uint32_t gl_target(interp::TextureTarget t) {
+uint32_t gl_target(texture::TextureTarget t) {
   switch (t) {
-    case interp::TextureTarget::k2D: return 0x0DE1;       // GL_TEXTURE_2D
-    case interp::TextureTarget::k3D: return 0x806F;       // GL_TEXTURE_3D
-    case interp::TextureTarget::kCube: return 0x8513;     // GL_TEXTURE_CUBE_MAP
-    case interp::TextureTarget::k2DArray: return 0x8C1A;  // GL_TEXTURE_2D_ARRAY
+    case texture::TextureTarget::k2D: return 0x0DE1;       // GL_TEXTURE_2D
+    case texture::TextureTarget::k3D: return 0x806F;       // GL_TEXTURE_3D
+    case texture::TextureTarget::kCube: return 0x8513;     // GL_TEXTURE_CUBE_MAP
+    case texture::TextureTarget::k2DArray: return 0x8C1A;  // GL_TEXTURE_2D_ARRAY
   }
   return 0x0DE1;
 }
 
-uint32_t gl_compare_func(interp::CompareFunc f) {
+uint32_t gl_compare_func(texture::CompareFunc f) {
   switch (f) {
-    case interp::CompareFunc::kLequal: return 0x0203;
-    case interp::CompareFunc::kGequal: return 0x0206;
-    case interp::CompareFunc::kLess: return 0x0201;
-    case interp::CompareFunc::kGreater: return 0x0204;
-    case interp::CompareFunc::kEqual: return 0x0202;
-    case interp::CompareFunc::kNotequal: return 0x0205;
-    case interp::CompareFunc::kAlways: return 0x0207;
-    case interp::CompareFunc::kNever: return 0x0200;
+    case texture::CompareFunc::kLequal: return 0x0203;
+    case texture::CompareFunc::kGequal: return 0x0206;
+    case texture::CompareFunc::kLess: return 0x0201;
+    case texture::CompareFunc::kGreater: return 0x0204;
+    case texture::CompareFunc::kEqual: return 0x0202;
+    case texture::CompareFunc::kNotequal: return 0x0205;
+    case texture::CompareFunc::kAlways: return 0x0207;
+    case texture::CompareFunc::kNever: return 0x0200;
   }
   return 0x0203;
 }
@@ -56,7 +56,7 @@ uint32_t gl_compare_func(interp::CompareFunc f) {
 /// otherwise the ES 3.0 sized ones (ES 3.0 §3.8.3 table 3.2). LUMINANCE, LUMINANCE_ALPHA and
 /// ALPHA have no sized form in ES 3.0 and stay unsized (the worker's context is desktop GL,
 /// where LUMINANCE8 and friends exist only in the compatibility profile).
-void gl_format(interp::TexelFormat f, interp::Api api, reference::GlTexture* g) {
+void gl_format(texture::TexelFormat f, interp::Api api, reference::GlTexture* g) {
   constexpr uint32_t kRgba = 0x1908, kRgb = 0x1907, kLum = 0x1909, kLumAlpha = 0x190A, kAlpha = 0x1906;
   constexpr uint32_t kUByte = 0x1401, kByte = 0x1400, kHalf = 0x140B, kFloat = 0x1406, kInt = 0x1404, kUInt = 0x1405;
   constexpr uint32_t kRgbaInteger = 0x8D99, kDepth = 0x1902;
@@ -67,19 +67,19 @@ void gl_format(interp::TexelFormat f, interp::Api api, reference::GlTexture* g) 
     g->type = type;
   };
   switch (f) {
-    case interp::TexelFormat::kRgba8: set(es2 ? kRgba : 0x8058 /*GL_RGBA8*/, kRgba, kUByte); break;
-    case interp::TexelFormat::kRgb8: set(es2 ? kRgb : 0x8051 /*GL_RGB8*/, kRgb, kUByte); break;
-    case interp::TexelFormat::kLuminance8: set(kLum, kLum, kUByte); break;
-    case interp::TexelFormat::kLuminanceAlpha8: set(kLumAlpha, kLumAlpha, kUByte); break;
-    case interp::TexelFormat::kAlpha8: set(kAlpha, kAlpha, kUByte); break;
-    case interp::TexelFormat::kSrgb8Alpha8: set(0x8C43 /*GL_SRGB8_ALPHA8*/, kRgba, kUByte); break;
-    case interp::TexelFormat::kRgba16f: set(0x881A /*GL_RGBA16F*/, kRgba, kHalf); break;
-    case interp::TexelFormat::kRgba32f: set(0x8814 /*GL_RGBA32F*/, kRgba, kFloat); break;
-    case interp::TexelFormat::kRgba8i: set(0x8D8E /*GL_RGBA8I*/, kRgbaInteger, kByte); break;
-    case interp::TexelFormat::kRgba8ui: set(0x8D7C /*GL_RGBA8UI*/, kRgbaInteger, kUByte); break;
-    case interp::TexelFormat::kRgba32i: set(0x8D82 /*GL_RGBA32I*/, kRgbaInteger, kInt); break;
-    case interp::TexelFormat::kRgba32ui: set(0x8D70 /*GL_RGBA32UI*/, kRgbaInteger, kUInt); break;
-    case interp::TexelFormat::kDepth32f: set(0x8CAC /*GL_DEPTH_COMPONENT32F*/, kDepth, kFloat); break;
+    case texture::TexelFormat::kRgba8: set(es2 ? kRgba : 0x8058 /*GL_RGBA8*/, kRgba, kUByte); break;
+    case texture::TexelFormat::kRgb8: set(es2 ? kRgb : 0x8051 /*GL_RGB8*/, kRgb, kUByte); break;
+    case texture::TexelFormat::kLuminance8: set(kLum, kLum, kUByte); break;
+    case texture::TexelFormat::kLuminanceAlpha8: set(kLumAlpha, kLumAlpha, kUByte); break;
+    case texture::TexelFormat::kAlpha8: set(kAlpha, kAlpha, kUByte); break;
+    case texture::TexelFormat::kSrgb8Alpha8: set(0x8C43 /*GL_SRGB8_ALPHA8*/, kRgba, kUByte); break;
+    case texture::TexelFormat::kRgba16f: set(0x881A /*GL_RGBA16F*/, kRgba, kHalf); break;
+    case texture::TexelFormat::kRgba32f: set(0x8814 /*GL_RGBA32F*/, kRgba, kFloat); break;
+    case texture::TexelFormat::kRgba8i: set(0x8D8E /*GL_RGBA8I*/, kRgbaInteger, kByte); break;
+    case texture::TexelFormat::kRgba8ui: set(0x8D7C /*GL_RGBA8UI*/, kRgbaInteger, kUByte); break;
+    case texture::TexelFormat::kRgba32i: set(0x8D82 /*GL_RGBA32I*/, kRgbaInteger, kInt); break;
+    case texture::TexelFormat::kRgba32ui: set(0x8D70 /*GL_RGBA32UI*/, kRgbaInteger, kUInt); break;
+    case texture::TexelFormat::kDepth32f: set(0x8CAC /*GL_DEPTH_COMPONENT32F*/, kDepth, kFloat); break;
   }
 }
 

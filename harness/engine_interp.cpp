@@ -2,15 +2,15 @@
 
 #include "base/stopwatch.h"
 #include "harness/engines.h"
-#include "interp/texture_convert.h"
+#include "texture/texel_convert.h"
 #include "interp/uniforms.h"
 
 namespace fragcheck::harness {
 
 namespace {
 /// The interpreter's texture for a prepared one: the levels converted from their upload bytes
-/// (interp/texture_convert.h). False with a message naming the level for malformed data.
-bool interp_texture(const PreparedTexture& t, interp::Texture* out, std::string* error) {
+/// (texture/texel_convert.h). False with a message naming the level for malformed data.
+bool interp_texture(const PreparedTexture& t, texture::Texture* out, std::string* error) {
   out->target = t.target;
   out->format = t.format;
   out->sampler = t.state;
@@ -18,7 +18,7 @@ bool interp_texture(const PreparedTexture& t, interp::Texture* out, std::string*
   for (size_t n = 0; n < t.levels.size(); ++n) {
     const PreparedLevel& l = t.levels[n];
     std::string why;
-    if (!interp::convert_level(t.format, l.width, l.height, l.depth, l.data.data(), l.data.size(),
+    if (!texture::convert_level(t.format, l.width, l.height, l.depth, l.data.data(), l.data.size(),
                                &out->levels.emplace_back(), &why)) {
       *error = "level " + std::to_string(n) + ": " + why;
       return false;
@@ -35,7 +35,7 @@ InterpDraw draw_with_interpreter(const Scene& scene, const PreparedScene& prepar
   const interp::Program& program = *prepared.program;
   interp::UniformStore store(program);
   for (const PreparedUniform& u : prepared.uniforms) store.set(u.name, u.values);
-  std::vector<interp::Texture> textures(prepared.textures.size());
+  std::vector<texture::Texture> textures(prepared.textures.size());
   interp::DrawCall call;
   for (size_t i = 0; i < prepared.textures.size(); ++i) {
     const PreparedTexture& t = prepared.textures[i];

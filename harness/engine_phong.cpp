@@ -4,7 +4,7 @@
 
 #include "base/stopwatch.h"
 #include "harness/engines.h"
-#include "interp/texture_mipmap.h"
+#include "texture/mipmap.h"
 #include "reference/phong/phong.h"
 #include "reference/phong/raycast.h"
 
@@ -12,37 +12,37 @@ namespace fragcheck::harness {
 
 namespace {
 
-reference::Filter ref_filter(interp::Filter f) {
+reference::Filter ref_filter(texture::Filter f) {
   switch (f) {
-    case interp::Filter::kNearest: return reference::Filter::kNearest;
-    case interp::Filter::kLinear: return reference::Filter::kLinear;
-    case interp::Filter::kNearestMipmapNearest: return reference::Filter::kNearestMipmapNearest;
-    case interp::Filter::kLinearMipmapNearest: return reference::Filter::kLinearMipmapNearest;
-    case interp::Filter::kNearestMipmapLinear: return reference::Filter::kNearestMipmapLinear;
-    case interp::Filter::kLinearMipmapLinear: return reference::Filter::kLinearMipmapLinear;
+    case texture::Filter::kNearest: return reference::Filter::kNearest;
+    case texture::Filter::kLinear: return reference::Filter::kLinear;
+    case texture::Filter::kNearestMipmapNearest: return reference::Filter::kNearestMipmapNearest;
+    case texture::Filter::kLinearMipmapNearest: return reference::Filter::kLinearMipmapNearest;
+    case texture::Filter::kNearestMipmapLinear: return reference::Filter::kNearestMipmapLinear;
+    case texture::Filter::kLinearMipmapLinear: return reference::Filter::kLinearMipmapLinear;
   }
   return reference::Filter::kLinear;
 }
 
-reference::Wrap ref_wrap(interp::Wrap w) {
+reference::Wrap ref_wrap(texture::Wrap w) {
   switch (w) {
-    case interp::Wrap::kRepeat: return reference::Wrap::kRepeat;
-    case interp::Wrap::kClampToEdge: return reference::Wrap::kClampToEdge;
-    case interp::Wrap::kMirroredRepeat: return reference::Wrap::kMirroredRepeat;
+    case texture::Wrap::kRepeat: return reference::Wrap::kRepeat;
+    case texture::Wrap::kClampToEdge: return reference::Wrap::kClampToEdge;
+    case texture::Wrap::kMirroredRepeat: return reference::Wrap::kMirroredRepeat;
   }
   return reference::Wrap::kRepeat;
 }
 
 /// The oracle's name for a colour format (texture_needs_lod has refused the others).
-reference::Format ref_format(interp::TexelFormat f) {
+reference::Format ref_format(texture::TexelFormat f) {
   switch (f) {
-    case interp::TexelFormat::kRgb8: return reference::Format::kRgb8;
-    case interp::TexelFormat::kLuminance8: return reference::Format::kLuminance8;
-    case interp::TexelFormat::kLuminanceAlpha8: return reference::Format::kLuminanceAlpha8;
-    case interp::TexelFormat::kAlpha8: return reference::Format::kAlpha8;
-    case interp::TexelFormat::kSrgb8Alpha8: return reference::Format::kSrgb8Alpha8;
-    case interp::TexelFormat::kRgba16f: return reference::Format::kRgba16f;
-    case interp::TexelFormat::kRgba32f: return reference::Format::kRgba32f;
+    case texture::TexelFormat::kRgb8: return reference::Format::kRgb8;
+    case texture::TexelFormat::kLuminance8: return reference::Format::kLuminance8;
+    case texture::TexelFormat::kLuminanceAlpha8: return reference::Format::kLuminanceAlpha8;
+    case texture::TexelFormat::kAlpha8: return reference::Format::kAlpha8;
+    case texture::TexelFormat::kSrgb8Alpha8: return reference::Format::kSrgb8Alpha8;
+    case texture::TexelFormat::kRgba16f: return reference::Format::kRgba16f;
+    case texture::TexelFormat::kRgba32f: return reference::Format::kRgba32f;
     default: return reference::Format::kRgba8;
   }
 }
@@ -68,13 +68,13 @@ reference::PhongModel phong_model(const Scene& scene, const PreparedScene& prepa
     level.height = l0.height;
     level.depth = l0.depth;
     level.format = ref_format(t->format);
-    const interp::TexelFormatInfo& fi = interp::format_info(t->format);
+    const texture::TexelFormatInfo& fi = texture::format_info(t->format);
     if (fi.is_float_storage) {
       // The oracle reads float formats as floats: binary16 decoded exactly.
       size_t n = size_t(l0.width) * l0.height * l0.depth * size_t(fi.components);
       level.floats.resize(n);
       for (size_t i = 0; i < n; ++i)
-        level.floats[i] = float(interp::load_component(t->format, &l0.data[(i / size_t(fi.components)) * size_t(fi.bytes_per_texel())],
+        level.floats[i] = float(texture::load_component(t->format, &l0.data[(i / size_t(fi.components)) * size_t(fi.bytes_per_texel())],
                                                        int(i % size_t(fi.components))));
     } else {
       level.rgba8 = l0.data;
@@ -130,15 +130,15 @@ bool texture_needs_lod(const Scene& scene, const PreparedScene& prepared, std::s
   const PreparedTexture* t = prepared.texture(scene.material->diffuse_texture);
   if (!t) return false;
   // The oracle's diffuse texture is a 2D colour map: kd times its rgb.
-  const interp::TexelFormatInfo& fi = interp::format_info(t->format);
-  if (t->target != interp::TextureTarget::k2D || fi.kind != interp::TexelKind::kFloat || fi.depth) {
-    *why = std::string("the diffuse texture is a ") + interp::target_name(t->target) + " " + fi.name +
+  const texture::TexelFormatInfo& fi = texture::format_info(t->format);
+  if (t->target != texture::TextureTarget::k2D || fi.kind != texture::TexelKind::kFloat || fi.depth) {
+    *why = std::string("the diffuse texture is a ") + texture::target_name(t->target) + " " + fi.name +
            " texture; the oracle reads 2D colour textures only";
     return true;
   }
-  interp::Filter min = t->state.min_filter;
-  bool min_is_mag = (min == interp::Filter::kLinear && t->state.mag_filter == interp::Filter::kLinear) ||
-                    (min == interp::Filter::kNearest && t->state.mag_filter == interp::Filter::kNearest);
+  texture::Filter min = t->state.min_filter;
+  bool min_is_mag = (min == texture::Filter::kLinear && t->state.mag_filter == texture::Filter::kLinear) ||
+                    (min == texture::Filter::kNearest && t->state.mag_filter == texture::Filter::kNearest);
   if (min_is_mag) return false;
   *why = "the diffuse texture's min and mag filters differ (or are mipmapped); the oracle has no level of detail";
   return true;

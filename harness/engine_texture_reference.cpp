@@ -24,37 +24,37 @@ namespace fragcheck::harness {
 
 namespace {
 
-reference::Filter ref_filter(interp::Filter f) {
+reference::Filter ref_filter(texture::Filter f) {
   switch (f) {
-    case interp::Filter::kNearest: return reference::Filter::kNearest;
-    case interp::Filter::kLinear: return reference::Filter::kLinear;
-    case interp::Filter::kNearestMipmapNearest: return reference::Filter::kNearestMipmapNearest;
-    case interp::Filter::kLinearMipmapNearest: return reference::Filter::kLinearMipmapNearest;
-    case interp::Filter::kNearestMipmapLinear: return reference::Filter::kNearestMipmapLinear;
-    case interp::Filter::kLinearMipmapLinear: return reference::Filter::kLinearMipmapLinear;
+    case texture::Filter::kNearest: return reference::Filter::kNearest;
+    case texture::Filter::kLinear: return reference::Filter::kLinear;
+    case texture::Filter::kNearestMipmapNearest: return reference::Filter::kNearestMipmapNearest;
+    case texture::Filter::kLinearMipmapNearest: return reference::Filter::kLinearMipmapNearest;
+    case texture::Filter::kNearestMipmapLinear: return reference::Filter::kNearestMipmapLinear;
+    case texture::Filter::kLinearMipmapLinear: return reference::Filter::kLinearMipmapLinear;
   }
   throw std::invalid_argument("unknown filter");
 }
 
-reference::Wrap ref_wrap(interp::Wrap w) {
+reference::Wrap ref_wrap(texture::Wrap w) {
   switch (w) {
-    case interp::Wrap::kRepeat: return reference::Wrap::kRepeat;
-    case interp::Wrap::kClampToEdge: return reference::Wrap::kClampToEdge;
-    case interp::Wrap::kMirroredRepeat: return reference::Wrap::kMirroredRepeat;
+    case texture::Wrap::kRepeat: return reference::Wrap::kRepeat;
+    case texture::Wrap::kClampToEdge: return reference::Wrap::kClampToEdge;
+    case texture::Wrap::kMirroredRepeat: return reference::Wrap::kMirroredRepeat;
   }
   throw std::invalid_argument("unknown wrap mode");
 }
 
-reference::CompareFunc ref_compare(interp::CompareFunc f) {
+reference::CompareFunc ref_compare(texture::CompareFunc f) {
   switch (f) {
-    case interp::CompareFunc::kLequal: return reference::CompareFunc::kLequal;
-    case interp::CompareFunc::kGequal: return reference::CompareFunc::kGequal;
-    case interp::CompareFunc::kLess: return reference::CompareFunc::kLess;
-    case interp::CompareFunc::kGreater: return reference::CompareFunc::kGreater;
-    case interp::CompareFunc::kEqual: return reference::CompareFunc::kEqual;
-    case interp::CompareFunc::kNotequal: return reference::CompareFunc::kNotequal;
-    case interp::CompareFunc::kAlways: return reference::CompareFunc::kAlways;
-    case interp::CompareFunc::kNever: return reference::CompareFunc::kNever;
+    case texture::CompareFunc::kLequal: return reference::CompareFunc::kLequal;
+    case texture::CompareFunc::kGequal: return reference::CompareFunc::kGequal;
+    case texture::CompareFunc::kLess: return reference::CompareFunc::kLess;
+    case texture::CompareFunc::kGreater: return reference::CompareFunc::kGreater;
+    case texture::CompareFunc::kEqual: return reference::CompareFunc::kEqual;
+    case texture::CompareFunc::kNotequal: return reference::CompareFunc::kNotequal;
+    case texture::CompareFunc::kAlways: return reference::CompareFunc::kAlways;
+    case texture::CompareFunc::kNever: return reference::CompareFunc::kNever;
   }
   throw std::invalid_argument("unknown compare function");
 }
@@ -73,15 +73,15 @@ float half_to_float(uint16_t h) {
 /// range, base/max level or comparison: the reference refuses non-default values under kGles2,
 /// and the interpreter applies them even to gles2 scenes (docs/scene-format.md), so such a
 /// scene is sampled with ES 3.0's rules here.
-reference::Api ref_api(const PreparedScene& prepared, const interp::SamplerState& s) {
+reference::Api ref_api(const PreparedScene& prepared, const texture::SamplerState& s) {
   if (prepared.api != interp::Api::kGles2) return reference::Api::kGles3;
-  const interp::SamplerState d;
+  const texture::SamplerState d;
   bool es3_state = s.min_lod != d.min_lod || s.max_lod != d.max_lod || s.base_level != d.base_level ||
                    s.max_level != d.max_level || s.compare;
   return es3_state ? reference::Api::kGles3 : reference::Api::kGles2;
 }
 
-reference::SamplerState ref_sampler(const interp::SamplerState& s) {
+reference::SamplerState ref_sampler(const texture::SamplerState& s) {
   reference::SamplerState r;
   r.min = ref_filter(s.min_filter);
   r.mag = ref_filter(s.mag_filter);
@@ -98,25 +98,25 @@ reference::SamplerState ref_sampler(const interp::SamplerState& s) {
 }
 
 /// `count` texels starting at texel `first` of a prepared level, in reference storage.
-reference::TextureLevel ref_level(const PreparedLevel& l, interp::TexelFormat format, size_t first, int w, int h,
+reference::TextureLevel ref_level(const PreparedLevel& l, texture::TexelFormat format, size_t first, int w, int h,
                                   int depth) {
   reference::TextureLevel r;
   r.width = w;
   r.height = h;
   r.depth = depth;
-  const interp::TexelFormatInfo& info = interp::format_info(format);
+  const texture::TexelFormatInfo& info = texture::format_info(format);
   const size_t n = size_t(w) * h * depth, bpt = size_t(info.bytes_per_texel());
   if ((first + n) * bpt > l.data.size())
     throw std::invalid_argument("a prepared level holds fewer texels than its size says");
   const uint8_t* src = l.data.data() + first * bpt;
   switch (format) {
-    case interp::TexelFormat::kRgba8: r.format = reference::Format::kRgba8; break;
-    case interp::TexelFormat::kRgb8: r.format = reference::Format::kRgb8; break;
-    case interp::TexelFormat::kLuminance8: r.format = reference::Format::kLuminance8; break;
-    case interp::TexelFormat::kLuminanceAlpha8: r.format = reference::Format::kLuminanceAlpha8; break;
-    case interp::TexelFormat::kAlpha8: r.format = reference::Format::kAlpha8; break;
-    case interp::TexelFormat::kSrgb8Alpha8: r.format = reference::Format::kSrgb8Alpha8; break;
-    case interp::TexelFormat::kRgba16f: {
+    case texture::TexelFormat::kRgba8: r.format = reference::Format::kRgba8; break;
+    case texture::TexelFormat::kRgb8: r.format = reference::Format::kRgb8; break;
+    case texture::TexelFormat::kLuminance8: r.format = reference::Format::kLuminance8; break;
+    case texture::TexelFormat::kLuminanceAlpha8: r.format = reference::Format::kLuminanceAlpha8; break;
+    case texture::TexelFormat::kAlpha8: r.format = reference::Format::kAlpha8; break;
+    case texture::TexelFormat::kSrgb8Alpha8: r.format = reference::Format::kSrgb8Alpha8; break;
+    case texture::TexelFormat::kRgba16f: {
       r.format = reference::Format::kRgba16f;
       r.floats.resize(n * 4);
       for (size_t i = 0; i < n * 4; ++i) {
@@ -126,9 +126,9 @@ reference::TextureLevel ref_level(const PreparedLevel& l, interp::TexelFormat fo
       }
       return r;
     }
-    case interp::TexelFormat::kRgba32f:
-    case interp::TexelFormat::kDepth32f:
-      r.format = format == interp::TexelFormat::kRgba32f ? reference::Format::kRgba32f : reference::Format::kDepth32f;
+    case texture::TexelFormat::kRgba32f:
+    case texture::TexelFormat::kDepth32f:
+      r.format = format == texture::TexelFormat::kRgba32f ? reference::Format::kRgba32f : reference::Format::kDepth32f;
       r.floats.resize(n * size_t(info.components));
       std::memcpy(r.floats.data(), src, r.floats.size() * 4);
       return r;
@@ -144,7 +144,7 @@ const std::vector<PreparedLevel>& levels_of(const PreparedTexture& t) { return t
 
 /// Everything one case's lookups need, converted once.
 struct RefTexture {
-  interp::TextureTarget target = interp::TextureTarget::k2D;
+  texture::TextureTarget target = texture::TextureTarget::k2D;
   reference::Api api = reference::Api::kGles2;
   reference::SamplerState sampler;
   reference::Texture2D tex2d;      // 2D; for 2D arrays the level sizes (LOD only)
@@ -161,22 +161,22 @@ RefTexture make_ref_texture(const PreparedScene& prepared, const TextureCaseSpec
   if (!t) return r;
   r.bound = true;
   if (t->target != spec.target)
-    throw std::invalid_argument(std::string("texture_case.target is ") + interp::target_name(spec.target) +
-                                " but sampler '" + spec.sampler + "' has a " + interp::target_name(t->target) +
+    throw std::invalid_argument(std::string("texture_case.target is ") + texture::target_name(spec.target) +
+                                " but sampler '" + spec.sampler + "' has a " + texture::target_name(t->target) +
                                 " texture");
   r.api = ref_api(prepared, t->state);
   r.sampler = ref_sampler(t->state);
   for (const PreparedLevel& l : levels_of(*t)) {
     switch (t->target) {
-      case interp::TextureTarget::k2D:
+      case texture::TextureTarget::k2D:
         r.tex2d.levels.push_back(ref_level(l, t->format, 0, l.width, l.height, 1));
         break;
-      case interp::TextureTarget::kCube:
-        if (l.depth != interp::kCubeFaces) throw std::invalid_argument("a cube level without 6 faces");
-        for (int f = 0; f < interp::kCubeFaces; ++f)
+      case texture::TextureTarget::kCube:
+        if (l.depth != texture::kCubeFaces) throw std::invalid_argument("a cube level without 6 faces");
+        for (int f = 0; f < texture::kCubeFaces; ++f)
           r.cube.faces[size_t(f)].push_back(ref_level(l, t->format, size_t(f) * l.width * l.height, l.width, l.height, 1));
         break;
-      case interp::TextureTarget::k2DArray: {
+      case texture::TextureTarget::k2DArray: {
         r.array.levels.push_back(ref_level(l, t->format, 0, l.width, l.height, l.depth));
         reference::TextureLevel size_only;
         size_only.width = l.width;
@@ -184,7 +184,7 @@ RefTexture make_ref_texture(const PreparedScene& prepared, const TextureCaseSpec
         r.tex2d.levels.push_back(size_only);
         break;
       }
-      case interp::TextureTarget::k3D:
+      case texture::TextureTarget::k3D:
         r.tex3d.levels.push_back(ref_level(l, t->format, 0, l.width, l.height, l.depth));
         break;
     }
@@ -249,7 +249,7 @@ class Evaluator {
       int coord_slot = slots_.find(l.coord);
       if (coord_slot < 0) throw std::invalid_argument("the coordinate input '" + l.coord + "' was not captured");
       r.coord_slot = coord_slot;
-      const int dims = spec.target == interp::TextureTarget::k2D ? 2 : 3;
+      const int dims = spec.target == texture::TextureTarget::k2D ? 2 : 3;
       const int need = l.proj ? l.proj : dims;
       if (int(slots_.sizes[size_t(coord_slot)]) < need)
         throw std::invalid_argument("input '" + l.coord + "' has " + std::to_string(slots_.sizes[size_t(coord_slot)]) +
@@ -267,7 +267,7 @@ class Evaluator {
       if (l.lod == TextureLookup::Lod::kBias) r.bias = resolve(prepared, l.bias, 1, "bias")[0];
       if (l.lod == TextureLookup::Lod::kLod) r.lod = resolve(prepared, l.lod_value, 1, "lod")[0];
       if (l.lod == TextureLookup::Lod::kGrad) {
-        const size_t gd = spec.target == interp::TextureTarget::kCube || spec.target == interp::TextureTarget::k3D ? 3 : 2;
+        const size_t gd = spec.target == texture::TextureTarget::kCube || spec.target == texture::TextureTarget::k3D ? 3 : 2;
         std::vector<double> dx = resolve(prepared, l.dpdx, gd, "dPdx"), dy = resolve(prepared, l.dpdy, gd, "dPdy");
         for (size_t k = 0; k < gd; ++k) r.dx[int(k)] = dx[k], r.dy[int(k)] = dy[k];
       }
@@ -275,15 +275,15 @@ class Evaluator {
     }
     if (tex_.bound) {
       switch (tex_.target) {
-        case interp::TextureTarget::k2D: complete_ = reference::is_complete_2d(tex_.tex2d, tex_.sampler, tex_.api); break;
-        case interp::TextureTarget::kCube: complete_ = reference::is_complete_cube(tex_.cube, tex_.sampler, tex_.api); break;
-        case interp::TextureTarget::k2DArray:
+        case texture::TextureTarget::k2D: complete_ = reference::is_complete_2d(tex_.tex2d, tex_.sampler, tex_.api); break;
+        case texture::TextureTarget::kCube: complete_ = reference::is_complete_cube(tex_.cube, tex_.sampler, tex_.api); break;
+        case texture::TextureTarget::k2DArray:
           complete_ = reference::is_complete_2d_array(tex_.array, tex_.sampler, tex_.api);
           break;
-        case interp::TextureTarget::k3D: complete_ = reference::is_complete_3d(tex_.tex3d, tex_.sampler, tex_.api); break;
+        case texture::TextureTarget::k3D: complete_ = reference::is_complete_3d(tex_.tex3d, tex_.sampler, tex_.api); break;
       }
     }
-    if (tex_.bound && spec.target == interp::TextureTarget::k2D) {
+    if (tex_.bound && spec.target == texture::TextureTarget::k2D) {
       // Offset lookups sample each level they read on its own (ES 3.0 §3.8.11: the offset is
       // in texels of that level), so keep every level as a one-level texture too.
       for (const reference::TextureLevel& l : tex_.tex2d.levels) single_levels_.push_back(reference::Texture2D{{l}});
@@ -309,12 +309,12 @@ class Evaluator {
     float c[4] = {0, 0, 0, 0};
     for (uint32_t k = 0; k < std::min<uint32_t>(4, slots_.sizes[size_t(resolved_[i].coord_slot)]); ++k)
       c[k] = in[k] + resolved_[i].add[k];  // fp32, as the shader adds
-    glm::dvec3 p(c[0], c[1], spec_.target == interp::TextureTarget::k2D ? 0.0 : double(c[2]));
+    glm::dvec3 p(c[0], c[1], spec_.target == texture::TextureTarget::k2D ? 0.0 : double(c[2]));
     if (l.proj) {
       double q = c[l.proj - 1];
       p.x /= q;
       p.y /= q;
-      if (spec_.target != interp::TextureTarget::k2D) p.z /= q;
+      if (spec_.target != texture::TextureTarget::k2D) p.z /= q;
     }
     return p;
   }
@@ -348,12 +348,12 @@ class Evaluator {
     glm::dvec3 dx = r.dx, dy = r.dy;
     if (needs_quad(i)) derivatives(i, x, y, &dx, &dy);
     switch (tex_.target) {
-      case interp::TextureTarget::k2D:
-      case interp::TextureTarget::k2DArray:
+      case texture::TextureTarget::k2D:
+      case texture::TextureTarget::k2DArray:
         return reference::lambda_base_2d(tex_.tex2d, tex_.sampler, tex_.api, glm::dvec2(dx), glm::dvec2(dy));
-      case interp::TextureTarget::kCube:
+      case texture::TextureTarget::kCube:
         return reference::lambda_base_cube(tex_.cube, tex_.sampler, tex_.api, p, dx, dy);
-      case interp::TextureTarget::k3D:
+      case texture::TextureTarget::k3D:
         return reference::lambda_base_3d(tex_.tex3d, tex_.sampler, tex_.api, dx, dy);
     }
     return 0;
@@ -376,15 +376,15 @@ class Evaluator {
     if (!reads_texels()) return {0, 0, 0, 1};
     const TextureLookup& l = spec_.lookups[i];
     switch (tex_.target) {
-      case interp::TextureTarget::k2D:
+      case texture::TextureTarget::k2D:
         if (l.has_offset) return sample_2d_offset(glm::dvec2(p), lambda, l.offset);
         return reference::sample_2d(tex_.tex2d, tex_.sampler, tex_.api, glm::dvec2(p), lambda);
-      case interp::TextureTarget::kCube:
+      case texture::TextureTarget::kCube:
         return reference::sample_cube(tex_.cube, tex_.sampler, tex_.api, p, lambda);
-      case interp::TextureTarget::k2DArray:
+      case texture::TextureTarget::k2DArray:
         if (l.has_offset) throw std::invalid_argument("offsets are implemented for 2D lookups only");
         return reference::sample_2d_array(tex_.array, tex_.sampler, tex_.api, p, lambda);
-      case interp::TextureTarget::k3D:
+      case texture::TextureTarget::k3D:
         return reference::sample_3d(tex_.tex3d, tex_.sampler, tex_.api, p, lambda);
     }
     return {0, 0, 0, 1};
@@ -393,7 +393,7 @@ class Evaluator {
   /// Whether the verifier admits `colour` for lookup i at the pixel (2D, no offset only).
   bool verify(size_t i, int x, int y, glm::dvec4 colour) const {
     if (!reads_texels()) return colour == glm::dvec4(0, 0, 0, 1);
-    if (tex_.target != interp::TextureTarget::k2D || spec_.lookups[i].has_offset) return false;
+    if (tex_.target != texture::TextureTarget::k2D || spec_.lookups[i].has_offset) return false;
     glm::dvec3 p = coord(i, x, y);
     // The interpreter computes λ in fp32 (differences, sqrt, log2: a few ulps each); 2^-12 of
     // a level covers that with room, and is far below any LOD step a case is built around.

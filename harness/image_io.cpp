@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "interp/texture_mipmap.h"
+#include "texture/mipmap.h"
 
 namespace fragcheck::harness {
 
@@ -16,8 +16,8 @@ namespace {
 /// take R, G, B, A (a grey file replicates into R, G, B; a missing alpha is 1); luminance takes
 /// the first channel; luminance_alpha the first and the alpha (1 when absent); alpha the
 /// file's alpha, or its only channel; depth32f the first channel.
-int source_channel(interp::TexelFormat f, int nch, int k, bool* one) {
-  using F = interp::TexelFormat;
+int source_channel(texture::TexelFormat f, int nch, int k, bool* one) {
+  using F = texture::TexelFormat;
   *one = false;
   bool has_alpha = nch == 2 || nch >= 4;
   int alpha = nch == 2 ? 1 : 3;
@@ -66,9 +66,9 @@ double native_value(const OIIO::TypeDesc& t, const uint8_t* p) {
 
 }  // namespace
 
-bool load_image_levels(const std::string& path, interp::TexelFormat format, bool all_levels,
+bool load_image_levels(const std::string& path, texture::TexelFormat format, bool all_levels,
                        std::vector<ImageLevel>* out, std::string* error) {
-  const interp::TexelFormatInfo& fi = interp::format_info(format);
+  const texture::TexelFormatInfo& fi = texture::format_info(format);
   // The file's own values: no premultiplication by alpha (GL receives unassociated texels).
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
@@ -93,11 +93,11 @@ bool load_image_levels(const std::string& path, interp::TexelFormat format, bool
       return false;
     }
     std::string lv = li ? " (level " + std::to_string(li) + ")" : "";
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > interp::kMaxTextureSize ||
-        spec.height > interp::kMaxTextureSize || spec.depth > 1) {
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > texture::kMaxTextureSize ||
+        spec.height > texture::kMaxTextureSize || spec.depth > 1) {
       *error = "image '" + path + "'" + lv + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                (spec.depth > 1 ? "x" + std::to_string(spec.depth) : "") + "; textures are limited to " +
-               std::to_string(interp::kMaxTextureSize) + " per side (and one slice per file)";
+               std::to_string(texture::kMaxTextureSize) + " per side (and one slice per file)";
       return false;
     }
     const int nch = std::max(1, spec.nchannels);
@@ -105,7 +105,7 @@ bool load_image_levels(const std::string& path, interp::TexelFormat format, bool
     // A float format from an 8- or 16-bit file: k / (2^n - 1) computed here in double and
     // rounded once (OpenImageIO's own conversion may be an ulp off).
     double unorm_scale = 0;
-    if (fi.kind == interp::TexelKind::kFloat && !fi.normalized) {
+    if (fi.kind == texture::TexelKind::kFloat && !fi.normalized) {
       if (spec.format.basetype == OIIO::TypeDesc::UINT8) {
         type = OIIO::TypeDesc::UINT8;
         unorm_scale = 255.0;
@@ -114,7 +114,7 @@ bool load_image_levels(const std::string& path, interp::TexelFormat format, bool
         unorm_scale = 65535.0;
       }
     }
-    if (fi.kind != interp::TexelKind::kFloat && !native_integers(spec, &type)) {
+    if (fi.kind != texture::TexelKind::kFloat && !native_integers(spec, &type)) {
       *error = "image '" + path + "' has " + spec.format.c_str() + " pixels; the integer format " + fi.name +
                " needs an integer image (8, 16 or 32 bits)";
       return false;
@@ -127,10 +127,10 @@ bool load_image_levels(const std::string& path, interp::TexelFormat format, bool
     }
     // The range an integer format holds, for the range check.
     double lo = 0, hi = 0;
-    if (fi.kind != interp::TexelKind::kFloat) {
+    if (fi.kind != texture::TexelKind::kFloat) {
       bool i8 = fi.component_bytes == 1;
-      lo = fi.kind == interp::TexelKind::kInt ? (i8 ? -128.0 : -2147483648.0) : 0.0;
-      hi = fi.kind == interp::TexelKind::kInt ? (i8 ? 127.0 : 2147483647.0) : (i8 ? 255.0 : 4294967295.0);
+      lo = fi.kind == texture::TexelKind::kInt ? (i8 ? -128.0 : -2147483648.0) : 0.0;
+      hi = fi.kind == texture::TexelKind::kInt ? (i8 ? 127.0 : 2147483647.0) : (i8 ? 255.0 : 4294967295.0);
     }
     ImageLevel level;
     level.width = spec.width;
@@ -147,7 +147,7 @@ bool load_image_levels(const std::string& path, interp::TexelFormat format, bool
           double v;
           if (fi.normalized) {
             v = one ? 255.0 : double(s[c]);
-          } else if (fi.kind == interp::TexelKind::kFloat) {
+          } else if (fi.kind == texture::TexelKind::kFloat) {
             // A channel the file lacks (`one`) is not read: its index is past the pixel.
             if (one) {
               v = 1.0;
@@ -174,7 +174,7 @@ bool load_image_levels(const std::string& path, interp::TexelFormat format, bool
             }
           }
           // rgba16f: rounded to binary16 here, nearest even (store_component).
-          interp::store_component(format, d, k, v);
+          texture::store_component(format, d, k, v);
         }
       }
     out->push_back(std::move(level));
@@ -189,10 +189,10 @@ bool load_image_rgba8(const std::string& path, Image8* out, std::string* error) 
     return false;
   }
   const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.width > interp::kMaxTextureSize ||
-      spec.height > interp::kMaxTextureSize) {
+  if (spec.width <= 0 || spec.height <= 0 || spec.width > texture::kMaxTextureSize ||
+      spec.height > texture::kMaxTextureSize) {
     *error = "image '" + path + "' is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-             "; textures are limited to " + std::to_string(interp::kMaxTextureSize) + " per side";
+             "; textures are limited to " + std::to_string(texture::kMaxTextureSize) + " per side";
     return false;
   }
   int channels = std::clamp(spec.nchannels, 1, 4);

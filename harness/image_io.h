@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "interp/framebuffer.h"
-#include "interp/texture.h"
-#include "interp/texture_format.h"
+#include "texture/texture.h"
+#include "texture/texel_format.h"
 
 namespace fragcheck::harness {
 
@@ -22,7 +22,7 @@ struct Image8 {
 /// oversized file.
 bool load_image_rgba8(const std::string& path, Image8* out, std::string* error);
 
-/// One level of an image file in a texel format's storage layout (interp/texture_format.h),
+/// One level of an image file in a texel format's storage layout (texture/texel_format.h),
 /// rows flipped so the image's top row is t = 1.
 struct ImageLevel {
   int width = 0, height = 0;
@@ -36,7 +36,7 @@ struct ImageLevel {
 /// float values (rgba16f rounded to binary16, nearest even), integer formats the file's own
 /// integers unnormalized (out-of-range values are errors), depth32f the first channel (in [0, 1]).
 /// Returns false with `error` for a missing, unreadable, oversized or unconvertible file.
-bool load_image_levels(const std::string& path, interp::TexelFormat format, bool all_levels,
+bool load_image_levels(const std::string& path, texture::TexelFormat format, bool all_levels,
                        std::vector<ImageLevel>* out, std::string* error);
 
 /// Write draw buffer 0: .exr keeps float values, any other extension gets RGBA8.

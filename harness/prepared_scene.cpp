@@ -168,8 +168,8 @@ bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
       err.error({"samplers", name}, "'" + name + "' is a " + u->type.str() + ", not a sampler");
       return false;
     }
-    if (unit >= interp::kMaxTextureUnits) {
-      err.error({"samplers", name}, "more than " + std::to_string(interp::kMaxTextureUnits) +
+    if (unit >= texture::kMaxTextureUnits) {
+      err.error({"samplers", name}, "more than " + std::to_string(texture::kMaxTextureUnits) +
                                         " samplers are used; sampler '" + name + "' has no texture unit");
       return false;
     }

@@ -12,7 +12,7 @@
 #include "harness/scene.h"
 #include "interp/program.h"
 #include "interp/renderer.h"
-#include "interp/texture_format.h"
+#include "texture/texel_format.h"
 
 namespace fragcheck::harness {
 
@@ -24,7 +24,7 @@ struct PreparedUniform {
 
 /// One mip level as glTexImage2D / glTexImage3D receives it: `depth` slices (3D), layers (2D
 /// array) or 6 faces (cube, GL's order +X -X +Y -Y +Z -Z) of width x height texels, row 0 = t
-/// near 0, tightly packed in the format's storage layout (interp/texture_format.h).
+/// near 0, tightly packed in the format's storage layout (texture/texel_format.h).
 struct PreparedLevel {
   int width = 0, height = 0;
   std::vector<uint8_t> data;
@@ -34,13 +34,13 @@ struct PreparedLevel {
 struct PreparedTexture {
   std::string sampler;  // sampler uniform name
   int unit = 0;
-  interp::TextureTarget target = interp::TextureTarget::k2D;
-  interp::TexelFormat format = interp::TexelFormat::kRgba8;
+  texture::TextureTarget target = texture::TextureTarget::k2D;
+  texture::TexelFormat format = texture::TexelFormat::kRgba8;
   // Level 0 first. Levels beyond 0 are the scene's own (loaded level by level) or built with
   // Mesa's glGenerateMipmap arithmetic (texture_mipmap.h) when a live sampler's min filter is
   // mipmapped; every engine receives these same texels.
   std::vector<PreparedLevel> levels;
-  interp::SamplerState state;
+  texture::SamplerState state;
 };
 
 struct PreparedScene {

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "interp/renderer.h"
-#include "interp/texture_format.h"
+#include "texture/texel_format.h"
 #include "base/diagnostic.h"
 
 namespace fragcheck::harness {
@@ -37,15 +37,15 @@ struct TextureLevelFiles {
 
 struct SamplerBinding {
   std::string image;  // resolved path of "image" (2d), empty for the other sources
-  interp::TextureTarget target = interp::TextureTarget::k2D;
-  interp::TexelFormat format = interp::TexelFormat::kRgba8;
+  texture::TextureTarget target = texture::TextureTarget::k2D;
+  texture::TexelFormat format = texture::TexelFormat::kRgba8;
   /// Where the texels come from: exactly one of the scene's texel fields.
   enum class Source : uint8_t { kImage, kFaces, kLayers, kLevels, kPattern } source = Source::kImage;
   /// kImage/kFaces/kLayers: level 0 only (an image file may hold more levels); kLevels: every
   /// level, level 0 first.
   std::vector<TextureLevelFiles> levels;
   TexturePattern pattern;  // kPattern
-  interp::SamplerState state;
+  texture::SamplerState state;
   std::string field;  // "samplers.s_tex0", for diagnostics
   std::string name;   // "s_tex0"
 };

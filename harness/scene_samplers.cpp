@@ -14,17 +14,17 @@ using nlohmann::json;
 
 namespace {
 
-bool parse_compare(const std::string& name, interp::CompareFunc* out) {
+bool parse_compare(const std::string& name, texture::CompareFunc* out) {
   std::string n;
   for (char c : name) n += char(std::tolower(static_cast<unsigned char>(c)));
   if (n.rfind("gl_", 0) == 0) n = n.substr(3);
   static const struct {
     const char* name;
-    interp::CompareFunc f;
-  } kFuncs[] = {{"lequal", interp::CompareFunc::kLequal},   {"gequal", interp::CompareFunc::kGequal},
-                {"less", interp::CompareFunc::kLess},       {"greater", interp::CompareFunc::kGreater},
-                {"equal", interp::CompareFunc::kEqual},     {"notequal", interp::CompareFunc::kNotequal},
-                {"always", interp::CompareFunc::kAlways},   {"never", interp::CompareFunc::kNever}};
+    texture::CompareFunc f;
+  } kFuncs[] = {{"lequal", texture::CompareFunc::kLequal},   {"gequal", texture::CompareFunc::kGequal},
+                {"less", texture::CompareFunc::kLess},       {"greater", texture::CompareFunc::kGreater},
+                {"equal", texture::CompareFunc::kEqual},     {"notequal", texture::CompareFunc::kNotequal},
+                {"always", texture::CompareFunc::kAlways},   {"never", texture::CompareFunc::kNever}};
   for (const auto& f : kFuncs)
     if (n == f.name) {
       *out = f.f;
@@ -75,14 +75,14 @@ class SamplerParser {
   bool parse_kind() {
     if (s_.contains("target")) {
       const json& v = s_["target"];
-      if (!v.is_string() || !interp::parse_texture_target(v.get<std::string>(), &b_->target)) {
+      if (!v.is_string() || !texture::parse_texture_target(v.get<std::string>(), &b_->target)) {
         error({"target"}, "unknown texture target " + v.dump() + " (2d, 3d, cube, 2d_array)");
         return false;
       }
     }
     if (s_.contains("format")) {
       const json& v = s_["format"];
-      if (!v.is_string() || !interp::parse_texel_format(v.get<std::string>(), &b_->format)) {
+      if (!v.is_string() || !texture::parse_texel_format(v.get<std::string>(), &b_->format)) {
         error({"format"}, "unknown texel format " + v.dump() +
                               " (rgba8, rgb8, luminance, luminance_alpha, alpha, srgb8_alpha8, rgba16f, rgba32f, "
                               "rgba8i, rgba8ui, rgba32i, rgba32ui, depth32f)");
@@ -125,9 +125,9 @@ class SamplerParser {
                                 " is allowed");
       return false;
     }
-    using T = interp::TextureTarget;
+    using T = texture::TextureTarget;
     const std::string& src = given[0];
-    const char* tname = interp::target_name(b_->target);
+    const char* tname = texture::target_name(b_->target);
     if (src == "image") {
       b_->source = SamplerBinding::Source::kImage;
       if (!s_["image"].is_string()) {
@@ -152,7 +152,7 @@ class SamplerParser {
         return false;
       }
       TextureLevelFiles l{{}, field(src), {}};
-      if (!files(s_[src], {src}, "'" + src + "'", src == "faces" ? interp::kCubeFaces : -1, &l)) return false;
+      if (!files(s_[src], {src}, "'" + src + "'", src == "faces" ? texture::kCubeFaces : -1, &l)) return false;
       b_->levels.push_back(std::move(l));
       return true;
     }
@@ -183,7 +183,7 @@ class SamplerParser {
             return false;
           }
           if (!files(e[key], {"levels", idx, key}, "'" + std::string(key) + "'",
-                     b_->target == T::kCube ? interp::kCubeFaces : -1, &l))
+                     b_->target == T::kCube ? texture::kCubeFaces : -1, &l))
             return false;
         }
         b_->levels.push_back(std::move(l));
@@ -216,7 +216,7 @@ class SamplerParser {
         return false;
       }
     }
-    using T = interp::TextureTarget;
+    using T = texture::TextureTarget;
     int64_t w = 0, h = 0, d = 0, seed = 0, levels = 1;
     std::vector<std::string> at{"samplers", name_, "pattern"};
     auto key = [&](const char* k) {
@@ -232,7 +232,7 @@ class SamplerParser {
       return false;
     };
     bool layered = b_->target == T::k3D || b_->target == T::k2DArray;
-    if (!int_in("width", 8, 1, interp::kMaxTextureSize, &w) || !int_in("height", 8, 1, interp::kMaxTextureSize, &h) ||
+    if (!int_in("width", 8, 1, texture::kMaxTextureSize, &w) || !int_in("height", 8, 1, texture::kMaxTextureSize, &h) ||
         !int_in("depth", 1, 1, layered ? 256 : 1, &d) || !int_in("seed", 0, 0, 0xffffffffLL, &seed))
       return false;
     if (p.contains("levels") && p["levels"].is_string() && p["levels"].get<std::string>() == "all") {
@@ -251,9 +251,9 @@ class SamplerParser {
     pat.seed = uint32_t(seed);
     pat.levels = int(levels);
     pat.levels_given = p.contains("levels");
-    if (uint64_t(w) * uint64_t(h) * uint64_t(b_->target == T::kCube ? interp::kCubeFaces : d) > kMaxTexels) {
+    if (uint64_t(w) * uint64_t(h) * uint64_t(b_->target == T::kCube ? texture::kCubeFaces : d) > kMaxTexels) {
       error({"pattern"}, "a " + std::to_string(w) + "x" + std::to_string(h) + "x" +
-                             std::to_string(b_->target == T::kCube ? interp::kCubeFaces : d) +
+                             std::to_string(b_->target == T::kCube ? texture::kCubeFaces : d) +
                              " texture has more than " + std::to_string(kMaxTexels) + " texels at level 0");
       return false;
     }
@@ -272,18 +272,18 @@ class SamplerParser {
   }
 
   bool parse_state() {
-    interp::SamplerState& st = b_->state;
-    auto filt = [&](const char* key, interp::Filter* f) {
+    texture::SamplerState& st = b_->state;
+    auto filt = [&](const char* key, texture::Filter* f) {
       if (!s_.contains(key)) return true;
-      if (s_[key].is_string() && interp::parse_filter(s_[key].get<std::string>(), f)) return true;
+      if (s_[key].is_string() && texture::parse_filter(s_[key].get<std::string>(), f)) return true;
       error({key}, "unknown filter " + s_[key].dump() +
                        " (nearest, linear, nearest_mipmap_nearest, linear_mipmap_nearest, nearest_mipmap_linear, "
                        "linear_mipmap_linear)");
       return false;
     };
-    auto wrap = [&](const char* key, interp::Wrap* w) {
+    auto wrap = [&](const char* key, texture::Wrap* w) {
       if (!s_.contains(key)) return true;
-      if (s_[key].is_string() && interp::parse_wrap(s_[key].get<std::string>(), w)) return true;
+      if (s_[key].is_string() && texture::parse_wrap(s_[key].get<std::string>(), w)) return true;
       error({key}, "unknown wrap mode " + s_[key].dump() + " (repeat, clamp_to_edge, mirrored_repeat)");
       return false;
     };
@@ -322,9 +322,9 @@ class SamplerParser {
       }
       // ES 3.0 §3.8.16: a comparison reads depth; TEXTURE_COMPARE_MODE on a colour format
       // leaves the result undefined.
-      if (!interp::format_info(b_->format).depth) {
+      if (!texture::format_info(b_->format).depth) {
         error({"compare"}, std::string("depth comparison needs \"format\": \"depth32f\"; the format is ") +
-                               interp::format_info(b_->format).name);
+                               texture::format_info(b_->format).name);
         return false;
       }
       st.compare = true;

@@ -3,13 +3,13 @@
 #include <algorithm>
 
 #include "harness/image_io.h"
-#include "interp/texture_mipmap.h"
+#include "texture/mipmap.h"
 
 namespace fragcheck::harness {
 
-using interp::TexelFormat;
-using interp::TexelKind;
-using interp::TextureTarget;
+using texture::TexelFormat;
+using texture::TexelKind;
+using texture::TextureTarget;
 
 namespace {
 
@@ -24,7 +24,7 @@ uint32_t mix32(uint32_t x) {
 }
 
 int slices_at(TextureTarget target, int depth0, int level) {
-  if (target == TextureTarget::kCube) return interp::kCubeFaces;
+  if (target == TextureTarget::kCube) return texture::kCubeFaces;
   if (target == TextureTarget::k3D) return std::max(1, depth0 >> level);
   return depth0;  // 2d: 1; 2d_array: the layer count stays
 }
@@ -34,7 +34,7 @@ int slices_at(TextureTarget target, int depth0, int level) {
 /// their whole range, float formats code / 255 * 1.5 - 0.25 (in [-0.25, 1.25], not integers),
 /// depth code / 255.
 double code_value(TexelFormat f, int code) {
-  const interp::TexelFormatInfo& fi = interp::format_info(f);
+  const texture::TexelFormatInfo& fi = texture::format_info(f);
   if (fi.normalized) return code;
   if (fi.depth) return code / 255.0;
   if (fi.kind == TexelKind::kFloat) return code / 255.0 * 1.5 - 0.25;
@@ -44,7 +44,7 @@ double code_value(TexelFormat f, int code) {
 
 /// The `numbered` pattern: each texel's components encode (x, y, slice, level) exactly.
 double numbered_value(TexelFormat f, int k, int x, int y, int z, int level, int w, int h, int d) {
-  const interp::TexelFormatInfo& fi = interp::format_info(f);
+  const texture::TexelFormatInfo& fi = texture::format_info(f);
   const int c[4] = {x, y, z, level};
   if (fi.depth) return ((double(z) * h + y) * w + x + 0.5) / (double(w) * h * d);
   if (fi.kind == TexelKind::kFloat && !fi.normalized) {
@@ -62,7 +62,7 @@ double numbered_value(TexelFormat f, int k, int x, int y, int z, int level, int 
 }  // namespace
 
 std::vector<PreparedLevel> pattern_levels(const TexturePattern& p, TextureTarget target, TexelFormat format) {
-  const interp::TexelFormatInfo& fi = interp::format_info(format);
+  const texture::TexelFormatInfo& fi = texture::format_info(format);
   int count = p.levels;
   if (count <= 0) {  // the full chain
     count = 1;
@@ -113,7 +113,7 @@ std::vector<PreparedLevel> pattern_levels(const TexturePattern& p, TextureTarget
             double v = p.kind == TexturePattern::Kind::kNumbered
                            ? numbered_value(format, k, x, y, z, level, l.width, l.height, l.depth)
                            : code_value(format, code[k]);
-            interp::store_component(format, texel, k, v);
+            texture::store_component(format, texel, k, v);
           }
         }
     out.push_back(std::move(l));
@@ -125,13 +125,13 @@ bool texture_fits_sampler(const SamplerBinding& b, const ir::Type& type, std::st
   static const TextureTarget kDims[] = {TextureTarget::k2D, TextureTarget::k3D, TextureTarget::kCube,
                                         TextureTarget::k2DArray};
   TextureTarget wanted = kDims[int(type.sampler_dim)];
-  const interp::TexelFormatInfo& fi = interp::format_info(b.format);
+  const texture::TexelFormatInfo& fi = texture::format_info(b.format);
   std::string tname = type.str();
   std::string sampler = "'" + b.name + "' is " + (tname[0] == 'i' || tname[0] == 'u' ? "an " : "a ") + tname;
   if (b.target != wanted) {
     *key = "target";
-    *why = sampler + ", which samples a \"target\": \"" + interp::target_name(wanted) + "\" texture, not " +
-           interp::target_name(b.target);
+    *why = sampler + ", which samples a \"target\": \"" + texture::target_name(wanted) + "\" texture, not " +
+           texture::target_name(b.target);
     return false;
   }
   TexelKind kind = type.scalar == ir::ScalarType::kInt    ? TexelKind::kInt
@@ -183,19 +183,19 @@ class TextureBuilder {
       return false;
     }
     if (!check_chain()) return false;
-    const interp::Filter min = b_.state.min_filter;
-    bool mipmapped = min != interp::Filter::kNearest && min != interp::Filter::kLinear;
+    const texture::Filter min = b_.state.min_filter;
+    bool mipmapped = min != texture::Filter::kNearest && min != texture::Filter::kLinear;
     if (mipmapped && !explicit_levels) {
       // ES 3.0 §3.8.9: GenerateMipmap on an integer format is INVALID_OPERATION.
-      if (!interp::can_generate_mipmaps(b_.format)) {
+      if (!texture::can_generate_mipmaps(b_.format)) {
         error("min_filter", std::string("the mipmapped min filter needs levels, and ") +
-                                interp::format_info(b_.format).name +
+                                texture::format_info(b_.format).name +
                                 " levels cannot be generated (ES 3.0 §3.8.9); give \"levels\" (or a pattern's "
                                 "\"levels\") or a non-mipmapped min filter");
         return false;
       }
       const PreparedLevel& l0 = t_->levels[0];
-      for (interp::MipLevel& m : interp::generate_mipmaps(b_.format, b_.target, l0.width, l0.height, l0.depth, l0.data.data()))
+      for (texture::MipLevel& m : texture::generate_mipmaps(b_.format, b_.target, l0.width, l0.height, l0.depth, l0.data.data()))
         t_->levels.push_back({m.width, m.height, std::move(m.data), m.depth});
     }
     return true;

@@ -16,8 +16,8 @@ namespace fragcheck::harness {
 
 /// The pattern's own levels (docs/scene-format.md "pattern"): level 0 only unless the pattern
 /// gives `levels`, each level at the chain's size for that level.
-std::vector<PreparedLevel> pattern_levels(const TexturePattern& p, interp::TextureTarget target,
-                                          interp::TexelFormat format);
+std::vector<PreparedLevel> pattern_levels(const TexturePattern& p, texture::TextureTarget target,
+                                          texture::TexelFormat format);
 
 /// Whether a sampler of GLSL type `type` may read `b`'s texture; `why` names the rule broken.
 bool texture_fits_sampler(const SamplerBinding& b, const ir::Type& type, std::string* why, std::string* key);

@@ -242,7 +242,7 @@ bool parse_texture_case_spec(const json& j, TextureCaseSpec* out, std::string* e
     }
     out->sampler = j["sampler"].get<std::string>();
     std::string target = j.value("target", "2d");
-    if (!interp::parse_texture_target(target, &out->target)) {
+    if (!texture::parse_texture_target(target, &out->target)) {
       *error = "texture_case.target: unknown target '" + target + "' (2d, 3d, cube, 2d_array)";
       return false;
     }

@@ -19,7 +19,7 @@
 #include "conformance/case_result.h"
 #include "harness/compare.h"
 #include "harness/engines.h"
-#include "interp/texture_format.h"
+#include "texture/texel_format.h"
 
 namespace fragcheck::harness {
 
@@ -57,7 +57,7 @@ struct TextureLookup {
 struct TextureCaseSpec {
   std::string description;
   std::string sampler;
-  interp::TextureTarget target = interp::TextureTarget::k2D;
+  texture::TextureTarget target = texture::TextureTarget::k2D;
   std::vector<TextureLookup> lookups;  // the first whose condition holds applies
   /// Non-empty: softpipe is known to follow another rule here (the reason, documented in
   /// docs/texture-conformance.md); its agreement is recorded but is not a pass criterion.

@@ -7,7 +7,7 @@
 #include "interp/executor.h"
 #include "interp/kernel_clones.h"
 #include "interp/policy.h"
-#include "interp/texture_sample.h"
+#include "texture/sample.h"
 #include "base/check.h"
 #include "ir/semantics.h"
 
@@ -401,18 +401,18 @@ FRAGCHECK_KERNEL_CLONES void Executor<P>::inst(const ir::Inst& i) {
 
 namespace {
 
-TextureTarget target_of(ir::SamplerDim d) {
+texture::TextureTarget target_of(ir::SamplerDim d) {
   switch (d) {
-    case ir::SamplerDim::k2D: return TextureTarget::k2D;
-    case ir::SamplerDim::k3D: return TextureTarget::k3D;
-    case ir::SamplerDim::kCube: return TextureTarget::kCube;
-    case ir::SamplerDim::k2DArray: return TextureTarget::k2DArray;
+    case ir::SamplerDim::k2D: return texture::TextureTarget::k2D;
+    case ir::SamplerDim::k3D: return texture::TextureTarget::k3D;
+    case ir::SamplerDim::kCube: return texture::TextureTarget::kCube;
+    case ir::SamplerDim::k2DArray: return texture::TextureTarget::k2DArray;
   }
-  return TextureTarget::k2D;
+  return texture::TextureTarget::k2D;
 }
 
-TexelKind kind_of(ir::ScalarType t) {
-  return t == ir::ScalarType::kInt ? TexelKind::kInt : t == ir::ScalarType::kUint ? TexelKind::kUint : TexelKind::kFloat;
+texture::TexelKind kind_of(ir::ScalarType t) {
+  return t == ir::ScalarType::kInt ? texture::TexelKind::kInt : t == ir::ScalarType::kUint ? texture::TexelKind::kUint : texture::TexelKind::kFloat;
 }
 
 /// Whether a lookup of this sampler type reads `tex` at all. GL binds a texture per target on
@@ -420,9 +420,9 @@ TexelKind kind_of(ir::ScalarType t) {
 /// incomplete) cube binding: (0, 0, 0, 1). A sampler of the wrong kind (isampler on a float
 /// texture, a shadow sampler on a colour texture) is undefined in GLSL ES 3.00 §8.8; it gets
 /// the same value.
-bool reads(const Texture& tex, const ir::TexOp& t) {
+bool reads(const texture::Texture& tex, const ir::TexOp& t) {
   if (tex.target != target_of(t.dim) || tex.kind() != kind_of(t.result)) return false;
-  return !t.shadow || format_info(tex.format).depth;
+  return !t.shadow || texture::format_info(tex.format).depth;
 }
 
 }  // namespace
@@ -433,16 +433,16 @@ void Executor<P>::sample(const ir::Inst& i) {
   const uint32_t* unit = slot(t.sampler);
   float* out[4];
   for (int k = 0; k < 4; ++k) out[k] = fslot(i.dst + Reg(k));
-  auto texture_of = [&](int l) -> const Texture* {
-    return unit[l] < kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
+  auto texture_of = [&](int l) -> const texture::Texture* {
+    return unit[l] < texture::kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
   };
   if (t.kind == ir::TexKind::kSize) {
     const int32_t* lod = reinterpret_cast<const int32_t*>(slot(t.lod_or_bias));
     for (int l = 0; l < kLanes; ++l) {
-      const Texture* tex = texture_of(l);
+      const texture::Texture* tex = texture_of(l);
       int size[3] = {0, 0, 0};
       // ES 3.0 §3.8.12 textureSize: the size of level_base + lod, from level_base's size
-      if (tex && tex->target == target_of(t.dim)) texture_size(*tex, lod[l], size);
+      if (tex && tex->target == target_of(t.dim)) texture::texture_size(*tex, lod[l], size);
       for (int k = 0; k < 3; ++k) reinterpret_cast<int32_t*>(out[k])[l] = size[k];
       reinterpret_cast<int32_t*>(out[3])[l] = 0;
     }
@@ -454,19 +454,19 @@ void Executor<P>::sample(const ir::Inst& i) {
       t.result == ir::ScalarType::kFloat) {
     bool uniform_unit = true;
     for (int l = 1; l < kLanes; ++l) uniform_unit = uniform_unit && unit[l] == unit[0];
-    const Texture* tex = uniform_unit ? texture_of(0) : nullptr;
+    const texture::Texture* tex = uniform_unit ? texture_of(0) : nullptr;
     if (tex && reads(*tex, t)) {
       const float* s = fslot(t.coord[0]);
       const float* tc = fslot(t.coord[1]);
-      SamplePlan p = plan_sampling(*tex, rules_);
+      texture::SamplePlan p = texture::plan_sampling(*tex, rules_);
       if (p.incomplete) {
         for (int l = 0; l < kLanes; ++l) out[0][l] = out[1][l] = out[2][l] = 0, out[3][l] = 1;
       } else if (!p.needs_lod) {
-        sample_2d_lanes(*tex, s, tc, t.offset[0], t.offset[1], out);
+        texture::sample_2d_lanes(*tex, s, tc, t.offset[0], t.offset[1], out);
       } else {
         alignas(64) float lod[kLanes];
         lods_2d(t, p, lod);
-        sample_2d_lod_lanes(p, s, tc, lod, t.offset[0], t.offset[1], out);
+        texture::sample_2d_lod_lanes(p, s, tc, lod, t.offset[0], t.offset[1], out);
       }
       return;
     }
@@ -479,42 +479,42 @@ void Executor<P>::sample(const ir::Inst& i) {
   const float* dref = t.shadow && t.coord_count > dims ? fslot(t.coord[dims]) : nullptr;
   const int32_t* fetch_lod =
       t.kind == ir::TexKind::kFetch && t.lod_or_bias != ir::kNoReg ? reinterpret_cast<const int32_t*>(slot(t.lod_or_bias)) : nullptr;
-  const TexelKind result_kind = kind_of(t.result);
-  const Texture* planned = nullptr;
-  SamplePlan plan;
+  const texture::TexelKind result_kind = kind_of(t.result);
+  const texture::Texture* planned = nullptr;
+  texture::SamplePlan plan;
   bool usable = false;
-  SampleRequest req;
+  texture::SampleRequest req;
   req.offset_x = t.offset[0];
   req.offset_y = t.offset[1];
   req.offset_z = t.offset[2];
   for (int l = 0; l < kLanes; ++l) {
-    const Texture* tex = texture_of(l);
+    const texture::Texture* tex = texture_of(l);
     if (tex && tex != planned) {
-      plan = plan_sampling(*tex, rules_);
+      plan = texture::plan_sampling(*tex, rules_);
       plan.compare = plan.compare && t.shadow;  // a non-shadow sampler reads D itself
       usable = reads(*tex, t);
       planned = tex;
     }
     float rgba[4];
     if (!tex || !usable || plan.incomplete) {
-      incomplete_value(result_kind, rgba);  // an unbound unit samples like an incomplete texture
+      texture::incomplete_value(result_kind, rgba);  // an unbound unit samples like an incomplete texture
     } else if (t.kind == ir::TexKind::kFetch) {
       auto coord = [&](int k) { return c[k] ? int32_t(c[k][l]) + t.offset[k] : 0; };
-      fetch_texel(plan, coord(0), coord(1), coord(2), fetch_lod ? fetch_lod[l] : 0, rgba);
+      texture::fetch_texel(plan, coord(0), coord(1), coord(2), fetch_lod ? fetch_lod[l] : 0, rgba);
     } else {
       req.s = c[0] ? std::bit_cast<float>(c[0][l]) : 0.0f;
       req.t = c[1] ? std::bit_cast<float>(c[1][l]) : 0.0f;
       req.r = c[2] ? std::bit_cast<float>(c[2][l]) : 0.0f;
       req.dref = dref ? dref[l] : 0.0f;
       req.lod = plan.needs_lod ? lane_lod(t, plan, l) : 0.0f;  // else the LOD cannot change the result
-      interp::sample(plan, req, rgba);
+      texture::sample(plan, req, rgba);
     }
     for (int k = 0; k < 4; ++k) out[k][l] = rgba[k];
   }
 }
 
 template <class P>
-void Executor<P>::lods_2d(const ir::TexOp& t, const SamplePlan& plan, float* lod) {
+void Executor<P>::lods_2d(const ir::TexOp& t, const texture::SamplePlan& plan, float* lod) {
   if (t.kind == ir::TexKind::kLod) {
     std::memcpy(lod, fslot(t.lod_or_bias), kLanes * sizeof(float));
     return;
@@ -549,7 +549,7 @@ void Executor<P>::lods_2d(const ir::TexOp& t, const SamplePlan& plan, float* lod
   }
   const float w = plan.base_w, h = plan.base_h;
   for (int l = 0; l < kLanes; ++l)
-    rho[l] = rho_from_texel_gradients(dudx[l] * w, dvdx[l] * h, dudy[l] * w, dvdy[l] * h);
+    rho[l] = texture::rho_from_texel_gradients(dudx[l] * w, dvdx[l] * h, dudy[l] * w, dvdy[l] * h);
   for (int l = 0; l < kLanes; ++l) {
     if (!(rho[l] == last_rho_)) {
       last_rho_ = rho[l];
@@ -559,12 +559,12 @@ void Executor<P>::lods_2d(const ir::TexOp& t, const SamplePlan& plan, float* lod
   }
   if (t.kind == ir::TexKind::kBias) {
     const float* bias = fslot(t.lod_or_bias);
-    for (int l = 0; l < kLanes; ++l) lod[l] = biased_lod(plan, lod[l], bias[l]);
+    for (int l = 0; l < kLanes; ++l) lod[l] = texture::biased_lod(plan, lod[l], bias[l]);
   }
 }
 
 template <class P>
-float Executor<P>::lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l) {
+float Executor<P>::lane_lod(const ir::TexOp& t, const texture::SamplePlan& plan, int l) {
   if (t.kind == ir::TexKind::kLod) return fslot(t.lod_or_bias)[l];
   const int dims = t.dim == ir::SamplerDim::k2D ? 2 : 3;
   float dx[3] = {0, 0, 0}, dy[3] = {0, 0, 0};
@@ -576,7 +576,7 @@ float Executor<P>::lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l) {
   } else if (vertex_stage_) {
     // GLSL ES 3.00 §8.8 / ES 1.00 §8.7: without derivatives a vertex shader's implicit lookup
     // uses the base level: λ_base = 0 (any bias still adds).
-    return t.kind == ir::TexKind::kBias ? biased_lod(plan, 0.0f, fslot(t.lod_or_bias)[l]) : 0.0f;
+    return t.kind == ir::TexKind::kBias ? texture::biased_lod(plan, 0.0f, fslot(t.lod_or_bias)[l]) : 0.0f;
   } else {
     // fine differences within the quad (lane 4q + x + 2y)
     int q = l & ~3, row = (l - q) >> 1, col = (l - q) & 1;
@@ -588,15 +588,15 @@ float Executor<P>::lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l) {
   }
   float lod;
   switch (t.dim) {
-    case ir::SamplerDim::k3D: lod = lod_from_gradients_3d(plan, dx, dy); break;
+    case ir::SamplerDim::k3D: lod = texture::lod_from_gradients_3d(plan, dx, dy); break;
     case ir::SamplerDim::kCube: {
       float dir[3] = {fslot(t.coord[0])[l], fslot(t.coord[1])[l], fslot(t.coord[2])[l]};
-      lod = lod_from_gradients_cube(plan, dir, dx, dy);
+      lod = texture::lod_from_gradients_cube(plan, dir, dx, dy);
       break;
     }
     default: {  // 2D, 2D array: s, t
       // Neighbouring lanes mostly share ρ: log2 (a libm call) runs once per distinct value.
-      float rho = rho_from_texel_gradients(dx[0] * plan.base_w, dx[1] * plan.base_h, dy[0] * plan.base_w,
+      float rho = texture::rho_from_texel_gradients(dx[0] * plan.base_w, dx[1] * plan.base_h, dy[0] * plan.base_w,
                                            dy[1] * plan.base_h);
       if (!(rho == last_rho_)) {
         last_rho_ = rho;
@@ -606,7 +606,7 @@ float Executor<P>::lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l) {
       break;
     }
   }
-  if (t.kind == ir::TexKind::kBias) lod = biased_lod(plan, lod, fslot(t.lod_or_bias)[l]);
+  if (t.kind == ir::TexKind::kBias) lod = texture::biased_lod(plan, lod, fslot(t.lod_or_bias)[l]);
   return lod;
 }
 

@@ -13,8 +13,8 @@
 #include "interp/compiled_stage.h"
 #include "interp/renderer.h"
 #include "interp/stage_kernel.h"
-#include "interp/texture.h"
-#include "interp/texture_sample.h"
+#include "texture/texture.h"
+#include "texture/sample.h"
 
 namespace fragcheck::interp {
 
@@ -37,9 +37,9 @@ class Executor {
   /// Copy uniform values (one word per register) into the file, broadcast to all lanes.
   void set_uniform_words(ir::Reg first, const std::vector<uint32_t>& words);
   /// The textures by unit and the API whose sampling rules apply (texture_sample.h TextureRules).
-  void set_textures(const std::array<const Texture*, kMaxTextureUnits>* t, Api api) {
+  void set_textures(const std::array<const texture::Texture*, texture::kMaxTextureUnits>* t, Api api) {
     textures_ = t;
-    rules_ = api == Api::kGles2 ? es2_rules() : api == Api::kGles3 ? es3_rules() : desktop_rules();
+    rules_ = api == Api::kGles2 ? texture::es2_rules() : api == Api::kGles3 ? texture::es3_rules() : texture::desktop_rules();
   }
 
   /// Runs the body through a compiled kernel instead of interpreting it (nullptr: interpret).
@@ -60,9 +60,9 @@ class Executor {
   void sample(const ir::Inst& i);
   /// Lane l's λ' for a lookup: the explicit lod, or λ_base from the gradients (given, or the
   /// quad's fine differences; 0 in a vertex shader) plus the clamped bias.
-  float lane_lod(const ir::TexOp& t, const SamplePlan& plan, int l);
+  float lane_lod(const ir::TexOp& t, const texture::SamplePlan& plan, int l);
   /// lane_lod for all lanes of a 2D lookup (the fast path), with the same results.
-  void lods_2d(const ir::TexOp& t, const SamplePlan& plan, float* lod);
+  void lods_2d(const ir::TexOp& t, const texture::SamplePlan& plan, float* lod);
   uint64_t mask_of(ir::Reg cond) const;
   uint32_t* slot(uint32_t s) { return &file_[size_t(s) * kLanes]; }
   float* fslot(uint32_t s) { return reinterpret_cast<float*>(slot(s)); }
@@ -74,8 +74,8 @@ class Executor {
   Budget budget_;
   std::vector<uint32_t> file_;
   std::vector<uint32_t> scratch_;
-  const std::array<const Texture*, kMaxTextureUnits>* textures_ = nullptr;
-  TextureRules rules_ = es2_rules();
+  const std::array<const texture::Texture*, texture::kMaxTextureUnits>* textures_ = nullptr;
+  texture::TextureRules rules_ = texture::es2_rules();
   bool vertex_stage_ = false;
   float last_rho_ = 0, last_log2_rho_ = -INFINITY;  // lane_lod's log2 cache (log2 0 = -inf)
   uint64_t exec_ = 0, batch_ = 0, killed_ = 0;

@@ -11,7 +11,7 @@
 #include "interp/framebuffer.h"
 #include "interp/program.h"
 #include "interp/stage_kernel.h"
-#include "interp/texture.h"
+#include "texture/texture.h"
 #include "interp/uniforms.h"
 #include "base/diagnostic.h"
 
@@ -48,7 +48,7 @@ struct DrawCall {
   std::vector<uint32_t> indices;
   std::vector<VertexAttrib> attribs;
   const UniformStore* uniforms = nullptr;
-  std::array<const Texture*, kMaxTextureUnits> textures{};  // by texture unit
+  std::array<const texture::Texture*, texture::kMaxTextureUnits> textures{};  // by texture unit
   FragmentCapture* capture = nullptr;  // optional; its inputs must be read by the shader
 };
 

@@ -258,7 +258,7 @@ std::string name_or_hex(uint32_t v) {
 }
 
 // The (internal format, format, type) triples the worker uploads: ES 2.0's unsized formats with
-// UNSIGNED_BYTE (ES 3.0 table 3.3), and the sized formats of interp/texture_format.h with the
+// UNSIGNED_BYTE (ES 3.0 table 3.3), and the sized formats of texture/texel_format.h with the
 // format/type pairs ES 3.0 table 3.2 allows for them.
 struct FormatTriple {
   uint32_t internal_format, format, type;

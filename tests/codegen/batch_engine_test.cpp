@@ -213,15 +213,15 @@ TEST(CppEngine, TextureLookupsInDivergentFlow) {
   std::mt19937 rng(5);
   std::vector<uint8_t> bytes(32 * 32 * 4);
   for (uint8_t& b : bytes) b = uint8_t(rng());
-  interp::Texture tex = interp::Texture::from_unorm8(32, 32, 4, bytes.data());
+  texture::Texture tex = texture::Texture::from_unorm8(32, 32, 4, bytes.data());
   int level = 1;
   for (int s = 16; s >= 1; s /= 2, ++level) {
     std::vector<uint8_t> lv(size_t(s) * s * 4);
     for (uint8_t& b : lv) b = uint8_t(rng());
     tex.add_level_unorm8(s, s, lv.data());
   }
-  tex.sampler.min_filter = interp::Filter::kLinearMipmapLinear;
-  tex.sampler.mag_filter = interp::Filter::kLinear;
+  tex.sampler.min_filter = texture::Filter::kLinearMipmapLinear;
+  tex.sampler.mag_filter = texture::Filter::kLinear;
   testing::DrawSpec spec;
   spec.textures[0] = &tex;
   spec.uniforms = [](interp::UniformStore& u) { u.set("u_tex", {0.0}); };

@@ -16,7 +16,7 @@
 #include "harness/prepared_scene.h"
 #include "harness/scene.h"
 #include "harness/scene_textures.h"
-#include "interp/texture_mipmap.h"
+#include "texture/mipmap.h"
 #include "ir/semantics.h"
 
 namespace fragcheck {
@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 using harness::PreparedLevel;
 using harness::PreparedScene;
 using harness::PreparedTexture;
-using interp::TexelFormat;
-using interp::TextureTarget;
+using texture::TexelFormat;
+using texture::TextureTarget;
 
 class Dir {
  public:
@@ -140,8 +140,8 @@ void expect_error(const Prepared& r, const std::string& text, int line = 0) {
 }
 
 double comp(const PreparedTexture& t, const PreparedLevel& l, int x, int y, int z, int k) {
-  const interp::TexelFormatInfo& fi = interp::format_info(t.format);
-  return interp::load_component(t.format, &l.data[((size_t(z) * l.height + y) * l.width + x) * fi.bytes_per_texel()], k);
+  const texture::TexelFormatInfo& fi = texture::format_info(t.format);
+  return texture::load_component(t.format, &l.data[((size_t(z) * l.height + y) * l.width + x) * fi.bytes_per_texel()], k);
 }
 
 // ---- patterns -------------------------------------------------------------------------------
@@ -216,7 +216,7 @@ TEST(TexturePattern, EveryKindIsDeterministicAndNoiseFollowsTheSeed) {
       for (size_t i = 0; i < a.size(); ++i) {
         EXPECT_EQ(a[i].data, b[i].data) << kind;
         EXPECT_EQ(a[i].depth, 3) << kind;  // array layers stay
-        EXPECT_EQ(a[i].data.size(), size_t(a[i].width) * a[i].height * 3 * interp::format_info(f).bytes_per_texel());
+        EXPECT_EQ(a[i].data.size(), size_t(a[i].width) * a[i].height * 3 * texture::format_info(f).bytes_per_texel());
       }
       if (p.kind == harness::TexturePattern::Kind::kNoise) {
         p.seed = 1;
@@ -233,8 +233,8 @@ TEST(TexturePattern, FormatsGetTheirDocumentedRanges) {
   auto check = [&](TexelFormat f, double on0, double off0) {
     t.format = f;
     auto l = harness::pattern_levels(p, TextureTarget::k2D, f);
-    EXPECT_EQ(comp(t, l[0], 0, 0, 0, 0), on0) << interp::format_info(f).name;
-    EXPECT_EQ(comp(t, l[0], 1, 0, 0, 0), off0) << interp::format_info(f).name;
+    EXPECT_EQ(comp(t, l[0], 0, 0, 0, 0), on0) << texture::format_info(f).name;
+    EXPECT_EQ(comp(t, l[0], 1, 0, 0, 0), off0) << texture::format_info(f).name;
   };
   check(TexelFormat::kRgba8, 255, 0);
   check(TexelFormat::kRgba8i, 127, -128);
@@ -492,9 +492,9 @@ TEST(TextureScene, SamplerStateFields) {
                               "min_lod": 0.5, "max_lod": 3, "base_level": 1, "max_level": 2})",
                        fs3("sampler3D", "texture(s, vec3(v_uv, 0.5))"));
   ASSERT_TRUE(r.prepared) << r.log();
-  const interp::SamplerState& s = r.tex().state;
-  EXPECT_EQ(s.wrap_r, interp::Wrap::kClampToEdge);
-  EXPECT_EQ(s.wrap_t, interp::Wrap::kMirroredRepeat);
+  const texture::SamplerState& s = r.tex().state;
+  EXPECT_EQ(s.wrap_r, texture::Wrap::kClampToEdge);
+  EXPECT_EQ(s.wrap_t, texture::Wrap::kMirroredRepeat);
   EXPECT_EQ(s.min_lod, 0.5f);
   EXPECT_EQ(s.max_level, 2);
   EXPECT_FALSE(s.compare);
@@ -509,7 +509,7 @@ TEST(TextureScene, SamplerStateFields) {
                          fs3("sampler2DShadow", "texture(s, vec3(v_uv, 0.5))", "float"));
     ASSERT_TRUE(c.prepared) << c.log();
     EXPECT_TRUE(c.tex().state.compare);
-    EXPECT_EQ(int(c.tex().state.compare_func), i) << kFuncs[i];  // interp::CompareFunc's order
+    EXPECT_EQ(int(c.tex().state.compare_func), i) << kFuncs[i];  // texture::CompareFunc's order
   }
 }
 
@@ -630,7 +630,7 @@ TEST(TextureSceneErrors, UnknownSamplerFieldWarns) {
   ASSERT_NE(w, nullptr);
   EXPECT_EQ(w->line, 7);
   EXPECT_NE(w->message.find("samplers.s.min_filer: unknown sampler field; ignored"), std::string::npos) << r.log();
-  EXPECT_EQ(r.tex().state.min_filter, interp::Filter::kNearestMipmapLinear);  // the default stays
+  EXPECT_EQ(r.tex().state.min_filter, texture::Filter::kNearestMipmapLinear);  // the default stays
 }
 
 TEST(TextureSceneErrors, LinesPointAtTheField) {
@@ -679,7 +679,7 @@ TEST(TextureMipmaps, Rgba8MatchesTheMeasuredRule) {
   // The generic generator gives the old RGBA8 one's bytes (the Mesa-measured arithmetic).
   std::vector<uint8_t> l0(5 * 3 * 4);
   for (size_t i = 0; i < l0.size(); ++i) l0[i] = uint8_t(i * 37 % 251);
-  auto generic = interp::generate_mipmaps(TexelFormat::kRgba8, TextureTarget::k2D, {5, 3, 1, l0});
+  auto generic = texture::generate_mipmaps(TexelFormat::kRgba8, TextureTarget::k2D, {5, 3, 1, l0});
   ASSERT_EQ(generic.size(), 2u);  // 2x1, 1x1
   EXPECT_EQ(generic[0].width, 2);
   EXPECT_EQ(generic[0].height, 1);
@@ -711,21 +711,21 @@ TEST(TextureMipmaps, EveryFilterableFormatAndTarget) {
       {TexelFormat::kDepth32f, 0.25, 0.75, 0.5},
   };
   for (const Case& c : cases) {
-    const interp::TexelFormatInfo& fi = interp::format_info(c.f);
-    interp::MipLevel l0{2, 2, 1, std::vector<uint8_t>(size_t(4 * fi.bytes_per_texel()))};
+    const texture::TexelFormatInfo& fi = texture::format_info(c.f);
+    texture::MipLevel l0{2, 2, 1, std::vector<uint8_t>(size_t(4 * fi.bytes_per_texel()))};
     for (int t = 0; t < 4; ++t)
       for (int k = 0; k < fi.components; ++k)
-        interp::store_component(c.f, &l0.data[size_t(t * fi.bytes_per_texel())], k, (t == 0 || t == 3) ? c.a : c.b);
-    auto mips = interp::generate_mipmaps(c.f, TextureTarget::k2D, l0);
+        texture::store_component(c.f, &l0.data[size_t(t * fi.bytes_per_texel())], k, (t == 0 || t == 3) ? c.a : c.b);
+    auto mips = texture::generate_mipmaps(c.f, TextureTarget::k2D, l0);
     ASSERT_EQ(mips.size(), 1u) << fi.name;
     ASSERT_EQ(mips[0].data.size(), size_t(fi.bytes_per_texel())) << fi.name;
     for (int k = 0; k < fi.components; ++k)
-      EXPECT_EQ(interp::load_component(c.f, mips[0].data.data(), k), c.average) << fi.name << " " << k;
+      EXPECT_EQ(texture::load_component(c.f, mips[0].data.data(), k), c.average) << fi.name << " " << k;
   }
   // Integer formats are not generated.
   for (TexelFormat f : {TexelFormat::kRgba8i, TexelFormat::kRgba8ui, TexelFormat::kRgba32i, TexelFormat::kRgba32ui}) {
-    EXPECT_FALSE(interp::can_generate_mipmaps(f));
-    EXPECT_TRUE(interp::generate_mipmaps(f, TextureTarget::k2D, {2, 2, 1, std::vector<uint8_t>(64)}).empty());
+    EXPECT_FALSE(texture::can_generate_mipmaps(f));
+    EXPECT_TRUE(texture::generate_mipmaps(f, TextureTarget::k2D, {2, 2, 1, std::vector<uint8_t>(64)}).empty());
   }
 }
 
@@ -734,43 +734,43 @@ TEST(TextureMipmaps, HalfFloatLevelsRoundTowardZeroAsMesasBlit) {
   // 1 + 2^-9; the blit's store (measured on softpipe) gives 1 + 2^-10, toward zero, for both
   // signs.
   const double a = 1 + std::ldexp(1.0, -10), b = 1 + std::ldexp(1.0, -9);
-  interp::MipLevel l0{2, 1, 1, std::vector<uint8_t>(2 * 8)};
+  texture::MipLevel l0{2, 1, 1, std::vector<uint8_t>(2 * 8)};
   for (int k = 0; k < 4; ++k) {
     double sign = k % 2 ? -1 : 1;
-    interp::store_component(TexelFormat::kRgba16f, &l0.data[0], k, sign * a);
-    interp::store_component(TexelFormat::kRgba16f, &l0.data[8], k, sign * b);
+    texture::store_component(TexelFormat::kRgba16f, &l0.data[0], k, sign * a);
+    texture::store_component(TexelFormat::kRgba16f, &l0.data[8], k, sign * b);
   }
-  auto m = interp::generate_mipmaps(TexelFormat::kRgba16f, TextureTarget::k2D, l0);
+  auto m = texture::generate_mipmaps(TexelFormat::kRgba16f, TextureTarget::k2D, l0);
   ASSERT_EQ(m.size(), 1u);
   for (int k = 0; k < 4; ++k)
-    EXPECT_EQ(interp::load_component(TexelFormat::kRgba16f, m[0].data.data(), k), (k % 2 ? -1 : 1) * a) << k;
+    EXPECT_EQ(texture::load_component(TexelFormat::kRgba16f, m[0].data.data(), k), (k % 2 ? -1 : 1) * a) << k;
 }
 
 TEST(TextureMipmaps, SrgbFiltersInLinearSpace) {
   // sRGB 0 and 255 average to linear 0.5, which encodes to 188 (not 128).
-  interp::MipLevel l0{2, 1, 1, {0, 0, 0, 0, 255, 255, 255, 255}};
-  auto m = interp::generate_mipmaps(TexelFormat::kSrgb8Alpha8, TextureTarget::k2D, l0);
+  texture::MipLevel l0{2, 1, 1, {0, 0, 0, 0, 255, 255, 255, 255}};
+  auto m = texture::generate_mipmaps(TexelFormat::kSrgb8Alpha8, TextureTarget::k2D, l0);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0].data, (std::vector<uint8_t>{188, 188, 188, 128}));
 }
 
 TEST(TextureMipmaps, LayersStayApartAnd3DHalvesDepth) {
   // Two layers/slices of 2x2: layer 0 all 0, layer 1 all 200.
-  interp::MipLevel l0{2, 2, 2, std::vector<uint8_t>(2 * 2 * 2, 0)};
+  texture::MipLevel l0{2, 2, 2, std::vector<uint8_t>(2 * 2 * 2, 0)};
   std::fill(l0.data.begin() + 4, l0.data.end(), 200);
-  auto array = interp::generate_mipmaps(TexelFormat::kLuminance8, TextureTarget::k2DArray, l0);
+  auto array = texture::generate_mipmaps(TexelFormat::kLuminance8, TextureTarget::k2DArray, l0);
   ASSERT_EQ(array.size(), 1u);
   EXPECT_EQ(array[0].depth, 2);
   EXPECT_EQ(array[0].data, (std::vector<uint8_t>{0, 200}));
-  auto cube_like = interp::generate_mipmaps(TexelFormat::kLuminance8, TextureTarget::kCube, l0);
+  auto cube_like = texture::generate_mipmaps(TexelFormat::kLuminance8, TextureTarget::kCube, l0);
   EXPECT_EQ(cube_like[0].data, (std::vector<uint8_t>{0, 200}));
-  auto vol = interp::generate_mipmaps(TexelFormat::kLuminance8, TextureTarget::k3D, l0);
+  auto vol = texture::generate_mipmaps(TexelFormat::kLuminance8, TextureTarget::k3D, l0);
   ASSERT_EQ(vol.size(), 1u);
   EXPECT_EQ(vol[0].depth, 1);
   EXPECT_EQ(vol[0].data, (std::vector<uint8_t>{100}));  // the two slices blended
   // 3D with depth larger than the sides: the chain continues until depth 1 too.
-  interp::MipLevel deep{1, 1, 4, {0, 0, 0, 0}};
-  auto d = interp::generate_mipmaps(TexelFormat::kLuminance8, TextureTarget::k3D, deep);
+  texture::MipLevel deep{1, 1, 4, {0, 0, 0, 0}};
+  auto d = texture::generate_mipmaps(TexelFormat::kLuminance8, TextureTarget::k3D, deep);
   ASSERT_EQ(d.size(), 2u);
   EXPECT_EQ(d[1].width, 1);
   EXPECT_EQ(d[1].depth, 1);

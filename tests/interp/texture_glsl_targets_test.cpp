@@ -12,7 +12,7 @@
 #include "reference/texture/sampler.h"
 #include "reference/texture/sampler_3d.h"
 #include "reference/texture/sampler_cube.h"
-#include "tests/interp/texture_pair.h"
+#include "tests/texture/texture_pair.h"
 #include "tests/support/render.h"
 
 namespace fragcheck {
@@ -28,7 +28,7 @@ constexpr int kSide = 8;
 
 float uv(int p) { return (float(p) + 0.5f) / float(kSide); }  // v_uv at a pixel centre
 
-testing::RenderOutput draw(const std::string& fs, std::array<const interp::Texture*, 4> textures,
+testing::RenderOutput draw(const std::string& fs, std::array<const texture::Texture*, 4> textures,
                            interp::Api api = interp::Api::kGles3,
                            std::function<void(interp::UniformStore&)> uniforms = nullptr,
                            const std::string& vs = testing::kPassthroughVS300) {
@@ -60,9 +60,9 @@ void expect_pixels(const testing::RenderOutput& out, const std::function<std::ar
 
 TEST(TextureGlsl, SamplerCubeSeamlessInEs3AndPerFaceInEs2) {
   std::mt19937 rng(60);
-  Pair p = make_pair(interp::TextureTarget::kCube, interp::TexelFormat::kRgba8, 4, 4, 6, false, rng);
-  p.tex.sampler.min_filter = p.tex.sampler.mag_filter = interp::Filter::kLinear;
-  p.tex.sampler.wrap_s = p.tex.sampler.wrap_t = interp::Wrap::kClampToEdge;
+  Pair p = make_pair(texture::TextureTarget::kCube, texture::TexelFormat::kRgba8, 4, 4, 6, false, rng);
+  p.tex.sampler.min_filter = p.tex.sampler.mag_filter = texture::Filter::kLinear;
+  p.tex.sampler.wrap_s = p.tex.sampler.wrap_t = texture::Wrap::kClampToEdge;
   reference::TextureCube rc = p.cube();
   reference::SamplerState rs = ref_state(p.tex.sampler);
   // The direction sweeps +X and crosses into ±Y and ±Z: LINEAR reads across the edges.
@@ -90,8 +90,8 @@ void main() { gl_FragColor = textureCube(u_cube, vec3(1.0, (v_uv * 2.0 - 1.0) * 
 
 TEST(TextureGlsl, CubeImplicitLodAndTextureLodAndGrad) {
   std::mt19937 rng(61);
-  Pair p = make_pair(interp::TextureTarget::kCube, interp::TexelFormat::kRgba8, 32, 32, 6, true, rng);
-  p.tex.sampler.min_filter = interp::Filter::kLinearMipmapLinear;
+  Pair p = make_pair(texture::TextureTarget::kCube, texture::TexelFormat::kRgba8, 32, 32, 6, true, rng);
+  p.tex.sampler.min_filter = texture::Filter::kLinearMipmapLinear;
   reference::TextureCube rc = p.cube();
   reference::SamplerState rs = ref_state(p.tex.sampler);
   const char* fs = R"(#version 300 es
@@ -124,9 +124,9 @@ void main() {
 
 TEST(TextureGlsl, Sampler3DTextureProjLodOffset) {
   std::mt19937 rng(62);
-  Pair p = make_pair(interp::TextureTarget::k3D, interp::TexelFormat::kRgba8, 8, 8, 4, true, rng);
-  p.tex.sampler.min_filter = interp::Filter::kLinearMipmapLinear;
-  p.tex.sampler.mag_filter = interp::Filter::kLinear;
+  Pair p = make_pair(texture::TextureTarget::k3D, texture::TexelFormat::kRgba8, 8, 8, 4, true, rng);
+  p.tex.sampler.min_filter = texture::Filter::kLinearMipmapLinear;
+  p.tex.sampler.mag_filter = texture::Filter::kLinear;
   reference::Texture3D rt{p.ref};
   reference::SamplerState rs = ref_state(p.tex.sampler);
   const char* fs = R"(#version 300 es
@@ -165,8 +165,8 @@ void main() {
 
 TEST(TextureGlsl, Sampler2DArrayLayersAndOffsets) {
   std::mt19937 rng(63);
-  Pair p = make_pair(interp::TextureTarget::k2DArray, interp::TexelFormat::kRgba8, 8, 8, 3, false, rng);
-  p.tex.sampler.min_filter = p.tex.sampler.mag_filter = interp::Filter::kNearest;
+  Pair p = make_pair(texture::TextureTarget::k2DArray, texture::TexelFormat::kRgba8, 8, 8, 3, false, rng);
+  p.tex.sampler.min_filter = p.tex.sampler.mag_filter = texture::Filter::kNearest;
   reference::Texture2DArray rt{p.ref};
   reference::SamplerState rs = ref_state(p.tex.sampler);
   const char* fs = R"(#version 300 es
@@ -211,14 +211,14 @@ void main() {
 
 TEST(TextureGlsl, ShadowSamplersCompareBeforeFiltering) {
   std::mt19937 rng(64);
-  Pair t2 = make_pair(interp::TextureTarget::k2D, interp::TexelFormat::kDepth32f, 4, 4, 1, false, rng);
-  Pair tc = make_pair(interp::TextureTarget::kCube, interp::TexelFormat::kDepth32f, 4, 4, 6, false, rng);
-  Pair ta = make_pair(interp::TextureTarget::k2DArray, interp::TexelFormat::kDepth32f, 4, 4, 2, false, rng);
+  Pair t2 = make_pair(texture::TextureTarget::k2D, texture::TexelFormat::kDepth32f, 4, 4, 1, false, rng);
+  Pair tc = make_pair(texture::TextureTarget::kCube, texture::TexelFormat::kDepth32f, 4, 4, 6, false, rng);
+  Pair ta = make_pair(texture::TextureTarget::k2DArray, texture::TexelFormat::kDepth32f, 4, 4, 2, false, rng);
   for (Pair* p : {&t2, &tc, &ta}) {
-    p->tex.sampler.min_filter = p->tex.sampler.mag_filter = interp::Filter::kLinear;
-    p->tex.sampler.wrap_s = p->tex.sampler.wrap_t = interp::Wrap::kClampToEdge;
+    p->tex.sampler.min_filter = p->tex.sampler.mag_filter = texture::Filter::kLinear;
+    p->tex.sampler.wrap_s = p->tex.sampler.wrap_t = texture::Wrap::kClampToEdge;
     p->tex.sampler.compare = true;
-    p->tex.sampler.compare_func = interp::CompareFunc::kLess;
+    p->tex.sampler.compare_func = texture::CompareFunc::kLess;
   }
   const char* fs = R"(#version 300 es
 precision highp float;
@@ -258,9 +258,9 @@ void main() {
 
 TEST(TextureGlsl, IntegerSamplersReturnTheStoredIntegers) {
   std::mt19937 rng(65);
-  Pair ti = make_pair(interp::TextureTarget::k2D, interp::TexelFormat::kRgba8i, 8, 8, 1, false, rng);
-  Pair tu = make_pair(interp::TextureTarget::k3D, interp::TexelFormat::kRgba32ui, 8, 8, 2, false, rng);
-  for (Pair* p : {&ti, &tu}) p->tex.sampler.min_filter = p->tex.sampler.mag_filter = interp::Filter::kNearest;
+  Pair ti = make_pair(texture::TextureTarget::k2D, texture::TexelFormat::kRgba8i, 8, 8, 1, false, rng);
+  Pair tu = make_pair(texture::TextureTarget::k3D, texture::TexelFormat::kRgba32ui, 8, 8, 2, false, rng);
+  for (Pair* p : {&ti, &tu}) p->tex.sampler.min_filter = p->tex.sampler.mag_filter = texture::Filter::kNearest;
   const char* fs = R"(#version 300 es
 precision highp float;
 in vec2 v_uv;
@@ -305,7 +305,7 @@ void main() {
       }
   }
   // LINEAR makes an integer texture incomplete: the integers (0, 0, 0, 1).
-  ti.tex.sampler.mag_filter = interp::Filter::kLinear;
+  ti.tex.sampler.mag_filter = texture::Filter::kLinear;
   testing::RenderOutput out = draw(fs, {&ti.tex, &tu.tex}, interp::Api::kGles3, [&](interp::UniformStore& u) {
     set_units(u, {"u_i", "u_u"});
     u.set("u_mode", {0.0});
@@ -316,10 +316,10 @@ void main() {
 
 TEST(TextureGlsl, TextureSizeForEveryTarget) {
   std::mt19937 rng(66);
-  Pair t2 = make_pair(interp::TextureTarget::k2D, interp::TexelFormat::kRgba8, 16, 4, 1, true, rng);
-  Pair t3 = make_pair(interp::TextureTarget::k3D, interp::TexelFormat::kRgba8, 8, 4, 16, true, rng);
-  Pair tc = make_pair(interp::TextureTarget::kCube, interp::TexelFormat::kRgba8, 8, 8, 6, true, rng);
-  Pair ta = make_pair(interp::TextureTarget::k2DArray, interp::TexelFormat::kRgba8, 4, 8, 5, true, rng);
+  Pair t2 = make_pair(texture::TextureTarget::k2D, texture::TexelFormat::kRgba8, 16, 4, 1, true, rng);
+  Pair t3 = make_pair(texture::TextureTarget::k3D, texture::TexelFormat::kRgba8, 8, 4, 16, true, rng);
+  Pair tc = make_pair(texture::TextureTarget::kCube, texture::TexelFormat::kRgba8, 8, 8, 6, true, rng);
+  Pair ta = make_pair(texture::TextureTarget::k2DArray, texture::TexelFormat::kRgba8, 4, 8, 5, true, rng);
   t2.tex.sampler.base_level = 1;  // sizes are relative to level_base
   const char* fs = R"(#version 300 es
 precision highp float;
@@ -346,11 +346,11 @@ TEST(TextureGlsl, VertexShaderLookupsUseLevelBase) {
   // Level L is the grey L * 40 / 255; NEAREST_MIPMAP_NEAREST with MAG NEAREST: λ = 0 reads
   // level 0 whatever the vertices' spacing.
   std::vector<uint8_t> bytes(64 * 64 * 4, 0);
-  interp::Texture tex = interp::Texture::from_unorm8(64, 64, 4, bytes.data());
+  texture::Texture tex = texture::Texture::from_unorm8(64, 64, 4, bytes.data());
   int level = 1;
   for (int s = 32; s >= 1; s /= 2, ++level) tex.add_level_unorm8(s, s, std::vector<uint8_t>(size_t(s) * s * 4, uint8_t(level * 40)).data());
-  tex.sampler.min_filter = interp::Filter::kNearestMipmapNearest;
-  tex.sampler.mag_filter = interp::Filter::kNearest;
+  tex.sampler.min_filter = texture::Filter::kNearestMipmapNearest;
+  tex.sampler.mag_filter = texture::Filter::kNearest;
   const char* vs = R"(#version 300 es
 in vec4 position;
 in vec2 texcoord;
@@ -378,11 +378,11 @@ TEST(TextureGlsl, Es3ClampsTheBiasEs2DoesNot) {
   // λ_base = log2(64 * 1e-6 / 8) = -16.93. A bias of 18 gives λ = 1.07 (level 1) unclamped,
   // -0.93 (magnified, level 0) with ES3's clamp to ±16.
   std::vector<uint8_t> bytes(64 * 64 * 4, 0);
-  interp::Texture tex = interp::Texture::from_unorm8(64, 64, 4, bytes.data());
+  texture::Texture tex = texture::Texture::from_unorm8(64, 64, 4, bytes.data());
   int level = 1;
   for (int s = 32; s >= 1; s /= 2, ++level) tex.add_level_unorm8(s, s, std::vector<uint8_t>(size_t(s) * s * 4, uint8_t(level * 40)).data());
-  tex.sampler.min_filter = interp::Filter::kNearestMipmapNearest;
-  tex.sampler.mag_filter = interp::Filter::kNearest;
+  tex.sampler.min_filter = texture::Filter::kNearestMipmapNearest;
+  tex.sampler.mag_filter = texture::Filter::kNearest;
   const char* fs1 = R"(#version 100
 precision highp float;
 varying vec2 v_uv;
@@ -408,8 +408,8 @@ TEST(TextureGlsl, ASamplerOfAnotherTargetReadsAnEmptyBinding) {
   // GL binds per target: a samplerCube on a unit holding a 2D texture reads the unit's cube
   // binding, which is empty (incomplete): (0, 0, 0, 1).
   std::vector<uint8_t> bytes(4 * 4 * 4, 200);
-  interp::Texture tex = interp::Texture::from_unorm8(4, 4, 4, bytes.data());
-  tex.sampler.min_filter = interp::Filter::kLinear;
+  texture::Texture tex = texture::Texture::from_unorm8(4, 4, 4, bytes.data());
+  tex.sampler.min_filter = texture::Filter::kLinear;
   const char* fs = R"(#version 300 es
 precision highp float;
 in vec2 v_uv;
@@ -432,11 +432,11 @@ TEST(TextureGlsl, ProjectiveAndExplicitForms) {
   // Each form against the exact reference at the divided coordinates and the LOD it names
   // (level 0 shifted by whole texels where there is an offset, magnified so that is exact).
   std::mt19937 rng(67);
-  Pair t2 = make_pair(interp::TextureTarget::k2D, interp::TexelFormat::kRgba8, 8, 8, 1, true, rng);
-  Pair t3 = make_pair(interp::TextureTarget::k3D, interp::TexelFormat::kRgba8, 8, 8, 8, true, rng);
+  Pair t2 = make_pair(texture::TextureTarget::k2D, texture::TexelFormat::kRgba8, 8, 8, 1, true, rng);
+  Pair t3 = make_pair(texture::TextureTarget::k3D, texture::TexelFormat::kRgba8, 8, 8, 8, true, rng);
   for (Pair* p : {&t2, &t3}) {
-    p->tex.sampler.min_filter = interp::Filter::kLinearMipmapLinear;
-    p->tex.sampler.mag_filter = interp::Filter::kLinear;
+    p->tex.sampler.min_filter = texture::Filter::kLinearMipmapLinear;
+    p->tex.sampler.mag_filter = texture::Filter::kLinear;
   }
   const char* fs = R"(#version 300 es
 precision highp float;
@@ -489,21 +489,21 @@ void main() {
 TEST(TextureGlsl, Es100VertexLodAndProjForms) {
   // texture2DLod / texture2DProjLod / textureCubeLod in a vertex shader, texture2DProj (vec3 and
   // vec4) in a fragment shader, on constant-per-level textures: the level read shows.
-  auto grey_levels = [](interp::TextureTarget target) {
-    interp::Texture t;
+  auto grey_levels = [](texture::TextureTarget target) {
+    texture::Texture t;
     t.target = target;
-    int depth = target == interp::TextureTarget::kCube ? 6 : 1;
+    int depth = target == texture::TextureTarget::kCube ? 6 : 1;
     for (int side = 8, level = 0; side >= 1; side /= 2, ++level) {
-      interp::TextureLevel& l = t.levels.emplace_back();
+      texture::TextureLevel& l = t.levels.emplace_back();
       l.width = l.height = side;
       l.depth = depth;
       l.texels.assign(size_t(side) * side * depth * 4, float(level * 40) / 255.0f);
     }
-    t.sampler.min_filter = interp::Filter::kNearestMipmapNearest;
-    t.sampler.mag_filter = interp::Filter::kNearest;
+    t.sampler.min_filter = texture::Filter::kNearestMipmapNearest;
+    t.sampler.mag_filter = texture::Filter::kNearest;
     return t;
   };
-  interp::Texture t2 = grey_levels(interp::TextureTarget::k2D), tc = grey_levels(interp::TextureTarget::kCube);
+  texture::Texture t2 = grey_levels(texture::TextureTarget::k2D), tc = grey_levels(texture::TextureTarget::kCube);
   const char* vs = R"(#version 100
 attribute vec4 position;
 attribute vec2 texcoord;

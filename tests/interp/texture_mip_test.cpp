@@ -14,19 +14,19 @@
 #include "harness/image_io.h"
 #include "harness/prepared_scene.h"
 #include "harness/scene.h"
-#include "interp/texture.h"
-#include "interp/texture_mipmap.h"
-#include "interp/texture_sample.h"
+#include "texture/texture.h"
+#include "texture/mipmap.h"
+#include "texture/sample.h"
 #include "reference/mesa/osmesa_renderer.h"
 #include "tests/support/render.h"
 
 namespace fragcheck {
 namespace {
 
-using interp::Filter;
-using interp::Texture;
+using texture::Filter;
+using texture::Texture;
 
-uint8_t channel(const interp::MipImage8& m, int x, int y, int k) { return m.rgba8[(size_t(y) * m.width + x) * 4 + k]; }
+uint8_t channel(const texture::MipImage8& m, int x, int y, int k) { return m.rgba8[(size_t(y) * m.width + x) * 4 + k]; }
 
 TEST(TextureMip, GenerateMipmapsPotIsTheBoxExactly) {
   // Each 2x2 block sums to 4 S + 1, so the exact mean S + 0.25 is no rounding tie.
@@ -35,7 +35,7 @@ TEST(TextureMip, GenerateMipmapsPotIsTheBoxExactly) {
     for (int x = 0; x < 4; ++x)
       for (int k = 0; k < 4; ++k)
         l0[(size_t(y) * 4 + x) * 4 + k] = uint8_t(4 * ((x * 7 + y * 13 + k * 29) % 60) + (x % 2 == 0 && y % 2 == 0));
-  std::vector<interp::MipImage8> mips = interp::generate_mipmaps(l0.data(), 4, 4);
+  std::vector<texture::MipImage8> mips = texture::generate_mipmaps(l0.data(), 4, 4);
   ASSERT_EQ(mips.size(), 2u);
   ASSERT_EQ(mips[0].width, 2);
   ASSERT_EQ(mips[0].height, 2);
@@ -69,7 +69,7 @@ TEST(TextureMip, GenerateMipmapsNpotIsTheBilinearBlit) {
       p[2] = 7;
       p[3] = 255;
     }
-  std::vector<interp::MipImage8> mips = interp::generate_mipmaps(l0.data(), 5, 5);
+  std::vector<texture::MipImage8> mips = texture::generate_mipmaps(l0.data(), 5, 5);
   ASSERT_EQ(mips.size(), 2u);
   ASSERT_EQ(mips[0].width, 2);
   ASSERT_EQ(mips[0].height, 2);
@@ -87,7 +87,7 @@ TEST(TextureMip, GenerateMipmapsNpotIsTheBilinearBlit) {
 
 TEST(TextureMip, GenerateMipmapsSizesFloorDownToOne) {
   std::vector<uint8_t> l0(7 * 3 * 4, 100);
-  std::vector<interp::MipImage8> a = interp::generate_mipmaps(l0.data(), 7, 3);
+  std::vector<texture::MipImage8> a = texture::generate_mipmaps(l0.data(), 7, 3);
   ASSERT_EQ(a.size(), 2u);  // 7x3 -> 3x1 -> 1x1
   EXPECT_EQ(a[0].width, 3);
   EXPECT_EQ(a[0].height, 1);
@@ -95,13 +95,13 @@ TEST(TextureMip, GenerateMipmapsSizesFloorDownToOne) {
   EXPECT_EQ(a[1].height, 1);
   EXPECT_EQ(channel(a[0], 1, 0, 2), 100);  // constant stays constant
   std::vector<uint8_t> wide(8 * 2 * 4, 9);
-  std::vector<interp::MipImage8> b = interp::generate_mipmaps(wide.data(), 8, 2);
+  std::vector<texture::MipImage8> b = texture::generate_mipmaps(wide.data(), 8, 2);
   ASSERT_EQ(b.size(), 3u);  // 4x1, 2x1, 1x1
   EXPECT_EQ(b[0].width, 4);
   EXPECT_EQ(b[0].height, 1);
   EXPECT_EQ(b[2].width, 1);
   uint8_t one[4] = {1, 2, 3, 4};
-  EXPECT_TRUE(interp::generate_mipmaps(one, 1, 1).empty());
+  EXPECT_TRUE(texture::generate_mipmaps(one, 1, 1).empty());
 }
 
 /// side x side with level L a constant L*40/255 grey (alpha 1), so the level read shows.
@@ -121,12 +121,12 @@ Texture numbered_levels(int side, Filter min, Filter mag = Filter::kLinear) {
 }
 
 float sample_red(const Texture& t, float lod, bool es2 = true) {
-  interp::SampleRequest r;
+  texture::SampleRequest r;
   r.s = 0.3f;
   r.t = 0.6f;
   r.lod = lod;
   float out[4];
-  interp::sample_2d(interp::plan_sampling(t, es2), r, out);
+  texture::sample_2d(texture::plan_sampling(t, es2), r, out);
   return out[0];
 }
 
@@ -172,8 +172,8 @@ TEST(TextureMip, HalfThresholdForLinearMagWithNearestMipmapMin) {
   Texture t = numbered_levels(8, Filter::kNearestMipmapLinear, Filter::kLinear);
   EXPECT_FLOAT_EQ(sample_red(t, 0.4f), grey(0));
   EXPECT_NEAR(sample_red(t, 0.6f), 0.4f * grey(0) + 0.6f * grey(1), 1e-6);
-  EXPECT_TRUE(interp::linear_at(t, 0.4f));
-  EXPECT_FALSE(interp::linear_at(t, 0.6f));
+  EXPECT_TRUE(texture::linear_at(t, 0.4f));
+  EXPECT_FALSE(texture::linear_at(t, 0.6f));
   // MAG NEAREST: c = 0, λ = 0.4 minifies and blends.
   t.sampler.mag_filter = Filter::kNearest;
   EXPECT_NEAR(sample_red(t, 0.4f), 0.6f * grey(0) + 0.4f * grey(1), 1e-6);
@@ -202,7 +202,7 @@ TEST(TextureMip, BaseAndMaxLevelLimitTheChain) {
   EXPECT_FLOAT_EQ(sample_red(t, 0.7f), grey(2));   // base + ceil(1.2) - 1
   EXPECT_FLOAT_EQ(sample_red(t, 9.0f), grey(3));
   // λ is measured in level_base texels: 1/8 per pixel on a 4x4 base is half a texel.
-  EXPECT_FLOAT_EQ(interp::lod_from_gradients(t, 0.125f, 0, 0, 0.125f), -1.0f);
+  EXPECT_FLOAT_EQ(texture::lod_from_gradients(t, 0.125f, 0, 0, 0.125f), -1.0f);
   t.sampler.base_level = 0;
   t.sampler.max_level = 2;
   EXPECT_FLOAT_EQ(sample_red(t, 9.0f), grey(2));
@@ -216,48 +216,48 @@ TEST(TextureMip, BaseAndMaxLevelLimitTheChain) {
 TEST(TextureMip, Es2NpotWithMipmapFilterIsIncomplete) {
   std::vector<uint8_t> bytes(6 * 6 * 4, 200);
   Texture t = Texture::from_unorm8(6, 6, 4, bytes.data());
-  for (const interp::MipImage8& m : interp::generate_mipmaps(bytes.data(), 6, 6))
+  for (const texture::MipImage8& m : texture::generate_mipmaps(bytes.data(), 6, 6))
     t.add_level_unorm8(m.width, m.height, m.rgba8.data());  // 3x3, 1x1: a complete chain
   t.sampler.min_filter = Filter::kLinearMipmapLinear;
-  t.sampler.wrap_s = t.sampler.wrap_t = interp::Wrap::kClampToEdge;
+  t.sampler.wrap_s = t.sampler.wrap_t = texture::Wrap::kClampToEdge;
   float out[4];
-  interp::SampleRequest r;
+  texture::SampleRequest r;
   r.lod = 1.0f;
-  interp::sample_2d(interp::plan_sampling(t, true), r, out);
+  texture::sample_2d(texture::plan_sampling(t, true), r, out);
   EXPECT_EQ(out[0], 0.0f);
   EXPECT_EQ(out[3], 1.0f);
   // ES3 / desktop: NPOT mipmaps are fine.
-  EXPECT_FALSE(interp::plan_sampling(t, false).incomplete);
+  EXPECT_FALSE(texture::plan_sampling(t, false).incomplete);
   EXPECT_NEAR(sample_red(t, 1.0f, false), 200.0f / 255.0f, 1e-6);
   // ES2 with a non-mipmapped filter and CLAMP_TO_EDGE: complete.
   t.sampler.min_filter = Filter::kLinear;
-  EXPECT_FALSE(interp::plan_sampling(t, true).incomplete);
+  EXPECT_FALSE(texture::plan_sampling(t, true).incomplete);
 }
 
 TEST(TextureMip, MissingOrWrongSizedLevelIsIncomplete) {
   Texture t = numbered_levels(8, Filter::kNearestMipmapNearest);
-  EXPECT_FALSE(interp::plan_sampling(t, true).incomplete);
+  EXPECT_FALSE(texture::plan_sampling(t, true).incomplete);
   Texture wrong = t;
   std::vector<uint8_t> b(3 * 3 * 4, 1);
   wrong.levels.resize(2);
   wrong.add_level_unorm8(3, 3, b.data());  // level 2 must be 2x2
   wrong.add_level_unorm8(1, 1, b.data());
-  EXPECT_TRUE(interp::plan_sampling(wrong, true).incomplete);
-  EXPECT_TRUE(interp::plan_sampling(wrong, false).incomplete);
+  EXPECT_TRUE(texture::plan_sampling(wrong, true).incomplete);
+  EXPECT_TRUE(texture::plan_sampling(wrong, false).incomplete);
   EXPECT_FLOAT_EQ(sample_red(wrong, 1.0f), 0.0f);
   Texture missing = t;
   missing.levels.resize(3);  // 8, 4, 2: no 1x1
-  EXPECT_TRUE(interp::plan_sampling(missing, false).incomplete);
+  EXPECT_TRUE(texture::plan_sampling(missing, false).incomplete);
   missing.sampler.max_level = 2;  // ... unless max_level stops before it
-  EXPECT_FALSE(interp::plan_sampling(missing, false).incomplete);
+  EXPECT_FALSE(texture::plan_sampling(missing, false).incomplete);
   missing.sampler.min_filter = Filter::kLinear;  // non-mipmapped filters read level_base only
   missing.sampler.max_level = 1000;
-  EXPECT_FALSE(interp::plan_sampling(missing, false).incomplete);
+  EXPECT_FALSE(texture::plan_sampling(missing, false).incomplete);
   Texture level0_only = numbered_levels(8, Filter::kLinearMipmapLinear);
   level0_only.levels.resize(1);
-  EXPECT_TRUE(interp::plan_sampling(level0_only, false).incomplete);
+  EXPECT_TRUE(texture::plan_sampling(level0_only, false).incomplete);
   t.sampler.base_level = 7;  // no such level
-  EXPECT_TRUE(interp::plan_sampling(t, false).incomplete);
+  EXPECT_TRUE(texture::plan_sampling(t, false).incomplete);
 }
 
 const char* const kBiasFS = R"(#version 100
@@ -413,7 +413,7 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv * 3.0); }
   const harness::PreparedTexture& t = prepared.textures[0];
   ASSERT_EQ(t.levels.size(), 6u);  // 32, 16, 8, 4, 2, 1
   EXPECT_EQ(t.levels.back().width, 1);
-  std::vector<interp::MipImage8> expect = interp::generate_mipmaps(t.levels[0].data.data(), 32, 32);
+  std::vector<texture::MipImage8> expect = texture::generate_mipmaps(t.levels[0].data.data(), 32, 32);
   for (size_t i = 0; i < expect.size(); ++i) EXPECT_EQ(t.levels[i + 1].data, expect[i].rgba8) << i;
   reference::GlRenderRequest r = harness::gl_request(scene, prepared);
   ASSERT_EQ(r.textures[0].levels.size(), 6u);
@@ -439,7 +439,7 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv); }
                              R"(, "min_lod": 0.5, "max_lod": 2.5, "base_level": 1, "max_level": 2)"),
                    &scene, &prepared, &log))
       << log;
-  const interp::SamplerState& s = prepared.textures[0].state;
+  const texture::SamplerState& s = prepared.textures[0].state;
   EXPECT_EQ(s.min_lod, 0.5f);
   EXPECT_EQ(s.max_lod, 2.5f);
   EXPECT_EQ(s.base_level, 1);

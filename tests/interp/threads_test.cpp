@@ -11,7 +11,7 @@
 #include "frontend/frontend.h"
 #include "interp/program.h"
 #include "interp/renderer.h"
-#include "interp/texture.h"
+#include "texture/texture.h"
 #include "interp/uniforms.h"
 #include "tests/support/render.h"
 
@@ -25,13 +25,13 @@ uint32_t lcg(uint32_t& s) {
   return s >> 8;
 }
 
-interp::Texture make_texture() {
+texture::Texture make_texture() {
   std::vector<uint8_t> data(16 * 16 * 4);
   uint32_t s = 7;
   for (uint8_t& b : data) b = uint8_t(lcg(s) & 0xff);
-  interp::Texture t = interp::Texture::from_unorm8(16, 16, 4, data.data());
-  t.sampler.min_filter = interp::Filter::kLinear;
-  t.sampler.mag_filter = interp::Filter::kLinear;
+  texture::Texture t = texture::Texture::from_unorm8(16, 16, 4, data.data());
+  t.sampler.min_filter = texture::Filter::kLinear;
+  t.sampler.mag_filter = texture::Filter::kLinear;
   return t;
 }
 
@@ -61,7 +61,7 @@ void main() {
 }
 )";
 
-testing::RenderOutput render_scene(int threads, const interp::Texture& tex, bool depth_test) {
+testing::RenderOutput render_scene(int threads, const texture::Texture& tex, bool depth_test) {
   testing::DrawSpec spec;
   spec.width = kW;
   spec.height = kH;
@@ -75,7 +75,7 @@ testing::RenderOutput render_scene(int threads, const interp::Texture& tex, bool
 }
 
 TEST(Threads, AnyThreadCountGivesBitIdenticalFramebuffers) {
-  interp::Texture tex = make_texture();
+  texture::Texture tex = make_texture();
   for (bool depth : {false, true}) {
     SCOPED_TRACE(depth ? "depth test on" : "depth test off");
     testing::RenderOutput ref = render_scene(1, tex, depth);

@@ -30,7 +30,7 @@ struct DrawSpec {
   /// Per-vertex texcoords (2 per vertex) for `texcoord`; empty = derived from the quad.
   std::vector<float> texcoords;
   std::function<void(interp::UniformStore&)> uniforms;
-  std::array<const interp::Texture*, interp::kMaxTextureUnits> textures{};
+  std::array<const texture::Texture*, texture::kMaxTextureUnits> textures{};
   int threads = 1;
   interp::RenderState state;
   std::array<float, 4> clear{0, 0, 0, 0};

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-namespace fragcheck::interp {
+namespace fragcheck::texture {
 
 /// GL texture targets the ES 2.0 / 3.0 shading languages sample.
 enum class TextureTarget : uint8_t { k2D, k3D, kCube, k2DArray };
@@ -55,4 +55,4 @@ const char* target_name(TextureTarget t);
 /// Cube faces in GL's order (TEXTURE_CUBE_MAP_POSITIVE_X + i): +X, -X, +Y, -Y, +Z, -Z.
 constexpr int kCubeFaces = 6;
 
-}  // namespace fragcheck::interp
+}  // namespace fragcheck::texture

@@ -1,4 +1,4 @@
-#include "interp/texture_sample.h"
+#include "texture/sample.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <immintrin.h>
 #endif
 
-namespace fragcheck::interp {
+namespace fragcheck::texture {
 
 namespace {
 
@@ -789,4 +789,4 @@ void texture_size(const Texture& tex, int lod, int out[3]) {
   else if (tex.target == TextureTarget::k2DArray) out[2] = b.depth;  // layers do not shrink
 }
 
-}  // namespace fragcheck::interp
+}  // namespace fragcheck::texture

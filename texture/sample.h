@@ -20,9 +20,9 @@
 #include <cmath>
 #include <limits>
 
-#include "interp/texture.h"
+#include "texture/texture.h"
 
-namespace fragcheck::interp {
+namespace fragcheck::texture {
 
 /// MAX_TEXTURE_LOD_BIAS, the ES 3.0 bias clamp (eq. 3.17): 16, what Mesa's llvmpipe and softpipe
 /// report (ES 3.0 requires at least 2).
@@ -138,4 +138,4 @@ void texture_size(const Texture& tex, int lod, int out[3]);
 /// The value an incomplete texture (or an unbound unit) returns, for float or integer lookups.
 void incomplete_value(TexelKind kind, float out[4]);
 
-}  // namespace fragcheck::interp
+}  // namespace fragcheck::texture

@@ -1,4 +1,4 @@
-// From the bytes glTexImage* receives (interp/texture_format.h storage layouts) to the float
+// From the bytes glTexImage* receives (texture/texel_format.h storage layouts) to the float
 // RGBA texels the interpreter samples, per ES 3.0 §3.8.3:
 // - UNORM8 k -> the float nearest k/255 (eq. 2.1);
 // - SRGB8_ALPHA8: R, G, B decoded with eq. 3.24 (in double, then rounded to float) before any
@@ -14,10 +14,10 @@
 #include <cstdint>
 #include <string>
 
-#include "interp/texture.h"
-#include "interp/texture_format.h"
+#include "texture/texture.h"
+#include "texture/texel_format.h"
 
-namespace fragcheck::interp {
+namespace fragcheck::texture {
 
 /// binary16 bits -> the same value as binary32 (subnormals, infinities and NaN included).
 float half_to_float(uint16_t h);
@@ -30,4 +30,4 @@ float srgb8_to_linear(uint8_t k);
 bool convert_level(TexelFormat format, int width, int height, int depth, const uint8_t* data, size_t size,
                    TextureLevel* out, std::string* error);
 
-}  // namespace fragcheck::interp
+}  // namespace fragcheck::texture

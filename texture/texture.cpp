@@ -1,9 +1,9 @@
-#include "interp/texture.h"
+#include "texture/texture.h"
 
 #include <algorithm>
 #include <cctype>
 
-namespace fragcheck::interp {
+namespace fragcheck::texture {
 
 namespace {
 
@@ -87,4 +87,4 @@ void Texture::add_level_unorm8(int w, int h, const uint8_t* rgba8) {
   for (size_t k = 0; k < l.texels.size(); ++k) l.texels[k] = float(rgba8[k]) / 255.0f;  // as from_unorm8
 }
 
-}  // namespace fragcheck::interp
+}  // namespace fragcheck::texture

@@ -1,5 +1,5 @@
 // Test support for the texture tests: a texture built with the same random texels for the
-// interpreter (interp::Texture, through interp/texture_convert.h) and for the exact reference
+// interpreter (texture::Texture, through texture/texel_convert.h) and for the exact reference
 // sampler, and the agreement rule the cross-checks use.
 #pragma once
 
@@ -14,18 +14,18 @@
 #include <string>
 #include <vector>
 
-#include "interp/texture.h"
-#include "interp/texture_convert.h"
-#include "interp/texture_sample.h"
+#include "texture/texture.h"
+#include "texture/texel_convert.h"
+#include "texture/sample.h"
 #include "reference/texture/sampler.h"
 #include "reference/texture/sampler_cube.h"
 
 namespace fragcheck::texture_testing {
 
-using interp::Filter;
-using interp::TexelFormat;
-using interp::TextureTarget;
-using interp::Wrap;
+using texture::Filter;
+using texture::TexelFormat;
+using texture::TextureTarget;
+using texture::Wrap;
 
 // ---- textures built for both samplers from the same bytes ---------------------------------
 
@@ -46,7 +46,7 @@ inline reference::Format ref_format(TexelFormat f) {
 }
 
 struct Pair {
-  interp::Texture tex;
+  texture::Texture tex;
   std::vector<reference::TextureLevel> ref;  // per level, all slices (cube: faces as slices)
   reference::TextureCube cube() const {
     reference::TextureCube c;
@@ -80,7 +80,7 @@ inline Pair make_pair(TextureTarget target, TexelFormat format, int w, int h, in
   Pair p;
   p.tex.target = target;
   p.tex.format = format;
-  const interp::TexelFormatInfo& info = interp::format_info(format);
+  const texture::TexelFormatInfo& info = texture::format_info(format);
   for (int n = 0;; ++n) {
     int lw = std::max(1, w >> n), lh = std::max(1, h >> n);
     int ld = target == TextureTarget::k3D ? std::max(1, d >> n) : d;
@@ -92,7 +92,7 @@ inline Pair make_pair(TextureTarget target, TexelFormat format, int w, int h, in
       if (format == TexelFormat::kRgba16f) {
         uint16_t hv = random_half(rng);
         std::memcpy(&bytes[i * 2], &hv, 2);
-        r.floats.push_back(interp::half_to_float(hv));
+        r.floats.push_back(texture::half_to_float(hv));
       } else if (info.is_float_storage) {
         float fv = format == TexelFormat::kDepth32f ? unit(rng) : wide(rng);
         std::memcpy(&bytes[i * 4], &fv, 4);
@@ -103,7 +103,7 @@ inline Pair make_pair(TextureTarget target, TexelFormat format, int w, int h, in
     }
     if (!info.is_float_storage) r.rgba8 = bytes;
     std::string why;
-    EXPECT_TRUE(interp::convert_level(format, lw, lh, ld, bytes.data(), bytes.size(), &p.tex.levels.emplace_back(), &why))
+    EXPECT_TRUE(texture::convert_level(format, lw, lh, ld, bytes.data(), bytes.size(), &p.tex.levels.emplace_back(), &why))
         << why;
     p.ref.push_back(std::move(r));
     bool last = lw == 1 && lh == 1 && (target != TextureTarget::k3D || ld == 1);
@@ -112,7 +112,7 @@ inline Pair make_pair(TextureTarget target, TexelFormat format, int w, int h, in
   return p;
 }
 
-inline reference::SamplerState ref_state(const interp::SamplerState& s) {
+inline reference::SamplerState ref_state(const texture::SamplerState& s) {
   reference::SamplerState r;
   r.min = reference::Filter(int(s.min_filter));
   r.mag = reference::Filter(int(s.mag_filter));

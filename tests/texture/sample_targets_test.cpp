@@ -1,4 +1,4 @@
-// The interpreter's sampler (interp/texture_sample.h) against the project's exact double
+// The interpreter's sampler (texture/sample.h) against the project's exact double
 // reference (reference/texture/sampler*.h) on every target: 2D, cube (ES2 per face, ES3
 // seamless), 3D and 2D arrays, the shadow forms, every float format, at many random
 // coordinates, LODs and sampler states. A lookup agrees when it is within 1e-5 of the exact
@@ -15,13 +15,13 @@
 #include <random>
 #include <vector>
 
-#include "interp/texture.h"
-#include "interp/texture_convert.h"
-#include "interp/texture_sample.h"
+#include "texture/texture.h"
+#include "texture/texel_convert.h"
+#include "texture/sample.h"
 #include "reference/texture/sampler.h"
 #include "reference/texture/sampler_3d.h"
 #include "reference/texture/sampler_cube.h"
-#include "tests/interp/texture_pair.h"
+#include "tests/texture/texture_pair.h"
 
 namespace fragcheck {
 namespace {
@@ -35,10 +35,10 @@ using texture_testing::Pair;
 using texture_testing::ref_state;
 using texture_testing::show;
 
-using interp::Filter;
-using interp::TexelFormat;
-using interp::TextureTarget;
-using interp::Wrap;
+using texture::Filter;
+using texture::TexelFormat;
+using texture::TextureTarget;
+using texture::Wrap;
 
 // ---- texel conversion ---------------------------------------------------------------------
 
@@ -46,7 +46,7 @@ TEST(TextureConvert, HalfToFloatIsExactForEveryPattern) {
   for (uint32_t h = 0; h < 0x10000; ++h) {
     int exp = int((h >> 10) & 0x1f), mant = int(h & 0x3ff);
     double sign = (h & 0x8000) ? -1.0 : 1.0;
-    float got = interp::half_to_float(uint16_t(h));
+    float got = texture::half_to_float(uint16_t(h));
     if (exp == 31) {
       if (mant == 0) EXPECT_EQ(got, float(sign * INFINITY)) << h;
       else EXPECT_TRUE(std::isnan(got)) << h;
@@ -60,9 +60,9 @@ TEST(TextureConvert, HalfToFloatIsExactForEveryPattern) {
 
 TEST(TextureConvert, EveryFormatExpandsPerTable315) {
   auto one = [](TexelFormat f, std::vector<uint8_t> bytes) {
-    interp::TextureLevel l;
+    texture::TextureLevel l;
     std::string why;
-    EXPECT_TRUE(interp::convert_level(f, 1, 1, 1, bytes.data(), bytes.size(), &l, &why)) << why;
+    EXPECT_TRUE(texture::convert_level(f, 1, 1, 1, bytes.data(), bytes.size(), &l, &why)) << why;
     return l.texels;
   };
   auto bits = [](float f) { return std::bit_cast<uint32_t>(f); };
@@ -106,16 +106,16 @@ TEST(TextureConvert, EveryFormatExpandsPerTable315) {
 }
 
 TEST(TextureConvert, WrongByteCountOrSizeIsAnError) {
-  interp::TextureLevel l;
+  texture::TextureLevel l;
   std::string why;
   std::vector<uint8_t> b(15);
-  EXPECT_FALSE(interp::convert_level(TexelFormat::kRgba8, 2, 2, 1, b.data(), b.size(), &l, &why));
+  EXPECT_FALSE(texture::convert_level(TexelFormat::kRgba8, 2, 2, 1, b.data(), b.size(), &l, &why));
   EXPECT_NE(why.find("needs 16 bytes, got 15"), std::string::npos) << why;
-  EXPECT_FALSE(interp::convert_level(TexelFormat::kRgba8, 0, 2, 1, b.data(), 0, &l, &why));
+  EXPECT_FALSE(texture::convert_level(TexelFormat::kRgba8, 0, 2, 1, b.data(), 0, &l, &why));
   EXPECT_NE(why.find("not positive"), std::string::npos) << why;
 }
 
-void random_state(interp::SamplerState& s, std::mt19937& rng, bool es3, bool mip_ok = true) {
+void random_state(texture::SamplerState& s, std::mt19937& rng, bool es3, bool mip_ok = true) {
   s.min_filter = kFilters[rng() % (mip_ok ? 6 : 2)];
   s.mag_filter = kFilters[rng() % 2];
   s.wrap_s = kWraps[rng() % 3];
@@ -142,18 +142,18 @@ TEST(TextureTargets, TwoDAgreesWithTheReferenceInEveryFormat) {
         reference::Texture2D rt{p.ref};
         reference::SamplerState rs = ref_state(p.tex.sampler);
         reference::Api api = es3 ? reference::Api::kGles3 : reference::Api::kGles2;
-        interp::SamplePlan plan = interp::plan_sampling(p.tex, es3 ? interp::es3_rules() : interp::es2_rules());
-        ASSERT_EQ(plan.incomplete, !reference::is_complete_2d(rt, rs, api)) << interp::format_info(f).name;
+        texture::SamplePlan plan = texture::plan_sampling(p.tex, es3 ? texture::es3_rules() : texture::es2_rules());
+        ASSERT_EQ(plan.incomplete, !reference::is_complete_2d(rt, rs, api)) << texture::format_info(f).name;
         for (int n = 0; n < 60; ++n) {
-          interp::SampleRequest req;
+          texture::SampleRequest req;
           req.s = coord(rng);
           req.t = coord(rng);
           req.lod = lod(rng);
           float got[4];
-          interp::sample(plan, req, got);
+          texture::sample(plan, req, got);
           auto ref = [&](double s, double t, double) { return reference::sample_2d(rt, rs, api, {s, t}, final_lod(req.lod, rs)); };
           ASSERT_TRUE(agrees(got, ref, req.s, req.t, 0))
-              << interp::format_info(f).name << " " << w << "x" << h << " " << filter_name(p.tex.sampler.min_filter)
+              << texture::format_info(f).name << " " << w << "x" << h << " " << filter_name(p.tex.sampler.min_filter)
               << "/" << filter_name(p.tex.sampler.mag_filter) << " s " << req.s << " t " << req.t << " lod " << req.lod
               << " " << show(got, ref(req.s, req.t, 0));
           ++compared;
@@ -174,17 +174,17 @@ TEST(TextureTargets, CubeAgreesWithTheReferenceSeamlessAndPerFace) {
       reference::TextureCube rc = p.cube();
       reference::SamplerState rs = ref_state(p.tex.sampler);
       reference::Api api = es3 ? reference::Api::kGles3 : reference::Api::kGles2;
-      interp::SamplePlan plan = interp::plan_sampling(p.tex, es3 ? interp::es3_rules() : interp::es2_rules());
+      texture::SamplePlan plan = texture::plan_sampling(p.tex, es3 ? texture::es3_rules() : texture::es2_rules());
       ASSERT_EQ(plan.incomplete, !reference::is_complete_cube(rc, rs, api));
       for (int n = 0; n < 150; ++n) {
-        interp::SampleRequest req;
+        texture::SampleRequest req;
         req.s = dir(rng);
         req.t = dir(rng);
         req.r = dir(rng);
         if (n % 5 == 0) req.t = req.s * (n % 2 ? 1.0f : -1.0f);  // on an edge between faces
         req.lod = lod(rng);
         float got[4];
-        interp::sample(plan, req, got);
+        texture::sample(plan, req, got);
         auto ref = [&](double x, double y, double z) { return reference::sample_cube(rc, rs, api, {x, y, z}, final_lod(req.lod, rs)); };
         ASSERT_TRUE(agrees(got, ref, req.s, req.t, req.r))
             << (es3 ? "es3" : "es2") << " side " << side << " " << filter_name(p.tex.sampler.min_filter) << "/"
@@ -203,16 +203,16 @@ TEST(TextureTargets, ThreeDAgreesWithTheReference) {
     random_state(p.tex.sampler, rng, true);
     reference::Texture3D rt{p.ref};
     reference::SamplerState rs = ref_state(p.tex.sampler);
-    interp::SamplePlan plan = interp::plan_sampling(p.tex, interp::es3_rules());
+    texture::SamplePlan plan = texture::plan_sampling(p.tex, texture::es3_rules());
     ASSERT_EQ(plan.incomplete, !reference::is_complete_3d(rt, rs, reference::Api::kGles3));
     for (int n = 0; n < 100; ++n) {
-      interp::SampleRequest req;
+      texture::SampleRequest req;
       req.s = coord(rng);
       req.t = coord(rng);
       req.r = coord(rng);
       req.lod = lod(rng);
       float got[4];
-      interp::sample(plan, req, got);
+      texture::sample(plan, req, got);
       auto ref = [&](double s, double t, double r) {
         return reference::sample_3d(rt, rs, reference::Api::kGles3, {s, t, r}, final_lod(req.lod, rs));
       };
@@ -233,17 +233,17 @@ TEST(TextureTargets, TwoDArrayAgreesWithTheReference) {
     random_state(p.tex.sampler, rng, true);
     reference::Texture2DArray rt{p.ref};
     reference::SamplerState rs = ref_state(p.tex.sampler);
-    interp::SamplePlan plan = interp::plan_sampling(p.tex, interp::es3_rules());
+    texture::SamplePlan plan = texture::plan_sampling(p.tex, texture::es3_rules());
     ASSERT_EQ(plan.incomplete, !reference::is_complete_2d_array(rt, rs, reference::Api::kGles3));
     std::uniform_real_distribution<float> layer(-1.0f, float(layers) + 0.5f);
     for (int n = 0; n < 100; ++n) {
-      interp::SampleRequest req;
+      texture::SampleRequest req;
       req.s = coord(rng);
       req.t = coord(rng);
       req.r = n % 4 == 0 ? float(int(rng() % unsigned(layers))) + 0.5f : layer(rng);  // also exact halves
       req.lod = lod(rng);
       float got[4];
-      interp::sample(plan, req, got);
+      texture::sample(plan, req, got);
       auto ref = [&](double s, double t, double) {
         return reference::sample_2d_array(rt, rs, reference::Api::kGles3, {s, t, double(req.r)}, final_lod(req.lod, rs));
       };
@@ -263,12 +263,12 @@ TEST(TextureTargets, ShadowLookupsCompareEachTexelBeforeFiltering) {
                            rng);
         random_state(p.tex.sampler, rng, true);
         p.tex.sampler.compare = true;
-        p.tex.sampler.compare_func = interp::CompareFunc(func);
+        p.tex.sampler.compare_func = texture::CompareFunc(func);
         reference::SamplerState rs = ref_state(p.tex.sampler);
-        interp::SamplePlan plan = interp::plan_sampling(p.tex, interp::es3_rules());
+        texture::SamplePlan plan = texture::plan_sampling(p.tex, texture::es3_rules());
         reference::TextureCube rc = target == TextureTarget::kCube ? p.cube() : reference::TextureCube{};
         for (int n = 0; n < 60; ++n) {
-          interp::SampleRequest req;
+          texture::SampleRequest req;
           bool cube = target == TextureTarget::kCube;
           req.s = cube ? dir(rng) : coord(rng);
           req.t = cube ? dir(rng) : coord(rng);
@@ -277,7 +277,7 @@ TEST(TextureTargets, ShadowLookupsCompareEachTexelBeforeFiltering) {
           if (n % 6 == 0) req.dref = p.tex.levels[0].texels[0];  // EQUAL / NOTEQUAL see a hit
           req.lod = lod(rng);
           float got[4];
-          interp::sample(plan, req, got);
+          texture::sample(plan, req, got);
           auto ref = [&](double s, double t, double r) {
             if (target == TextureTarget::k2D)
               return reference::sample_2d(reference::Texture2D{p.ref}, rs, reference::Api::kGles3, {s, t}, final_lod(req.lod, rs),
@@ -287,7 +287,7 @@ TEST(TextureTargets, ShadowLookupsCompareEachTexelBeforeFiltering) {
                                               {s, t, double(req.r)}, final_lod(req.lod, rs), req.dref);
           };
           ASSERT_TRUE(agrees(got, ref, req.s, req.t, cube ? req.r : 0))
-              << "func " << func << " target " << interp::target_name(target) << " " << show(got, ref(req.s, req.t, req.r));
+              << "func " << func << " target " << texture::target_name(target) << " " << show(got, ref(req.s, req.t, req.r));
         }
       }
 }
@@ -299,22 +299,22 @@ TEST(TextureTargets, LodFormulasMatchTheReference) {
   Pair t3 = make_pair(TextureTarget::k3D, TexelFormat::kRgba8, 16, 8, 4, false, rng);
   Pair tc = make_pair(TextureTarget::kCube, TexelFormat::kRgba8, 8, 8, 6, false, rng);
   reference::SamplerState rs;
-  interp::SamplePlan p2 = interp::plan_sampling(t2.tex, interp::es3_rules());
-  interp::SamplePlan p3 = interp::plan_sampling(t3.tex, interp::es3_rules());
-  interp::SamplePlan pc = interp::plan_sampling(tc.tex, interp::es3_rules());
+  texture::SamplePlan p2 = texture::plan_sampling(t2.tex, texture::es3_rules());
+  texture::SamplePlan p3 = texture::plan_sampling(t3.tex, texture::es3_rules());
+  texture::SamplePlan pc = texture::plan_sampling(tc.tex, texture::es3_rules());
   reference::TextureCube rc = tc.cube();
   for (int n = 0; n < 500; ++n) {
     float dx[3] = {d(rng), d(rng), d(rng)}, dy[3] = {d(rng), d(rng), d(rng)};
     double want2 = reference::lambda_base_2d(reference::Texture2D{t2.ref}, rs, reference::Api::kGles3, {dx[0], dx[1]},
                                              {dy[0], dy[1]});
-    EXPECT_NEAR(interp::lod_from_gradients(p2, dx[0], dx[1], dy[0], dy[1]), want2, 1e-5);
+    EXPECT_NEAR(texture::lod_from_gradients(p2, dx[0], dx[1], dy[0], dy[1]), want2, 1e-5);
     double want3 = reference::lambda_base_3d(reference::Texture3D{t3.ref}, rs, reference::Api::kGles3,
                                              {dx[0], dx[1], dx[2]}, {dy[0], dy[1], dy[2]});
-    EXPECT_NEAR(interp::lod_from_gradients_3d(p3, dx, dy), want3, 1e-5);
+    EXPECT_NEAR(texture::lod_from_gradients_3d(p3, dx, dy), want3, 1e-5);
     float v[3] = {dir(rng), dir(rng), dir(rng)};
     double wantc = reference::lambda_base_cube(rc, rs, reference::Api::kGles3, {v[0], v[1], v[2]},
                                                {dx[0], dx[1], dx[2]}, {dy[0], dy[1], dy[2]});
-    EXPECT_NEAR(interp::lod_from_gradients_cube(pc, v, dx, dy), wantc, 1e-4 * std::max(1.0, std::fabs(wantc)));
+    EXPECT_NEAR(texture::lod_from_gradients_cube(pc, v, dx, dy), wantc, 1e-4 * std::max(1.0, std::fabs(wantc)));
   }
 }
 
@@ -334,7 +334,7 @@ TEST(TextureTargets, CubeFaceSelectionFollowsTable321) {
       {0, 1, 1, 2, 0.5f, 1.0f},            // y beats z
   };
   for (const Case& c : cases) {
-    interp::CubeCoord got = interp::select_cube_face(c.x, c.y, c.z);
+    texture::CubeCoord got = texture::select_cube_face(c.x, c.y, c.z);
     reference::CubeFaceCoord want = reference::select_cube_face({c.x, c.y, c.z});
     EXPECT_EQ(got.face, c.face) << c.x << "," << c.y << "," << c.z;
     EXPECT_EQ(int(want.face), c.face);
@@ -345,34 +345,34 @@ TEST(TextureTargets, CubeFaceSelectionFollowsTable321) {
 
 // ---- completeness per target (ES 2.0 §3.7.10/§3.8.2, ES 3.0 §3.8.13) -------------------------
 
-bool incomplete(const interp::Texture& t, const interp::TextureRules& r) { return interp::plan_sampling(t, r).incomplete; }
+bool incomplete(const texture::Texture& t, const texture::TextureRules& r) { return texture::plan_sampling(t, r).incomplete; }
 
 TEST(TextureCompleteness, CubeNeedsSquareFacesAndAHalvingChain) {
   std::mt19937 rng(47);
   Pair p = make_pair(TextureTarget::kCube, TexelFormat::kRgba8, 8, 8, 6, true, rng);
   p.tex.sampler.min_filter = Filter::kLinearMipmapLinear;
-  EXPECT_FALSE(incomplete(p.tex, interp::es2_rules()));
-  interp::Texture wrong_faces = p.tex;
+  EXPECT_FALSE(incomplete(p.tex, texture::es2_rules()));
+  texture::Texture wrong_faces = p.tex;
   wrong_faces.levels[0].depth = 5;  // five faces' worth of texels: malformed, never read
   wrong_faces.levels[0].texels.resize(8 * 8 * 5 * 4);
-  EXPECT_TRUE(incomplete(wrong_faces, interp::es3_rules()));
+  EXPECT_TRUE(incomplete(wrong_faces, texture::es3_rules()));
   Pair rect = make_pair(TextureTarget::kCube, TexelFormat::kRgba8, 8, 4, 6, false, rng);  // not square
   rect.tex.sampler.min_filter = Filter::kLinear;
-  EXPECT_TRUE(incomplete(rect.tex, interp::es3_rules()));
-  interp::Texture short_chain = p.tex;
+  EXPECT_TRUE(incomplete(rect.tex, texture::es3_rules()));
+  texture::Texture short_chain = p.tex;
   short_chain.levels.pop_back();
-  EXPECT_TRUE(incomplete(short_chain, interp::es3_rules()));
+  EXPECT_TRUE(incomplete(short_chain, texture::es3_rules()));
   short_chain.sampler.min_filter = Filter::kLinear;  // level_base only
-  EXPECT_FALSE(incomplete(short_chain, interp::es3_rules()));
+  EXPECT_FALSE(incomplete(short_chain, texture::es3_rules()));
   // ES2 NPOT cube: CLAMP_TO_EDGE and no mipmaps, else (0, 0, 0, 1); ES3 takes any size.
   Pair npot = make_pair(TextureTarget::kCube, TexelFormat::kRgba8, 6, 6, 6, true, rng);
   npot.tex.sampler.min_filter = Filter::kLinear;
-  EXPECT_TRUE(incomplete(npot.tex, interp::es2_rules()));  // REPEAT
+  EXPECT_TRUE(incomplete(npot.tex, texture::es2_rules()));  // REPEAT
   npot.tex.sampler.wrap_s = npot.tex.sampler.wrap_t = Wrap::kClampToEdge;
-  EXPECT_FALSE(incomplete(npot.tex, interp::es2_rules()));
+  EXPECT_FALSE(incomplete(npot.tex, texture::es2_rules()));
   npot.tex.sampler.min_filter = Filter::kNearestMipmapNearest;
-  EXPECT_TRUE(incomplete(npot.tex, interp::es2_rules()));
-  EXPECT_FALSE(incomplete(npot.tex, interp::es3_rules()));
+  EXPECT_TRUE(incomplete(npot.tex, texture::es2_rules()));
+  EXPECT_FALSE(incomplete(npot.tex, texture::es3_rules()));
 }
 
 TEST(TextureCompleteness, ThreeDHalvesDepthAndArraysKeepTheirLayers) {
@@ -380,20 +380,20 @@ TEST(TextureCompleteness, ThreeDHalvesDepthAndArraysKeepTheirLayers) {
   Pair t3 = make_pair(TextureTarget::k3D, TexelFormat::kRgba8, 8, 4, 16, true, rng);  // 5 levels: depth is largest
   ASSERT_EQ(t3.tex.levels.size(), 5u);
   t3.tex.sampler.min_filter = Filter::kNearestMipmapNearest;
-  EXPECT_FALSE(incomplete(t3.tex, interp::es3_rules()));
-  interp::Texture flat = t3.tex;
+  EXPECT_FALSE(incomplete(t3.tex, texture::es3_rules()));
+  texture::Texture flat = t3.tex;
   flat.levels[1].depth = 16;  // depth did not halve
   flat.levels[1].texels.resize(size_t(4) * 2 * 16 * 4);
-  EXPECT_TRUE(incomplete(flat, interp::es3_rules()));
-  interp::Texture four = t3.tex;
+  EXPECT_TRUE(incomplete(flat, texture::es3_rules()));
+  texture::Texture four = t3.tex;
   four.levels.resize(4);  // 8x4x16 needs 16 -> 1: five levels
-  EXPECT_TRUE(incomplete(four, interp::es3_rules()));
+  EXPECT_TRUE(incomplete(four, texture::es3_rules()));
   Pair arr = make_pair(TextureTarget::k2DArray, TexelFormat::kRgba8, 4, 4, 3, true, rng);
   arr.tex.sampler.min_filter = Filter::kLinearMipmapNearest;
-  EXPECT_FALSE(incomplete(arr.tex, interp::es3_rules()));
+  EXPECT_FALSE(incomplete(arr.tex, texture::es3_rules()));
   arr.tex.levels[2].depth = 2;  // a level with fewer layers
   arr.tex.levels[2].texels.resize(size_t(1) * 1 * 2 * 4);
-  EXPECT_TRUE(incomplete(arr.tex, interp::es3_rules()));
+  EXPECT_TRUE(incomplete(arr.tex, texture::es3_rules()));
 }
 
 TEST(TextureCompleteness, UnfilterableFormatsNeedNearestFilters) {
@@ -401,18 +401,18 @@ TEST(TextureCompleteness, UnfilterableFormatsNeedNearestFilters) {
   for (TexelFormat f : {TexelFormat::kRgba8i, TexelFormat::kRgba8ui, TexelFormat::kRgba32i, TexelFormat::kRgba32ui,
                         TexelFormat::kRgba32f, TexelFormat::kDepth32f}) {
     Pair p = make_pair(TextureTarget::k2D, f, 4, 4, 1, true, rng);
-    bool integer = interp::format_info(f).kind != interp::TexelKind::kFloat;
+    bool integer = texture::format_info(f).kind != texture::TexelKind::kFloat;
     for (Filter min : kFilters)
       for (Filter mag : {Filter::kNearest, Filter::kLinear}) {
         p.tex.sampler.min_filter = min;
         p.tex.sampler.mag_filter = mag;
         bool nearest = mag == Filter::kNearest && (min == Filter::kNearest || min == Filter::kNearestMipmapNearest);
-        EXPECT_EQ(incomplete(p.tex, interp::es3_rules()), !nearest) << interp::format_info(f).name;
+        EXPECT_EQ(incomplete(p.tex, texture::es3_rules()), !nearest) << texture::format_info(f).name;
         // Desktop GL and ES2 (with OES_texture_float) filter float and depth textures; integers never.
-        EXPECT_EQ(incomplete(p.tex, interp::desktop_rules()), integer && !nearest) << interp::format_info(f).name;
+        EXPECT_EQ(incomplete(p.tex, texture::desktop_rules()), integer && !nearest) << texture::format_info(f).name;
         if (f == TexelFormat::kDepth32f) {
           p.tex.sampler.compare = true;  // comparison makes depth filterable (§3.8.13)
-          EXPECT_FALSE(incomplete(p.tex, interp::es3_rules())) << filter_name(min) << "/" << filter_name(mag);
+          EXPECT_FALSE(incomplete(p.tex, texture::es3_rules())) << filter_name(min) << "/" << filter_name(mag);
           p.tex.sampler.compare = false;
         }
       }
@@ -423,22 +423,22 @@ TEST(TextureCompleteness, IncompleteSamplesZeroZeroZeroOneAsFloatsOrIntegers) {
   std::mt19937 rng(50);
   Pair p = make_pair(TextureTarget::k2D, TexelFormat::kRgba32i, 4, 4, 1, false, rng);
   p.tex.sampler.min_filter = p.tex.sampler.mag_filter = Filter::kLinear;
-  interp::SamplePlan plan = interp::plan_sampling(p.tex, interp::es3_rules());
+  texture::SamplePlan plan = texture::plan_sampling(p.tex, texture::es3_rules());
   ASSERT_TRUE(plan.incomplete);
   float out[4];
-  interp::sample(plan, interp::SampleRequest{}, out);
+  texture::sample(plan, texture::SampleRequest{}, out);
   uint32_t bits[4];
   std::memcpy(bits, out, 16);
   EXPECT_EQ(bits[0], 0u);
   EXPECT_EQ(bits[2], 0u);
   EXPECT_EQ(bits[3], 1u);  // the integer 1, not 1.0f
-  interp::fetch_texel(plan, 0, 0, 0, 0, out);
+  texture::fetch_texel(plan, 0, 0, 0, 0, out);
   std::memcpy(bits, out, 16);
   EXPECT_EQ(bits[3], 1u);
   Pair f = make_pair(TextureTarget::k3D, TexelFormat::kRgba8, 4, 4, 4, false, rng);
   f.tex.sampler.base_level = 2;  // no such level
-  plan = interp::plan_sampling(f.tex, interp::es3_rules());
-  interp::sample(plan, interp::SampleRequest{}, out);
+  plan = texture::plan_sampling(f.tex, texture::es3_rules());
+  texture::sample(plan, texture::SampleRequest{}, out);
   EXPECT_EQ(out[0], 0.0f);
   EXPECT_EQ(out[3], 1.0f);
 }
@@ -449,9 +449,9 @@ TEST(TextureCompleteness, BaseAboveMaxLevelIsIncompleteForMipmappedFilters) {
   p.tex.sampler.min_filter = Filter::kNearestMipmapLinear;
   p.tex.sampler.base_level = 2;
   p.tex.sampler.max_level = 1;
-  EXPECT_TRUE(incomplete(p.tex, interp::es3_rules()));
+  EXPECT_TRUE(incomplete(p.tex, texture::es3_rules()));
   p.tex.sampler.min_filter = Filter::kNearest;
-  EXPECT_FALSE(incomplete(p.tex, interp::es3_rules()));
+  EXPECT_FALSE(incomplete(p.tex, texture::es3_rules()));
 }
 
 // ---- rules that differ per API -------------------------------------------------------------
@@ -461,15 +461,15 @@ TEST(TextureRules, Es3HasNoHalfThresholdAndClampsTheBias) {
   Pair p = make_pair(TextureTarget::k2D, TexelFormat::kRgba8, 8, 8, 1, true, rng);
   p.tex.sampler.min_filter = Filter::kNearestMipmapLinear;
   p.tex.sampler.mag_filter = Filter::kLinear;
-  EXPECT_EQ(interp::plan_sampling(p.tex, interp::es2_rules()).c, 0.5f);
-  EXPECT_EQ(interp::plan_sampling(p.tex, interp::desktop_rules()).c, 0.5f);
-  interp::SamplePlan p3 = interp::plan_sampling(p.tex, interp::es3_rules());
+  EXPECT_EQ(texture::plan_sampling(p.tex, texture::es2_rules()).c, 0.5f);
+  EXPECT_EQ(texture::plan_sampling(p.tex, texture::desktop_rules()).c, 0.5f);
+  texture::SamplePlan p3 = texture::plan_sampling(p.tex, texture::es3_rules());
   EXPECT_EQ(p3.c, 0.0f);
-  EXPECT_EQ(interp::biased_lod(p3, 1.0f, 100.0f), 1.0f + interp::kMaxTextureLodBias);
-  EXPECT_EQ(interp::biased_lod(p3, 1.0f, -100.0f), 1.0f - interp::kMaxTextureLodBias);
-  EXPECT_EQ(interp::biased_lod(p3, 1.0f, 0.75f), 1.75f);
+  EXPECT_EQ(texture::biased_lod(p3, 1.0f, 100.0f), 1.0f + texture::kMaxTextureLodBias);
+  EXPECT_EQ(texture::biased_lod(p3, 1.0f, -100.0f), 1.0f - texture::kMaxTextureLodBias);
+  EXPECT_EQ(texture::biased_lod(p3, 1.0f, 0.75f), 1.75f);
   // ES 2.0 has no bias clamp (GLSL ES 1.00 §8.7: the bias is added).
-  EXPECT_EQ(interp::biased_lod(interp::plan_sampling(p.tex, interp::es2_rules()), 1.0f, 100.0f), 101.0f);
+  EXPECT_EQ(texture::biased_lod(texture::plan_sampling(p.tex, texture::es2_rules()), 1.0f, 100.0f), 101.0f);
 }
 
 TEST(TextureFetch, LevelsAreRelativeToLevelBaseAndOutOfRangeIsZero) {
@@ -477,30 +477,30 @@ TEST(TextureFetch, LevelsAreRelativeToLevelBaseAndOutOfRangeIsZero) {
   Pair p = make_pair(TextureTarget::k3D, TexelFormat::kRgba8ui, 8, 4, 4, true, rng);  // 8x4x4, 4x2x2, 2x1x1, 1x1x1
   p.tex.sampler.min_filter = p.tex.sampler.mag_filter = Filter::kNearest;
   p.tex.sampler.base_level = 1;
-  interp::SamplePlan plan = interp::plan_sampling(p.tex, interp::es3_rules());
+  texture::SamplePlan plan = texture::plan_sampling(p.tex, texture::es3_rules());
   ASSERT_FALSE(plan.incomplete);
   float out[4];
-  interp::fetch_texel(plan, 3, 1, 1, 0, out);  // level 1, texel (3, 1, 1)
+  texture::fetch_texel(plan, 3, 1, 1, 0, out);  // level 1, texel (3, 1, 1)
   EXPECT_EQ(std::memcmp(out, &p.tex.levels[1].texels[((1 * 2 + 1) * 4 + 3) * 4], 16), 0);
-  interp::fetch_texel(plan, 1, 0, 0, 1, out);  // level 2
+  texture::fetch_texel(plan, 1, 0, 0, 1, out);  // level 2
   EXPECT_EQ(std::memcmp(out, &p.tex.levels[2].texels[1 * 4], 16), 0);
   const float zero[4] = {0, 0, 0, 0};
   const std::array<int, 4> outside[] = {{4, 0, 0, 0}, {0, 2, 0, 0}, {0, 0, 2, 0}, {-1, 0, 0, 0}, {0, 0, 0, -1}, {0, 0, 0, 3}};
   for (auto [x, y, z, lod] : outside) {
-    interp::fetch_texel(plan, x, y, z, lod, out);
+    texture::fetch_texel(plan, x, y, z, lod, out);
     EXPECT_EQ(std::memcmp(out, zero, 16), 0) << x << "," << y << "," << z << " lod " << lod;
   }
   int size[3];
-  interp::texture_size(p.tex, 1, size);  // level_base + 1 = level 2
+  texture::texture_size(p.tex, 1, size);  // level_base + 1 = level 2
   EXPECT_EQ(size[0], 2);
   EXPECT_EQ(size[1], 1);
   EXPECT_EQ(size[2], 1);
   Pair arr = make_pair(TextureTarget::k2DArray, TexelFormat::kRgba8, 8, 8, 5, false, rng);
-  interp::texture_size(arr.tex, 2, size);
+  texture::texture_size(arr.tex, 2, size);
   EXPECT_EQ(size[0], 2);
   EXPECT_EQ(size[2], 5);  // layers do not shrink
   Pair cube = make_pair(TextureTarget::kCube, TexelFormat::kRgba8, 8, 8, 6, false, rng);
-  interp::texture_size(cube.tex, 0, size);
+  texture::texture_size(cube.tex, 0, size);
   EXPECT_EQ(size[0], 8);
   EXPECT_EQ(size[1], 8);
   EXPECT_EQ(size[2], 0);  // ivec2: the face size

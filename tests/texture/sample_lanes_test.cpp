@@ -12,22 +12,22 @@
 #include <random>
 #include <vector>
 
-#include "interp/texture.h"
-#include "interp/texture_sample.h"
+#include "texture/texture.h"
+#include "texture/sample.h"
 
 namespace fragcheck {
 namespace {
 
-using interp::Filter;
-using interp::Texture;
-using interp::Wrap;
+using texture::Filter;
+using texture::Texture;
+using texture::Wrap;
 
 Texture chain(int w, int h, std::mt19937& rng) {
   Texture t;
-  t.format = interp::TexelFormat::kRgba16f;  // filterable under ES 3.0 rules; any float texels
+  t.format = texture::TexelFormat::kRgba16f;  // filterable under ES 3.0 rules; any float texels
   std::uniform_real_distribution<float> val(-2.0f, 2.0f);
   for (;;) {
-    interp::TextureLevel l;
+    texture::TextureLevel l;
     l.width = w;
     l.height = h;
     l.texels.resize(size_t(w) * h * 4);
@@ -53,7 +53,7 @@ template <class OneLane>
 ::testing::AssertionResult lanes_match(const float (*o)[64], const float* s, const float* t, const float* lod, int ox,
                                        int oy, OneLane one_lane) {
   for (int l = 0; l < 64; ++l) {
-    interp::SampleRequest r;
+    texture::SampleRequest r;
     r.s = s[l];
     r.t = t[l];
     if (lod) r.lod = lod[l];
@@ -97,7 +97,7 @@ TEST(TextureLanes, LodLanesMatchOneLaneSamplingBitForBit) {
                 tex.sampler.min_lod = -2.0f;
                 tex.sampler.max_lod = 0.75f;
               }
-              interp::SamplePlan plan = interp::plan_sampling(tex, interp::es3_rules());
+              texture::SamplePlan plan = texture::plan_sampling(tex, texture::es3_rules());
               if (plan.incomplete) continue;
               alignas(64) float s[64], t[64], lod[64], o[4][64];
               float* out[4] = {o[0], o[1], o[2], o[3]};
@@ -108,9 +108,9 @@ TEST(TextureLanes, LodLanesMatchOneLaneSamplingBitForBit) {
                   t[l] = lane_value(rng, -3.0f, 3.0f);
                   lod[l] = lane_value(rng, -2.0f, 8.0f);
                 }
-                interp::sample_2d_lod_lanes(plan, s, t, lod, ox, oy, out);
+                texture::sample_2d_lod_lanes(plan, s, t, lod, ox, oy, out);
                 ASSERT_TRUE(lanes_match(o, s, t, lod, ox, oy,
-                                        [&](const interp::SampleRequest& r, float* want) { interp::sample_2d(plan, r, want); }))
+                                        [&](const texture::SampleRequest& r, float* want) { texture::sample_2d(plan, r, want); }))
                     << w << "x" << h << " min " << int(mn) << " mag " << int(mg) << " wraps " << int(ws) << ","
                     << int(wt) << " variant " << variant;
                 ++checked;
@@ -142,9 +142,9 @@ TEST(TextureLanes, SingleLevelLanesMatchOneLaneSamplingBitForBit) {
                 s[l] = lane_value(rng, -3.0f, 3.0f);
                 t[l] = lane_value(rng, -3.0f, 3.0f);
               }
-              interp::sample_2d_lanes(tex, s, t, ox, oy, out);
+              texture::sample_2d_lanes(tex, s, t, ox, oy, out);
               ASSERT_TRUE(lanes_match(o, s, t, nullptr, ox, oy,
-                                      [&](const interp::SampleRequest& r, float* want) { interp::sample_2d(tex, r, want); }))
+                                      [&](const texture::SampleRequest& r, float* want) { texture::sample_2d(tex, r, want); }))
                   << w << "x" << h << " filter " << int(f) << " wraps " << int(ws) << "," << int(wt) << " base " << base;
               ++checked;
             }

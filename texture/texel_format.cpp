@@ -1,10 +1,10 @@
 // The format table behind texture_format.h: storage layout and sampling class per format.
-#include "interp/texture_format.h"
+#include "texture/texel_format.h"
 
 #include <algorithm>
 #include <cctype>
 
-namespace fragcheck::interp {
+namespace fragcheck::texture {
 namespace {
 
 // name, components, component bytes, kind, float storage, normalized, srgb, depth, filterable
@@ -71,4 +71,4 @@ const char* target_name(TextureTarget t) {
   return "?";
 }
 
-}  // namespace fragcheck::interp
+}  // namespace fragcheck::texture

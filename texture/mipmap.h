@@ -37,9 +37,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "interp/texture_format.h"
+#include "texture/texel_format.h"
 
-namespace fragcheck::interp {
+namespace fragcheck::texture {
 
 struct MipImage8 {
   int width = 0, height = 0;
@@ -75,4 +75,4 @@ double load_component(TexelFormat format, const uint8_t* texel, int k);
 /// nearest. Native byte order (little-endian on every host fragcheck builds on).
 void store_component(TexelFormat format, uint8_t* texel, int k, double value);
 
-}  // namespace fragcheck::interp
+}  // namespace fragcheck::texture

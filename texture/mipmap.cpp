@@ -1,4 +1,4 @@
-#include "interp/texture_mipmap.h"
+#include "texture/mipmap.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "ir/semantics.h"
 
-namespace fragcheck::interp {
+namespace fragcheck::texture {
 
 namespace {
 
@@ -208,4 +208,4 @@ std::vector<MipImage8> generate_mipmaps(const uint8_t* rgba8, int w, int h) {
   return out;
 }
 
-}  // namespace fragcheck::interp
+}  // namespace fragcheck::texture

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "interp/texture_format.h"
+#include "texture/texel_format.h"
 
-namespace fragcheck::interp {
+namespace fragcheck::texture {
 
 enum class Filter : uint8_t {
   kNearest,
@@ -89,4 +89,4 @@ struct Texture {
 
 constexpr int kMaxTextureUnits = 32;
 
-}  // namespace fragcheck::interp
+}  // namespace fragcheck::texture

@@ -1,11 +1,11 @@
-#include "interp/texture_convert.h"
+#include "texture/texel_convert.h"
 
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
 
-namespace fragcheck::interp {
+namespace fragcheck::texture {
 
 float half_to_float(uint16_t h) {
   uint32_t sign = uint32_t(h & 0x8000u) << 16;
@@ -122,4 +122,4 @@ bool convert_level(TexelFormat format, int width, int height, int depth, const u
   return true;
 }
 
-}  // namespace fragcheck::interp
+}  // namespace fragcheck::texture
