@@ -10,9 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/compare.h"
+#include "compare/heatmap.h"
+#include "compare/metrics.h"
 #include "harness/engines.h"
-#include "harness/plot.h"
+#include "base/text_file.h"
+#include "compare/plot.h"
 #include "harness/scene.h"
 #include "harness/scene_fields.h"
 #include "reference/mesa/osmesa_renderer.h"
@@ -93,14 +95,14 @@ std::string fmt_error(double v) {
 struct Row {
   EngineRun run;
   bool compared = false;
-  CompareReport report;
+  compare::CompareReport report;
 };
 
 double mpixels(const EngineRun& r) {
   return r.render_ms > 0 ? double(r.image.width) * r.image.height / (r.render_ms * 1000.0) : 0.0;
 }
 
-void print_table(const std::vector<Row>& rows, const std::string& against, const Tolerance& tol) {
+void print_table(const std::vector<Row>& rows, const std::string& against, const compare::Tolerance& tol) {
   std::printf("%-20s %9s %9s %9s %9s %9s %10s %10s %6s %12s\n", "engine", "setup ms", "compile", "render",
               "readback", "Mpix/s", "max abs", "RMSE", "steps", "over tol");
   for (const Row& row : rows) {
@@ -133,25 +135,25 @@ json run_json(const Row& row) {
   j["times_ms"] = {{"setup", r.setup_ms}, {"compile", r.compile_ms}, {"render", r.render_ms},
                    {"readback", r.readback_ms}, {"total", r.total_ms}};
   j["mpixels_per_s"] = mpixels(r);
-  if (row.compared) j["against_reference"] = to_json(row.report);
+  if (row.compared) j["against_reference"] = compare::to_json(row.report);
   return j;
 }
 
-Tolerance tolerance_of(const Scene& s) {
-  Tolerance t;
+compare::Tolerance tolerance_of(const Scene& s) {
+  compare::Tolerance t;
   t.rgba8_steps = s.tolerance.rgba8_steps;
   t.abs = s.tolerance.abs;
   t.channels = s.tolerance.channels;
   return t;
 }
 
-bool write_engine_images(const std::string& dir, const Row& row, const EngineRun* ref, const Tolerance& tol,
+bool write_engine_images(const std::string& dir, const Row& row, const EngineRun* ref, const compare::Tolerance& tol,
                          std::string* error) {
   if (!row.run.ok || !ref || ref == &row.run) return true;
-  if (!write_side_by_side((fs::path(dir) / (row.run.name + "_side_by_side.png")).string(), row.run.image,
+  if (!compare::write_side_by_side((fs::path(dir) / (row.run.name + "_side_by_side.png")).string(), row.run.image,
                           ref->image, tol, error))
     return false;
-  if (!write_heatmap((fs::path(dir) / (row.run.name + "_diff.png")).string(), row.run.image, ref->image, tol, error))
+  if (!compare::write_heatmap((fs::path(dir) / (row.run.name + "_diff.png")).string(), row.run.image, ref->image, tol, error))
     return false;
   return true;
 }
@@ -193,7 +195,7 @@ bool parse_sweep(const std::string& text, std::vector<int>* values, std::string*
 /// explicit segment counts dropped), renders with the engines and compares each with the
 /// ray-cast analytic surface, which does not depend on the tessellation.
 int run_sweep(const Scene& base, const CompareOptions& opts, const std::vector<std::string>& engines, json* report,
-              std::vector<PlotPoint>* plot) {
+              std::vector<compare::PlotPoint>* plot) {
   std::vector<int> values;
   std::string why;
   if (!parse_sweep(opts.sweep, &values, &why)) {
@@ -216,7 +218,7 @@ int run_sweep(const Scene& base, const CompareOptions& opts, const std::vector<s
     std::fprintf(stderr, "phong-raycast: %s\n", ref.error.c_str());
     return 1;
   }
-  Tolerance tol = tolerance_of(base);
+  compare::Tolerance tol = tolerance_of(base);
   std::printf("\ntessellation sweep against phong-raycast (%.2f ms)\n", ref.render_ms);
   std::printf("%-6s %-20s %10s %10s %10s %10s %6s %12s %8s\n", "N", "engine", "triangles", "render ms", "max abs",
               "RMSE", "steps", "over tol", "edge px");
@@ -248,13 +250,13 @@ int run_sweep(const Scene& base, const CompareOptions& opts, const std::vector<s
         status = 1;
         continue;
       }
-      CompareReport c = compare_images(r.image, ref.image, tol);
+      compare::CompareReport c = compare::compare_images(r.image, ref.image, tol);
       std::printf("%-6d %-20s %10llu %10.2f %10s %10s %6d %12s %8llu\n", n, e.c_str(), (unsigned long long)triangles,
                   r.render_ms, fmt_error(c.max_abs).c_str(), fmt_error(c.rmse).c_str(), c.max_rgba8_steps,
                   (std::to_string(c.over_tolerance) + " (" + fmt("%.2f", 100.0 * c.fraction_over) + "%)").c_str(),
                   (unsigned long long)(c.only_test + c.only_reference));
       rows.push_back({{"tessellation", n}, {"engine", e}, {"triangles", triangles}, {"render_ms", r.render_ms},
-                      {"against_phong_raycast", to_json(c)}});
+                      {"against_phong_raycast", compare::to_json(c)}});
       plot->push_back({e + " N=" + std::to_string(n), r.render_ms, c.rmse});
     }
   }
@@ -302,7 +304,7 @@ int run_compare_command(const CompareOptions& opts) {
     if (against.empty()) against = engines.front();
   }
   if (std::find(engines.begin(), engines.end(), against) == engines.end()) engines.push_back(against);
-  Tolerance tol = tolerance_of(scene);
+  compare::Tolerance tol = tolerance_of(scene);
   interp::FragmentCapture capture;
   capture.inputs = phong_capture_inputs(scene);
   bool wants_capture = std::find(engines.begin(), engines.end(), "phong") != engines.end();
@@ -321,7 +323,7 @@ int run_compare_command(const CompareOptions& opts) {
   if (ref && ref->run.ok)
     for (Row& r : rows)
       if (r.run.ok && &r != ref) {
-        r.report = compare_images(r.run.image, ref->run.image, tol);
+        r.report = compare::compare_images(r.run.image, ref->run.image, tol);
         r.compared = true;
         if (opts.strict && r.report.over_tolerance) status = 1;
       }
@@ -344,12 +346,12 @@ int run_compare_command(const CompareOptions& opts) {
                     "within tol", "of covered px", "edge px");
         header = true;
       }
-      CompareReport c = compare_images(interp_row->run.image, r.run.image, tol);
+      compare::CompareReport c = compare::compare_images(interp_row->run.image, r.run.image, tol);
       std::printf("%-20s %10s %6d %12llu %13.3f%% %8llu\n", r.run.name.c_str(), fmt_error(c.max_abs).c_str(),
                   c.max_rgba8_steps, (unsigned long long)(c.compared - c.over_tolerance),
                   c.compared ? 100.0 * double(c.compared - c.over_tolerance) / double(c.compared) : 100.0,
                   (unsigned long long)(c.only_test + c.only_reference));
-      cross.push_back({{"engine", r.run.name}, {"report", to_json(c)}});
+      cross.push_back({{"engine", r.run.name}, {"report", compare::to_json(c)}});
     }
   }
   for (const Row& r : rows)
@@ -362,7 +364,7 @@ int run_compare_command(const CompareOptions& opts) {
                  {"tolerance", {{"rgba8_steps", tol.rgba8_steps}, {"abs", tol.abs}, {"channels", tol.channels}}},
                  {"engines", json::array()},
                  {"interp_against", cross}};
-  std::vector<PlotPoint> plot;
+  std::vector<compare::PlotPoint> plot;
   for (const Row& r : rows) {
     report["engines"].push_back(run_json(r));
     if (r.run.ok && r.compared) plot.push_back({r.run.name, r.run.total_ms, r.report.rmse});
@@ -384,7 +386,7 @@ int run_compare_command(const CompareOptions& opts) {
                                            : "tessellation sweep: RMSE vs phong-raycast against render time";
     if (ok)
       ok = write_text_file((fs::path(opts.out_dir) / "error_vs_time.svg").string(),
-                           error_time_svg(plot, title, opts.sweep.empty() ? "total time (ms)" : "render time (ms)",
+                           compare::error_time_svg(plot, title, opts.sweep.empty() ? "total time (ms)" : "render time (ms)",
                                           "RMSE"),
                            &err);
     if (!ok) {

@@ -107,8 +107,8 @@ reference::PhongModel phong_model(const Scene& scene, const PreparedScene& prepa
 }
 
 /// The oracle's image starts as the clear colour, uncovered; shaded pixels overwrite it.
-EngineImage blank_image(const Scene& scene) {
-  EngineImage img;
+compare::EngineImage blank_image(const Scene& scene) {
+  compare::EngineImage img;
   img.width = scene.width;
   img.height = scene.height;
   img.exact_double = true;
@@ -120,7 +120,7 @@ EngineImage blank_image(const Scene& scene) {
   return img;
 }
 
-void put(EngineImage* img, size_t pixel, const glm::dvec4& c) {
+void put(compare::EngineImage* img, size_t pixel, const glm::dvec4& c) {
   for (int k = 0; k < 4; ++k) img->rgba[pixel * 4 + size_t(k)] = float(c[k]);
   img->covered[pixel] = 1;
 }

@@ -497,7 +497,7 @@ EngineRun run_texture_reference(const Scene& scene, const PreparedScene& prepare
     Evaluator ev(prepared, spec, capture);
     run.setup_ms = t0.ms();
     Stopwatch t1;
-    EngineImage& img = run.image;
+    compare::EngineImage& img = run.image;
     img.width = scene.width;
     img.height = scene.height;
     img.exact_double = true;
@@ -531,7 +531,7 @@ EngineRun run_texture_reference(const Scene& scene, const PreparedScene& prepare
 
 ReferenceJudgement judge_against_reference(const Scene& scene, const PreparedScene& prepared,
                                            const TextureCaseSpec& spec, const interp::FragmentCapture& capture,
-                                           const EngineImage& interp_image, const EngineImage& reference_image) {
+                                           const compare::EngineImage& interp_image, const compare::EngineImage& reference_image) {
   ReferenceJudgement j;
   Evaluator ev(prepared, spec, capture);
   const size_t n = size_t(scene.width) * scene.height;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/compare.h"
+#include "compare/metrics.h"
 #include "harness/prepared_scene.h"
 #include "harness/scene.h"
 #include "interp/renderer.h"
@@ -20,7 +20,7 @@ struct EngineRun {
   std::string detail;  // GL renderer string, settings, what the oracle evaluated
   bool ok = false;
   std::string error;   // why the engine produced no image
-  EngineImage image;
+  compare::EngineImage image;
   // Wall times, milliseconds. setup: what precedes compiling (context, scene preparation);
   // render: the draw (or the oracle's evaluation); readback: getting the pixels out.
   double setup_ms = 0, compile_ms = 0, render_ms = 0, readback_ms = 0, total_ms = 0;

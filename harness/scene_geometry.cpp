@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "harness/scene_fields.h"
-#include "scene/generated_geometry.h"
-#include "scene/obj_loader.h"
+#include "mesh/generated_geometry.h"
+#include "mesh/obj_loader.h"
 
 namespace fragcheck::harness::scene_detail {
 
@@ -41,7 +41,7 @@ bool attribute_names(SceneErrors& err, const json& g, MeshAttributeNames* names)
   return true;
 }
 
-void take_mesh(const scene::Mesh& mesh, const MeshAttributeNames& names, Scene* out) {
+void take_mesh(const mesh::Mesh& mesh, const MeshAttributeNames& names, Scene* out) {
   out->topology = interp::Topology::kTriangles;
   out->vertex_count = uint32_t(mesh.vertex_count());
   out->indices = mesh.indices;
@@ -72,7 +72,7 @@ bool segments(SceneErrors& err, const json& g, const char* a_key, const char* b_
 bool generated(SceneErrors& err, const json& g, const std::string& type, Scene* scene) {
   MeshAttributeNames names;
   if (!attribute_names(err, g, &names)) return false;
-  scene::Mesh mesh;
+  mesh::Mesh mesh;
   std::string why;
   bool ok = false;
   if (type == "sphere") {
@@ -81,7 +81,7 @@ bool generated(SceneErrors& err, const json& g, const std::string& type, Scene* 
     if (!number_field(err, g, {"geometry", "radius"}, 1, &r, true) ||
         !segments(err, g, "slices", "stacks", 2, scene, &slices, &stacks))
       return false;
-    ok = scene::make_uv_sphere(float(r), slices, stacks, &mesh, &why);
+    ok = mesh::make_uv_sphere(float(r), slices, stacks, &mesh, &why);
     scene->shape.kind = AnalyticShape::Kind::kSphere;
     scene->shape.radius = double(float(r));
   } else if (type == "torus") {
@@ -91,7 +91,7 @@ bool generated(SceneErrors& err, const json& g, const std::string& type, Scene* 
         !number_field(err, g, {"geometry", "minor_radius"}, 0.25, &r, true) ||
         !segments(err, g, "ring_segments", "tube_segments", 3, scene, &ring, &tube))
       return false;
-    ok = scene::make_torus(float(R), float(r), ring, tube, &mesh, &why);
+    ok = mesh::make_torus(float(R), float(r), ring, tube, &mesh, &why);
     scene->shape.kind = AnalyticShape::Kind::kTorus;
     scene->shape.major_radius = double(float(R));
     scene->shape.minor_radius = double(float(r));
@@ -110,7 +110,7 @@ bool generated(SceneErrors& err, const json& g, const std::string& type, Scene* 
     int64_t n;
     if (!int_field(err, g, {"geometry", "tessellation"}, 1, 1, 4096, &n)) return false;
     scene->tessellation = int(n);
-    ok = scene::make_plane(glm::vec2(size), int(n), &mesh, &why);
+    ok = mesh::make_plane(glm::vec2(size), int(n), &mesh, &why);
     scene->shape.kind = AnalyticShape::Kind::kPlane;
     scene->shape.size = glm::dvec2(glm::vec2(size));
   } else {  // obj
@@ -124,11 +124,11 @@ bool generated(SceneErrors& err, const json& g, const std::string& type, Scene* 
       err.error({"geometry", "normals"}, "geometry.normals must be file (as the OBJ has them) or smooth (computed)");
       return false;
     }
-    if (!scene::load_obj(file, &mesh, &why)) {
+    if (!mesh::load_obj(file, &mesh, &why)) {
       err.error({"geometry", "file"}, "geometry.file: " + why);
       return false;
     }
-    if (normals == "smooth" || mesh.normals.empty()) scene::compute_smooth_normals(mesh);
+    if (normals == "smooth" || mesh.normals.empty()) mesh::compute_smooth_normals(mesh);
     ok = true;
   }
   if (!ok) {

@@ -445,7 +445,7 @@ TextureCaseRow run_case(const TextureCase& c, const TextureRunOptions& opts, std
   }
   if (row.reference.compared == 0) return fail("no pixel compared with the reference (nothing drawn?)");
 
-  Tolerance tol;  // one RGBA8 step, all four channels
+  compare::Tolerance tol;  // one RGBA8 step, all four channels
   // The Mesa engines render at the same time, each in its own worker process.
   std::vector<std::future<EngineRun>> runs;
   for (MesaEngine& m : mesa)
@@ -461,7 +461,7 @@ TextureCaseRow run_case(const TextureCase& c, const TextureRunOptions& opts, std
       if (m.first_error.empty()) m.first_error = r.error;
       a.error = r.error.substr(0, r.error.find('\n'));
     } else {
-      CompareReport rep = compare_images(r.image, interp_run.image, tol);
+      compare::CompareReport rep = compare::compare_images(r.image, interp_run.image, tol);
       a.ran = true;
       a.compared = rep.compared;
       a.within = rep.compared - rep.over_tolerance;

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "conformance/case_result.h"
-#include "harness/compare.h"
+#include "compare/metrics.h"
 #include "harness/engines.h"
 #include "texture/texel_format.h"
 
@@ -99,7 +99,7 @@ struct ReferenceJudgement {
 /// holds the fragment inputs the lookups read (the pixels both images share).
 ReferenceJudgement judge_against_reference(const Scene& scene, const PreparedScene& prepared,
                                            const TextureCaseSpec& spec, const interp::FragmentCapture& capture,
-                                           const EngineImage& interp_image, const EngineImage& reference_image);
+                                           const compare::EngineImage& interp_image, const compare::EngineImage& reference_image);
 
 /// The fragment inputs the lookups of `spec` read (coordinates and conditions).
 std::vector<std::string> texture_capture_inputs(const TextureCaseSpec& spec);

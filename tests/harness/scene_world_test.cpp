@@ -276,9 +276,9 @@ TEST(SceneWorld, PhongOracleOnInterpolatedInputsMatchesTheInterpreter) {
   ASSERT_TRUE(interp.ok);
   harness::EngineRun phong = harness::run_phong_interpolated(l.scene, l.prepared, cap);
   ASSERT_TRUE(phong.ok) << phong.error;
-  harness::Tolerance tol;
+  compare::Tolerance tol;
   tol.abs = 1e-5;
-  harness::CompareReport c = harness::compare_images(interp.image, phong.image, tol);
+  compare::CompareReport c = compare::compare_images(interp.image, phong.image, tol);
   EXPECT_GT(c.compared, 300u);
   EXPECT_EQ(c.only_test + c.only_reference, 0u);
   EXPECT_LT(c.max_abs, 1e-5);
@@ -286,7 +286,7 @@ TEST(SceneWorld, PhongOracleOnInterpolatedInputsMatchesTheInterpreter) {
   // The ray-cast mode sees the true sphere: close, but the tessellation shows at the rim.
   harness::EngineRun ray = harness::run_phong_raycast(l.scene, l.prepared);
   ASSERT_TRUE(ray.ok) << ray.error;
-  harness::CompareReport cr = harness::compare_images(interp.image, ray.image, harness::Tolerance{});
+  compare::CompareReport cr = compare::compare_images(interp.image, ray.image, compare::Tolerance{});
   EXPECT_GT(cr.compared, 300u);
   EXPECT_LT(cr.rmse, 0.05);
   EXPECT_GT(cr.max_abs, 1e-4);  // not identical: the oracle is not the engine
@@ -306,7 +306,7 @@ TEST(SceneWorld, BundledPhongExamplesMatchTheOracleInFloat) {
     ASSERT_TRUE(interp.ok) << interp.error;
     harness::EngineRun phong = harness::run_phong_interpolated(scene, prepared, cap);
     ASSERT_TRUE(phong.ok) << phong.error;
-    harness::CompareReport c = harness::compare_images(interp.image, phong.image, harness::Tolerance{});
+    compare::CompareReport c = compare::compare_images(interp.image, phong.image, compare::Tolerance{});
     EXPECT_LT(c.max_abs, 1e-5) << name;
     EXPECT_EQ(c.max_rgba8_steps <= 1, true) << name;
   }
@@ -331,9 +331,9 @@ TEST(SceneWorld, BundledExamplesAgreeWithSoftpipe) {
     ASSERT_TRUE(interp.ok) << interp.error;
     harness::EngineRun mesa = harness::run_gl(*softpipe, scene, prepared);
     ASSERT_TRUE(mesa.ok) << mesa.error;
-    harness::CompareReport c = harness::compare_images(interp.image, mesa.image, harness::Tolerance{});
+    compare::CompareReport c = compare::compare_images(interp.image, mesa.image, compare::Tolerance{});
     EXPECT_GT(c.compared, 20000u) << name;
-    EXPECT_GE(1.0 - c.fraction_over, 0.999) << name << ": " << harness::summary_line(c);
+    EXPECT_GE(1.0 - c.fraction_over, 0.999) << name << ": " << compare::summary_line(c);
     // Both rasterize by GL's rules: only a handful of pixels on shared edges may differ.
     EXPECT_LT(c.only_test + c.only_reference, c.compared / 1000 + 5) << name;
   }

@@ -259,14 +259,14 @@ TEST(TextureCase, TheVerifierJudgesPixelsOnATexelBoundary) {
   ReferenceJudgement same = judge_against_reference(scene, prepared, spec, capture, in.image, ref.image);
   EXPECT_EQ(same.within, same.compared);
   // Pixel (5, 3) reads texel 6 (u = 6 exactly); give it texel 5, pixel (4, 3)'s lookup.
-  auto put = [](EngineImage* img, size_t to, const float* rgba) {
+  auto put = [](compare::EngineImage* img, size_t to, const float* rgba) {
     for (int k = 0; k < 4; ++k) {
       img->rgba[to * 4 + size_t(k)] = rgba[k];
       img->rgba8[to * 4 + size_t(k)] = uint8_t(std::lround(rgba[k] * 255.0f));
     }
   };
   const size_t p = 3 * 16 + 5;
-  EngineImage other_side = in.image;
+  compare::EngineImage other_side = in.image;
   put(&other_side, p, &ref.image.rgba[(p - 1) * 4]);
   int steps = 0;
   for (int k = 0; k < 4; ++k) steps = std::max(steps, std::abs(int(ref.image.rgba8[p * 4 + size_t(k)]) - int(ref.image.rgba8[(p - 1) * 4 + size_t(k)])));
@@ -275,7 +275,7 @@ TEST(TextureCase, TheVerifierJudgesPixelsOnATexelBoundary) {
   EXPECT_EQ(b.boundary, 1u);
   EXPECT_EQ(b.rejected, 0u);
   // Two texels away is not admissible.
-  EngineImage wrong = in.image;
+  compare::EngineImage wrong = in.image;
   put(&wrong, p, &ref.image.rgba[(p + 2) * 4]);
   ReferenceJudgement w = judge_against_reference(scene, prepared, spec, capture, wrong, ref.image);
   EXPECT_EQ(w.rejected, 1u);

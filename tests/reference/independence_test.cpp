@@ -1,6 +1,6 @@
-// reference/ must not include fragcheck's own front end, IR, interpreter, scene or harness
-// code (DESIGN.md: an oracle that shares code with what it checks checks nothing). CMake
-// already links it alone; this also catches a header-only include.
+// reference/ must include nothing of fragcheck's own but reference/ itself (DESIGN.md: an
+// oracle that shares code with what it checks checks nothing). The build already gives it no
+// other include path; this also catches a relative include that would get around that.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,7 +13,8 @@ namespace {
 
 TEST(ReferenceIndependence, IncludesNothingOfTheCheckedCode) {
   namespace fs = std::filesystem;
-  const std::regex include(R"re(#\s*include\s*"(ir|frontend|interp|harness|scene|conformance)/)re");
+  // A quoted include of anything but reference/ (a project folder, or "../" around the layering).
+  const std::regex include(R"re(#\s*include\s*"(?!reference/)[^"]*/)re");
   int files = 0;
   for (const auto& e : fs::recursive_directory_iterator(std::string(FRAGCHECK_SOURCE_DIR) + "/reference")) {
     std::string ext = e.path().extension().string();

@@ -1,6 +1,7 @@
 // The image comparison behind every engine's report: images with known, hand-placed
 // differences, so each statistic can be checked against a value worked out by hand.
-#include "harness/compare.h"
+#include "compare/heatmap.h"
+#include "compare/metrics.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -15,11 +16,11 @@
 namespace fragcheck {
 namespace {
 
-using harness::compare_images;
-using harness::CompareReport;
-using harness::EngineImage;
-using harness::Tolerance;
-using harness::ulp_distance;
+using compare::compare_images;
+using compare::CompareReport;
+using compare::EngineImage;
+using compare::Tolerance;
+using compare::ulp_distance;
 
 namespace fs = std::filesystem;
 
@@ -204,7 +205,7 @@ TEST(CompareTest, NothingCoveredInBothLeavesEmptyStatistics) {
   EXPECT_FALSE(r.has_worst);
   EXPECT_EQ(r.fraction_over, 0.0);
   EXPECT_TRUE(std::isinf(r.psnr));
-  EXPECT_TRUE(harness::to_json(r)["worst"].is_null());
+  EXPECT_TRUE(compare::to_json(r)["worst"].is_null());
 }
 
 TEST(CompareTest, ThreeChannelsIgnoreAlpha) {
@@ -243,7 +244,7 @@ TEST(CompareTest, NanIsOverToleranceWithInfiniteMaxAbs) {
   EXPECT_EQ(r.worst.x, 2);
   EXPECT_TRUE(std::isnan(r.worst.test[0]));
 
-  nlohmann::json j = harness::to_json(r);
+  nlohmann::json j = compare::to_json(r);
   EXPECT_EQ(j["max_abs"], "inf");
   EXPECT_EQ(j["worst"]["test"][0], "nan");
   EXPECT_EQ(j["nan_channels"], 1);
@@ -342,7 +343,7 @@ TEST(CompareTest, ExactDoubleFlagsAreCarriedIntoTheReport) {
   CompareReport r = compare_images(test, ref, Tolerance{});
   EXPECT_FALSE(r.test_exact_double);
   EXPECT_TRUE(r.reference_exact_double);
-  EXPECT_EQ(harness::to_json(r)["reference_exact_double"], true);
+  EXPECT_EQ(compare::to_json(r)["reference_exact_double"], true);
 }
 
 TEST(CompareTest, SizeMismatchThrowsNamingBothSizes) {
@@ -379,7 +380,7 @@ TEST(CompareTest, JsonHasEveryStatisticAndSummaryReadsThem) {
   test.covered = {1, 1};
   ref.covered = {1, 1};
   CompareReport r = compare_images(test, ref, Tolerance{});
-  nlohmann::json j = harness::to_json(r);
+  nlohmann::json j = compare::to_json(r);
   for (const char* key :
        {"width",          "height",          "tolerance",       "compared", "only_test",
         "only_reference", "max_abs",         "mean_abs",        "rmse",     "psnr",
@@ -391,9 +392,9 @@ TEST(CompareTest, JsonHasEveryStatisticAndSummaryReadsThem) {
   EXPECT_EQ(j["worst"]["test8"][0], 13);
   EXPECT_TRUE(j["tolerance"]["abs"].is_null());
   EXPECT_EQ(j["steps_histogram"], nlohmann::json::parse("[1,0,0,1]"));
-  EXPECT_EQ(harness::to_json(compare_images(ref, ref, Tolerance{}))["psnr"], "inf");
+  EXPECT_EQ(compare::to_json(compare_images(ref, ref, Tolerance{}))["psnr"], "inf");
 
-  const std::string line = harness::summary_line(r);
+  const std::string line = compare::summary_line(r);
   EXPECT_EQ(line.find('\n'), std::string::npos);
   EXPECT_NE(line.find("2x1"), std::string::npos) << line;
   EXPECT_NE(line.find("1 over tolerance"), std::string::npos) << line;
@@ -401,9 +402,9 @@ TEST(CompareTest, JsonHasEveryStatisticAndSummaryReadsThem) {
   EXPECT_NE(line.find("(1, 0 from bottom)"), std::string::npos) << line;
 
   test.covered = {1, 0};
-  const std::string edge_line = harness::summary_line(compare_images(test, ref, Tolerance{}));
+  const std::string edge_line = compare::summary_line(compare_images(test, ref, Tolerance{}));
   EXPECT_NE(edge_line.find("1 reference only"), std::string::npos) << edge_line;
-  EXPECT_NE(harness::summary_line(compare_images(ref, ref, Tolerance{})).find("PSNR inf"),
+  EXPECT_NE(compare::summary_line(compare_images(ref, ref, Tolerance{})).find("PSNR inf"),
             std::string::npos);
 }
 
@@ -462,7 +463,7 @@ TEST_F(CompareImageFiles, HeatmapColoursEachKindOfPixel) {
   test.covered = {1, 1, 1, 1, 1, 0, 0, 1};
   ref.covered = {1, 1, 1, 1, 0, 1, 0, 1};
   std::string error;
-  ASSERT_TRUE(harness::write_heatmap(path("heat.png"), test, ref, Tolerance{}, &error)) << error;
+  ASSERT_TRUE(compare::write_heatmap(path("heat.png"), test, ref, Tolerance{}, &error)) << error;
   Rgb8Image png = read(path("heat.png"));
   ASSERT_EQ(png.width, 4);
   ASSERT_EQ(png.height, 2);
@@ -485,7 +486,7 @@ TEST_F(CompareImageFiles, HeatmapRedBrightensFromThreeToSixteenSteps) {
   at(test, 1, 0)[0] = byte_value(9);
   at(test, 2, 0)[0] = byte_value(16);
   std::string error;
-  ASSERT_TRUE(harness::write_heatmap(path("red.png"), test, ref, Tolerance{}, &error)) << error;
+  ASSERT_TRUE(compare::write_heatmap(path("red.png"), test, ref, Tolerance{}, &error)) << error;
   Rgb8Image png = read(path("red.png"));
   ASSERT_EQ(png.width, 3);
   const int r3 = png.at_file(0, 0)[0], r9 = png.at_file(1, 0)[0], r16 = png.at_file(2, 0)[0];
@@ -504,7 +505,7 @@ TEST_F(CompareImageFiles, SideBySideIsTestReferenceHeatmapTopRowFirst) {
   float* top_right = at(ref, 1, 2);
   top_right[1] = 1.0f;
   std::string error;
-  ASSERT_TRUE(harness::write_side_by_side(path("sbs.png"), test, ref, Tolerance{}, &error))
+  ASSERT_TRUE(compare::write_side_by_side(path("sbs.png"), test, ref, Tolerance{}, &error))
       << error;
   Rgb8Image png = read(path("sbs.png"));
   ASSERT_EQ(png.width, 6);
@@ -521,14 +522,14 @@ TEST_F(CompareImageFiles, SideBySideIsTestReferenceHeatmapTopRowFirst) {
 TEST_F(CompareImageFiles, BadInputOrPathFailsWithMessage) {
   EngineImage a = solid(2, 2, {0, 0, 0, 1}), b = solid(2, 1, {0, 0, 0, 1});
   std::string error;
-  EXPECT_FALSE(harness::write_heatmap(path("mismatch.png"), a, b, Tolerance{}, &error));
+  EXPECT_FALSE(compare::write_heatmap(path("mismatch.png"), a, b, Tolerance{}, &error));
   EXPECT_NE(error.find("2x1"), std::string::npos) << error;
   error.clear();
-  EXPECT_FALSE(harness::write_side_by_side(path("no/such/dir/sbs.png"), a, a, Tolerance{}, &error));
+  EXPECT_FALSE(compare::write_side_by_side(path("no/such/dir/sbs.png"), a, a, Tolerance{}, &error));
   EXPECT_FALSE(error.empty());
   error.clear();
   EngineImage empty;
-  EXPECT_FALSE(harness::write_heatmap(path("empty.png"), empty, empty, Tolerance{}, &error));
+  EXPECT_FALSE(compare::write_heatmap(path("empty.png"), empty, empty, Tolerance{}, &error));
   EXPECT_FALSE(error.empty());
 }
 

@@ -1,14 +1,11 @@
-#include "harness/plot.h"
+#include "compare/plot.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <limits>
 
-namespace fragcheck::harness {
+namespace fragcheck::compare {
 
 namespace {
 
@@ -240,19 +237,5 @@ std::string error_time_svg(const std::vector<PlotPoint>& points, const std::stri
   return svg;
 }
 
-bool write_text_file(const std::string& path, const std::string& text, std::string* error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    if (error) *error = "cannot write '" + path + "': " + std::strerror(errno);
-    return false;
-  }
-  out.write(text.data(), std::streamsize(text.size()));
-  out.close();
-  if (!out) {
-    if (error) *error = "cannot write '" + path + "': the write did not complete";
-    return false;
-  }
-  return true;
-}
 
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::compare

@@ -1,8 +1,8 @@
 // Comparing one engine's render with a reference render: the numbers every engine's report
-// carries (DESIGN.md "Comparison and tolerance") and the diff images that show where they come
-// from. RGBA8 steps are the verdict, since that is what a GL implementation is held to
-// (SPEC-NOTES.md D: truncation and dithering are conformant, hence the default ±1 step); the
-// float statistics say how far inside or outside that an engine is.
+// carries (DESIGN.md "Comparison and tolerance"). RGBA8 steps are the verdict, since that is
+// what a GL implementation is held to (SPEC-NOTES.md D: truncation and dithering are
+// conformant, hence the default ±1 step); the float statistics say how far inside or outside
+// that an engine is. The diff images that show where they come from are in heatmap.h.
 #pragma once
 
 #include <array>
@@ -12,22 +12,9 @@
 #include <string>
 #include <vector>
 
-namespace fragcheck::harness {
+#include "compare/image.h"
 
-struct EngineImage {
-  int width = 0, height = 0;
-  /// width*height*4 floats, row 0 = bottom, unclamped. May be empty when rgba8 is given (an
-  /// engine that only reads back UNORM8): the floats are then taken as k/255.
-  std::vector<float> rgba;
-  /// width*height*4, the engine's own 8-bit result; empty = derived from rgba with
-  /// interp::to_unorm8.
-  std::vector<uint8_t> rgba8;
-  /// width*height, 1 = a primitive wrote the pixel; empty = every pixel.
-  std::vector<uint8_t> covered;
-  /// The values are double-precision oracle results rounded to float, so a ULP distance against
-  /// this image is a distance from the correctly rounded result. Carried into the report.
-  bool exact_double = false;
-};
+namespace fragcheck::compare {
 
 struct Tolerance {
   int rgba8_steps = 1;  // spec allows ±1 step; must be >= 0
@@ -93,18 +80,4 @@ nlohmann::json to_json(const CompareReport& report);
 /// One line for a console or log.
 std::string summary_line(const CompareReport& report);
 
-/// Per pixel, the largest RGBA8 step difference over the compared channels on a ramp:
-/// 0 black, 1 dark blue, 2 yellow, >= 3 red brightening up to 16 steps. A pixel with a NaN is
-/// white (its 8-bit values may well agree); covered by only one image magenta; covered by
-/// neither dark grey. Top row first in the file; RGB; format by extension (PNG intended).
-/// Returns false with `error` set instead of throwing, for bad images too.
-bool write_heatmap(const std::string& path, const EngineImage& test, const EngineImage& reference,
-                   const Tolerance& tolerance, std::string* error);
-
-/// test | reference | heat map side by side (3 * width by height), RGB: alpha is left out
-/// because a viewer would composite it away and hide the colour being compared.
-bool write_side_by_side(const std::string& path, const EngineImage& test,
-                        const EngineImage& reference, const Tolerance& tolerance,
-                        std::string* error);
-
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::compare

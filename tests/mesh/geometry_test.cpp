@@ -9,9 +9,9 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/generated_geometry.h"
+#include "mesh/generated_geometry.h"
 
-namespace fragcheck::scene {
+namespace fragcheck::mesh {
 namespace {
 
 using ::testing::HasSubstr;
@@ -361,4 +361,4 @@ TEST(GeometryTorus, RejectsBadParameters) {
 }
 
 }  // namespace
-}  // namespace fragcheck::scene
+}  // namespace fragcheck::mesh

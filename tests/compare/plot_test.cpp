@@ -1,6 +1,7 @@
 // The error-against-time SVG: well-formed, every label escaped, one dot per point, and the
 // per-axis choice between linear and log scales.
-#include "harness/plot.h"
+#include "base/text_file.h"
+#include "compare/plot.h"
 
 #include <gtest/gtest.h>
 
@@ -12,10 +13,10 @@
 namespace fragcheck {
 namespace {
 
-using harness::choose_plot_axis;
-using harness::error_time_svg;
-using harness::PlotAxis;
-using harness::PlotPoint;
+using compare::choose_plot_axis;
+using compare::error_time_svg;
+using compare::PlotAxis;
+using compare::PlotPoint;
 
 size_t count(const std::string& text, const std::string& what) {
   size_t n = 0;
@@ -185,15 +186,15 @@ TEST(PlotTest, WriteTextFileReplacesContentOrReportsFailure) {
   const std::string path =
       (std::filesystem::path(::testing::TempDir()) / "fragcheck_plot_test.svg").string();
   std::string error;
-  ASSERT_TRUE(harness::write_text_file(path, "first, longer content", &error)) << error;
-  ASSERT_TRUE(harness::write_text_file(path, "<svg/>", &error)) << error;
+  ASSERT_TRUE(fragcheck::write_text_file(path, "first, longer content", &error)) << error;
+  ASSERT_TRUE(fragcheck::write_text_file(path, "<svg/>", &error)) << error;
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(text.str(), "<svg/>");
   std::filesystem::remove(path);
 
-  EXPECT_FALSE(harness::write_text_file("/nonexistent-dir/x/plot.svg", "x", &error));
+  EXPECT_FALSE(fragcheck::write_text_file("/nonexistent-dir/x/plot.svg", "x", &error));
   EXPECT_NE(error.find("/nonexistent-dir/x/plot.svg"), std::string::npos) << error;
 }
 

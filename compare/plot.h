@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace fragcheck::harness {
+namespace fragcheck::compare {
 
 struct PlotPoint {
   std::string label;   // shown next to the dot; any text, escaped on output
@@ -42,7 +42,4 @@ PlotAxis choose_plot_axis(const std::vector<double>& values);
 std::string error_time_svg(const std::vector<PlotPoint>& points, const std::string& title,
                            const std::string& x_label, const std::string& y_label);
 
-/// Replaces the file. Returns false with `error` set when it cannot be written in full.
-bool write_text_file(const std::string& path, const std::string& text, std::string* error);
-
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::compare

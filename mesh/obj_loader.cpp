@@ -1,4 +1,4 @@
-#include "scene/obj_loader.h"
+#include "mesh/obj_loader.h"
 
 #include <algorithm>
 #include <array>
@@ -15,7 +15,7 @@
 
 #include <glm/glm.hpp>
 
-namespace fragcheck::scene {
+namespace fragcheck::mesh {
 namespace {
 
 constexpr uint32_t kAbsent = std::numeric_limits<uint32_t>::max();
@@ -425,4 +425,4 @@ void compute_smooth_normals(Mesh& mesh) {
   }
 }
 
-}  // namespace fragcheck::scene
+}  // namespace fragcheck::mesh

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace fragcheck::scene {
+namespace fragcheck::mesh {
 
 /// Upper bound on the vertices of any generated or loaded mesh: keeps a hostile parameter or
 /// file to a few hundred MiB of attributes.
@@ -25,4 +25,4 @@ struct Mesh {
   size_t vertex_count() const { return positions.size() / 3; }
 };
 
-}  // namespace fragcheck::scene
+}  // namespace fragcheck::mesh

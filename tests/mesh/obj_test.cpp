@@ -16,10 +16,10 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/generated_geometry.h"
-#include "scene/obj_loader.h"
+#include "mesh/generated_geometry.h"
+#include "mesh/obj_loader.h"
 
-namespace fragcheck::scene {
+namespace fragcheck::mesh {
 namespace {
 
 using ::testing::HasSubstr;
@@ -500,4 +500,4 @@ TEST(ObjRobustness, TruncatedAndShuffledFiles) {
 }
 
 }  // namespace
-}  // namespace fragcheck::scene
+}  // namespace fragcheck::mesh

@@ -25,9 +25,9 @@
 #include <string>
 #include <string_view>
 
-#include "scene/mesh.h"
+#include "mesh/mesh.h"
 
-namespace fragcheck::scene {
+namespace fragcheck::mesh {
 
 /// Files (and texts) larger than this are refused before parsing.
 inline constexpr size_t kMaxObjBytes = size_t{256} << 20;
@@ -48,4 +48,4 @@ bool parse_obj(std::string_view text, const std::string& name, Mesh* out, std::s
 /// direction gets (0, 0, 1). Triangles with an out-of-range index are ignored.
 void compute_smooth_normals(Mesh& mesh);
 
-}  // namespace fragcheck::scene
+}  // namespace fragcheck::mesh

@@ -1,4 +1,4 @@
-#include "scene/generated_geometry.h"
+#include "mesh/generated_geometry.h"
 
 #include <array>
 #include <charconv>
@@ -8,7 +8,7 @@
 #include <numbers>
 #include <utility>
 
-namespace fragcheck::scene {
+namespace fragcheck::mesh {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -180,4 +180,4 @@ bool make_torus(float major_radius, float minor_radius, int ring_segments, int t
   return true;
 }
 
-}  // namespace fragcheck::scene
+}  // namespace fragcheck::mesh

@@ -19,9 +19,9 @@
 
 #include <glm/glm.hpp>
 
-#include "scene/mesh.h"
+#include "mesh/mesh.h"
 
-namespace fragcheck::scene {
+namespace fragcheck::mesh {
 
 /// Upper bound on any segment or tessellation count.
 inline constexpr int kMaxSegments = 4096;
@@ -59,4 +59,4 @@ bool make_uv_sphere(float radius, int slices, int stacks, Mesh* out, std::string
 bool make_torus(float major_radius, float minor_radius, int ring_segments, int tube_segments,
                 Mesh* out, std::string* error);
 
-}  // namespace fragcheck::scene
+}  // namespace fragcheck::mesh
