@@ -15,8 +15,8 @@
 #include "harness/engines.h"
 #include "base/text_file.h"
 #include "compare/plot.h"
-#include "harness/scene.h"
-#include "harness/scene_fields.h"
+#include "scene/scene.h"
+#include "scene/fields.h"
 #include "reference/mesa/osmesa_renderer.h"
 
 namespace fragcheck::harness {
@@ -43,7 +43,7 @@ std::unique_ptr<reference::GlRenderer> make_mesa(const std::string& engine, doub
 
 /// One engine's run on a prepared scene. `capture` is filled by the interpreter when the
 /// Phong oracle's mode a needs its inputs; the oracle runs after it.
-EngineRun run_engine(const std::string& engine, const Scene& scene, const PreparedScene& prepared,
+EngineRun run_engine(const std::string& engine, const scene::Scene& scene, const scene::PreparedScene& prepared,
                      const CompareOptions& opts, interp::FragmentCapture* capture, bool* captured) {
   if (engine == "interp") {
     EngineRun r = run_interpreter(scene, prepared, opts.threads, capture);
@@ -139,7 +139,7 @@ json run_json(const Row& row) {
   return j;
 }
 
-compare::Tolerance tolerance_of(const Scene& s) {
+compare::Tolerance tolerance_of(const scene::Scene& s) {
   compare::Tolerance t;
   t.rgba8_steps = s.tolerance.rgba8_steps;
   t.abs = s.tolerance.abs;
@@ -159,7 +159,7 @@ bool write_engine_images(const std::string& dir, const Row& row, const EngineRun
 }
 
 /// Engines that apply to the scene, in table order.
-std::vector<std::string> default_engines(const Scene& scene, const PreparedScene& prepared) {
+std::vector<std::string> default_engines(const scene::Scene& scene, const scene::PreparedScene& prepared) {
   std::vector<std::string> e = {"interp", "mesa-llvmpipe", "mesa-llvmpipe-exact", "mesa-softpipe"};
   std::string why;
   if (phong_applies(scene, false, &why) && phong_inputs_read(prepared, scene, &why)) e.push_back("phong");
@@ -194,7 +194,7 @@ bool parse_sweep(const std::string& text, std::vector<int>* values, std::string*
 /// The tessellation sweep: each value re-loads the scene with geometry.tessellation set (and
 /// explicit segment counts dropped), renders with the engines and compares each with the
 /// ray-cast analytic surface, which does not depend on the tessellation.
-int run_sweep(const Scene& base, const CompareOptions& opts, const std::vector<std::string>& engines, json* report,
+int run_sweep(const scene::Scene& base, const CompareOptions& opts, const std::vector<std::string>& engines, json* report,
               std::vector<compare::PlotPoint>* plot) {
   std::vector<int> values;
   std::string why;
@@ -208,8 +208,8 @@ int run_sweep(const Scene& base, const CompareOptions& opts, const std::vector<s
     return 1;
   }
   Diagnostics diags;
-  PreparedScene prepared;
-  if (!prepare_scene(base, &prepared, &diags)) {
+  scene::PreparedScene prepared;
+  if (!scene::prepare_scene(base, &prepared, &diags)) {
     print_diags(diags);
     return 1;
   }
@@ -229,14 +229,14 @@ int run_sweep(const Scene& base, const CompareOptions& opts, const std::vector<s
     json& g = j["geometry"];
     g["tessellation"] = n;
     for (const char* k : {"slices", "stacks", "ring_segments", "tube_segments"}) g.erase(k);
-    Scene scene;
+    scene::Scene scene;
     Diagnostics d;
-    if (!load_scene_json(base.path, base.text, j, &scene, &d)) {
+    if (!scene::load_scene_json(base.path, base.text, j, &scene, &d)) {
       print_diags(d);
       return 1;
     }
-    PreparedScene p;
-    if (!prepare_scene(scene, &p, &d)) {
+    scene::PreparedScene p;
+    if (!scene::prepare_scene(scene, &p, &d)) {
       print_diags(d);
       return 1;
     }
@@ -273,14 +273,14 @@ const std::vector<std::string>& compare_engine_names() {
 }
 
 int run_compare_command(const CompareOptions& opts) {
-  Scene scene;
+  scene::Scene scene;
   Diagnostics diags;
-  if (!load_scene(opts.scene, &scene, &diags)) {
+  if (!scene::load_scene(opts.scene, &scene, &diags)) {
     print_diags(diags);
     return 1;
   }
-  PreparedScene prepared;
-  bool prepared_ok = prepare_scene(scene, &prepared, &diags);
+  scene::PreparedScene prepared;
+  bool prepared_ok = scene::prepare_scene(scene, &prepared, &diags);
   print_diags(diags);
   if (!prepared_ok) {
     // Every engine here needs the program's types (uniform leaves, live samplers), so a

@@ -85,7 +85,7 @@ void gl_format(texture::TexelFormat f, interp::Api api, reference::GlTexture* g)
 
 }  // namespace
 
-reference::GlRenderRequest gl_request(const Scene& scene, const PreparedScene& prepared) {
+reference::GlRenderRequest gl_request(const scene::Scene& scene, const scene::PreparedScene& prepared) {
   reference::GlRenderRequest r;
   r.vertex_source = prepared.vertex_text;
   r.fragment_source = prepared.fragment_text;
@@ -107,15 +107,15 @@ reference::GlRenderRequest gl_request(const Scene& scene, const PreparedScene& p
   r.vertex_count = scene.vertex_count;
   r.indices = scene.indices;
   for (const interp::VertexAttrib& a : scene.attribs) r.attributes.push_back({a.name, a.components, a.data});
-  for (const PreparedUniform& u : prepared.uniforms)
-    for (UniformLeaf& leaf : uniform_leaves(u)) r.uniforms.push_back({leaf.name, std::move(leaf.values)});
-  for (const PreparedTexture& t : prepared.textures) {
+  for (const scene::PreparedUniform& u : prepared.uniforms)
+    for (scene::UniformLeaf& leaf : scene::uniform_leaves(u)) r.uniforms.push_back({leaf.name, std::move(leaf.values)});
+  for (const scene::PreparedTexture& t : prepared.textures) {
     reference::GlTexture g;
     g.unit = t.unit;
     g.target = gl_target(t.target);
     gl_format(t.format, prepared.api, &g);
     // Every level explicitly, exactly the texels the interpreter samples; GL never generates.
-    for (const PreparedLevel& l : t.levels) g.levels.push_back({l.width, l.height, l.data, l.depth});
+    for (const scene::PreparedLevel& l : t.levels) g.levels.push_back({l.width, l.height, l.data, l.depth});
     g.min_filter = gl_filter(t.state.min_filter);
     g.mag_filter = gl_filter(t.state.mag_filter);
     g.wrap_s = gl_wrap(t.state.wrap_s);
@@ -133,7 +133,7 @@ reference::GlRenderRequest gl_request(const Scene& scene, const PreparedScene& p
   return r;
 }
 
-EngineRun run_gl(reference::GlRenderer& renderer, const Scene& scene, const PreparedScene& prepared) {
+EngineRun run_gl(reference::GlRenderer& renderer, const scene::Scene& scene, const scene::PreparedScene& prepared) {
   EngineRun run;
   run.name = renderer.name();
   reference::GlRenderResult res = renderer.render(gl_request(scene, prepared));

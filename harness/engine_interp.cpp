@@ -10,13 +10,13 @@ namespace fragcheck::harness {
 namespace {
 /// The interpreter's texture for a prepared one: the levels converted from their upload bytes
 /// (texture/texel_convert.h). False with a message naming the level for malformed data.
-bool interp_texture(const PreparedTexture& t, texture::Texture* out, std::string* error) {
+bool interp_texture(const scene::PreparedTexture& t, texture::Texture* out, std::string* error) {
   out->target = t.target;
   out->format = t.format;
   out->sampler = t.state;
   out->levels.clear();
   for (size_t n = 0; n < t.levels.size(); ++n) {
-    const PreparedLevel& l = t.levels[n];
+    const scene::PreparedLevel& l = t.levels[n];
     std::string why;
     if (!texture::convert_level(t.format, l.width, l.height, l.depth, l.data.data(), l.data.size(),
                                &out->levels.emplace_back(), &why)) {
@@ -29,16 +29,16 @@ bool interp_texture(const PreparedTexture& t, texture::Texture* out, std::string
 
 }  // namespace
 
-InterpDraw draw_with_interpreter(const Scene& scene, const PreparedScene& prepared, int threads,
+InterpDraw draw_with_interpreter(const scene::Scene& scene, const scene::PreparedScene& prepared, int threads,
                                  interp::FragmentCapture* capture, interp::Framebuffer* fb,
                                  const interp::KernelProvider* kernels) {
   const interp::Program& program = *prepared.program;
   interp::UniformStore store(program);
-  for (const PreparedUniform& u : prepared.uniforms) store.set(u.name, u.values);
+  for (const scene::PreparedUniform& u : prepared.uniforms) store.set(u.name, u.values);
   std::vector<texture::Texture> textures(prepared.textures.size());
   interp::DrawCall call;
   for (size_t i = 0; i < prepared.textures.size(); ++i) {
-    const PreparedTexture& t = prepared.textures[i];
+    const scene::PreparedTexture& t = prepared.textures[i];
     std::string why;
     if (!interp_texture(t, &textures[i], &why)) {
       InterpDraw out;
@@ -66,7 +66,7 @@ InterpDraw draw_with_interpreter(const Scene& scene, const PreparedScene& prepar
   return out;
 }
 
-EngineRun run_interpreter(const Scene& scene, const PreparedScene& prepared, int threads,
+EngineRun run_interpreter(const scene::Scene& scene, const scene::PreparedScene& prepared, int threads,
                           interp::FragmentCapture* capture, const interp::KernelProvider* kernels) {
   EngineRun run;
   run.name = kernels ? "cpp" : "interp";
@@ -110,6 +110,28 @@ EngineRun run_interpreter(const Scene& scene, const PreparedScene& prepared, int
   }
   run.ok = true;
   return run;
+}
+
+interp::RenderState render_state(const scene::Scene& scene, const scene::PreparedScene& prepared, int threads) {
+  interp::RenderState state;
+  state.api = prepared.api;
+  state.threads = threads;
+  state.depth_test = scene.depth_test;
+  state.cull = scene.cull;
+  return state;
+}
+
+bool render_scene(const scene::Scene& scene, int threads, interp::Framebuffer* fb, StageTimes* times,
+                  Diagnostics* diags, const interp::KernelProvider* kernels) {
+  scene::PreparedScene prepared;
+  if (!scene::prepare_scene(scene, &prepared, diags)) return false;
+  times->compile_ms = prepared.compile_ms;
+  times->textures_ms = prepared.textures_ms;
+  InterpDraw d = draw_with_interpreter(scene, prepared, threads, nullptr, fb, kernels);
+  times->vertex_ms = d.result.stats.vertex_ms;
+  times->fragment_ms = d.result.stats.fragment_ms;
+  diags->insert(diags->end(), d.result.diagnostics.begin(), d.result.diagnostics.end());
+  return d.result.ok;
 }
 
 }  // namespace fragcheck::harness

@@ -50,19 +50,19 @@ reference::Format ref_format(texture::TexelFormat f) {
 /// The scene's lighting as the oracle's model; `to_space` moves lights into the space the
 /// shader's inputs are in (the view matrix for eye space, the identity for world space).
 /// `texture` must outlive the model.
-reference::PhongModel phong_model(const Scene& scene, const PreparedScene& prepared, const glm::dmat4& to_space,
+reference::PhongModel phong_model(const scene::Scene& scene, const scene::PreparedScene& prepared, const glm::dmat4& to_space,
                                   reference::Texture2D* texture) {
   reference::PhongModel m;
-  const MaterialDesc& mat = *scene.material;
+  const scene::MaterialDesc& mat = *scene.material;
   m.material.emissive = mat.emissive;
   m.material.ka = mat.ka;
   m.material.kd = mat.kd;
   m.material.ks = mat.ks;
   m.material.shininess = mat.shininess;
   m.material.alpha = mat.alpha;
-  if (const PreparedTexture* t = mat.diffuse_texture.empty() ? nullptr : prepared.texture(mat.diffuse_texture)) {
+  if (const scene::PreparedTexture* t = mat.diffuse_texture.empty() ? nullptr : prepared.texture(mat.diffuse_texture)) {
     // Level 0 only: texture_needs_lod refuses scenes whose lookups would need another level.
-    const PreparedLevel& l0 = t->levels.at(0);
+    const scene::PreparedLevel& l0 = t->levels.at(0);
     reference::TextureLevel level;
     level.width = l0.width;
     level.height = l0.height;
@@ -86,10 +86,10 @@ reference::PhongModel phong_model(const Scene& scene, const PreparedScene& prepa
   }
   m.global_ambient = scene.ambient_light;
   m.blinn = scene.phong.blinn;
-  for (const LightDesc& l : scene.lights) {
+  for (const scene::LightDesc& l : scene.lights) {
     reference::Light r;
-    r.type = l.type == LightDesc::Type::kPoint         ? reference::Light::Type::kPoint
-             : l.type == LightDesc::Type::kDirectional ? reference::Light::Type::kDirectional
+    r.type = l.type == scene::LightDesc::Type::kPoint         ? reference::Light::Type::kPoint
+             : l.type == scene::LightDesc::Type::kDirectional ? reference::Light::Type::kDirectional
                                                        : reference::Light::Type::kSpot;
     r.position = glm::dvec3(to_space * glm::dvec4(l.position, 1.0));
     r.direction = glm::dvec3(to_space * glm::dvec4(l.direction, 0.0));
@@ -107,7 +107,7 @@ reference::PhongModel phong_model(const Scene& scene, const PreparedScene& prepa
 }
 
 /// The oracle's image starts as the clear colour, uncovered; shaded pixels overwrite it.
-compare::EngineImage blank_image(const Scene& scene) {
+compare::EngineImage blank_image(const scene::Scene& scene) {
   compare::EngineImage img;
   img.width = scene.width;
   img.height = scene.height;
@@ -125,9 +125,9 @@ void put(compare::EngineImage* img, size_t pixel, const glm::dvec4& c) {
   img->covered[pixel] = 1;
 }
 
-bool texture_needs_lod(const Scene& scene, const PreparedScene& prepared, std::string* why) {
+bool texture_needs_lod(const scene::Scene& scene, const scene::PreparedScene& prepared, std::string* why) {
   if (!scene.material || scene.material->diffuse_texture.empty()) return false;
-  const PreparedTexture* t = prepared.texture(scene.material->diffuse_texture);
+  const scene::PreparedTexture* t = prepared.texture(scene.material->diffuse_texture);
   if (!t) return false;
   // The oracle's diffuse texture is a 2D colour map: kd times its rgb.
   const texture::TexelFormatInfo& fi = texture::format_info(t->format);
@@ -146,13 +146,13 @@ bool texture_needs_lod(const Scene& scene, const PreparedScene& prepared, std::s
 
 }  // namespace
 
-std::vector<std::string> phong_capture_inputs(const Scene& scene) {
+std::vector<std::string> phong_capture_inputs(const scene::Scene& scene) {
   std::vector<std::string> in = {scene.phong.position_input, scene.phong.normal_input};
   if (scene.material && !scene.material->diffuse_texture.empty()) in.push_back(scene.phong.texcoord_input);
   return in;
 }
 
-bool phong_applies(const Scene& scene, bool raycast, std::string* why) {
+bool phong_applies(const scene::Scene& scene, bool raycast, std::string* why) {
   if (scene.lights.empty() || !scene.material) {
     *why = "the scene has no lights and material for the Phong oracle";
     return false;
@@ -162,7 +162,7 @@ bool phong_applies(const Scene& scene, bool raycast, std::string* why) {
       *why = "ray casting needs the scene's camera";
       return false;
     }
-    if (scene.shape.kind == AnalyticShape::Kind::kNone) {
+    if (scene.shape.kind == scene::AnalyticShape::Kind::kNone) {
       *why = "ray casting needs generated geometry (plane, sphere or torus)";
       return false;
     }
@@ -170,7 +170,7 @@ bool phong_applies(const Scene& scene, bool raycast, std::string* why) {
   return true;
 }
 
-bool phong_inputs_read(const PreparedScene& prepared, const Scene& scene, std::string* why) {
+bool phong_inputs_read(const scene::PreparedScene& prepared, const scene::Scene& scene, std::string* why) {
   for (const std::string& name : phong_capture_inputs(scene)) {
     bool found = false;
     for (const ir::InterfaceVar& in : prepared.program->fragment().inputs)
@@ -183,7 +183,7 @@ bool phong_inputs_read(const PreparedScene& prepared, const Scene& scene, std::s
   return true;
 }
 
-EngineRun run_phong_interpolated(const Scene& scene, const PreparedScene& prepared,
+EngineRun run_phong_interpolated(const scene::Scene& scene, const scene::PreparedScene& prepared,
                                  const interp::FragmentCapture& capture) {
   EngineRun run;
   run.name = "phong";
@@ -222,7 +222,7 @@ EngineRun run_phong_interpolated(const Scene& scene, const PreparedScene& prepar
   return run;
 }
 
-EngineRun run_phong_raycast(const Scene& scene, const PreparedScene& prepared) {
+EngineRun run_phong_raycast(const scene::Scene& scene, const scene::PreparedScene& prepared) {
   EngineRun run;
   run.name = "phong-raycast";
   std::string why;
@@ -235,8 +235,8 @@ EngineRun run_phong_raycast(const Scene& scene, const PreparedScene& prepared) {
   reference::PhongModel model = phong_model(scene, prepared, glm::dmat4(1.0), &texture);
   reference::Camera camera{scene.camera.view, scene.camera.projection, scene.width, scene.height};
   reference::AnalyticSurface surface;
-  surface.kind = scene.shape.kind == AnalyticShape::Kind::kPlane    ? reference::AnalyticSurface::Kind::kPlane
-                 : scene.shape.kind == AnalyticShape::Kind::kSphere ? reference::AnalyticSurface::Kind::kSphere
+  surface.kind = scene.shape.kind == scene::AnalyticShape::Kind::kPlane    ? reference::AnalyticSurface::Kind::kPlane
+                 : scene.shape.kind == scene::AnalyticShape::Kind::kSphere ? reference::AnalyticSurface::Kind::kSphere
                                                                     : reference::AnalyticSurface::Kind::kTorus;
   surface.model = scene.model;
   surface.radius = scene.shape.radius;
@@ -247,8 +247,8 @@ EngineRun run_phong_raycast(const Scene& scene, const PreparedScene& prepared) {
   // rasterizer does.
   surface.one_sided = scene.cull == interp::RenderState::Cull::kBack;
   run.detail = std::string("analytic ") + (scene.phong.blinn ? "Blinn-" : "") + "Phong in double on the ray-cast " +
-               (scene.shape.kind == AnalyticShape::Kind::kSphere  ? "sphere"
-                : scene.shape.kind == AnalyticShape::Kind::kTorus ? "torus"
+               (scene.shape.kind == scene::AnalyticShape::Kind::kSphere  ? "sphere"
+                : scene.shape.kind == scene::AnalyticShape::Kind::kTorus ? "torus"
                                                                   : "plane");
   std::vector<reference::AnalyticSurface> surfaces = {surface};
   run.setup_ms = t0.ms();

@@ -73,7 +73,7 @@ float half_to_float(uint16_t h) {
 /// range, base/max level or comparison: the reference refuses non-default values under kGles2,
 /// and the interpreter applies them even to gles2 scenes (docs/scene-format.md), so such a
 /// scene is sampled with ES 3.0's rules here.
-reference::Api ref_api(const PreparedScene& prepared, const texture::SamplerState& s) {
+reference::Api ref_api(const scene::PreparedScene& prepared, const texture::SamplerState& s) {
   if (prepared.api != interp::Api::kGles2) return reference::Api::kGles3;
   const texture::SamplerState d;
   bool es3_state = s.min_lod != d.min_lod || s.max_lod != d.max_lod || s.base_level != d.base_level ||
@@ -98,7 +98,7 @@ reference::SamplerState ref_sampler(const texture::SamplerState& s) {
 }
 
 /// `count` texels starting at texel `first` of a prepared level, in reference storage.
-reference::TextureLevel ref_level(const PreparedLevel& l, texture::TexelFormat format, size_t first, int w, int h,
+reference::TextureLevel ref_level(const scene::PreparedLevel& l, texture::TexelFormat format, size_t first, int w, int h,
                                   int depth) {
   reference::TextureLevel r;
   r.width = w;
@@ -140,7 +140,7 @@ reference::TextureLevel ref_level(const PreparedLevel& l, texture::TexelFormat f
 }
 
 /// The prepared texture's levels.
-const std::vector<PreparedLevel>& levels_of(const PreparedTexture& t) { return t.levels; }
+const std::vector<scene::PreparedLevel>& levels_of(const scene::PreparedTexture& t) { return t.levels; }
 
 /// Everything one case's lookups need, converted once.
 struct RefTexture {
@@ -154,10 +154,10 @@ struct RefTexture {
   bool bound = false;              // false: the sampler has no texture (samples (0,0,0,1))
 };
 
-RefTexture make_ref_texture(const PreparedScene& prepared, const TextureCaseSpec& spec) {
+RefTexture make_ref_texture(const scene::PreparedScene& prepared, const TextureCaseSpec& spec) {
   RefTexture r;
   r.target = spec.target;
-  const PreparedTexture* t = prepared.texture(spec.sampler);
+  const scene::PreparedTexture* t = prepared.texture(spec.sampler);
   if (!t) return r;
   r.bound = true;
   if (t->target != spec.target)
@@ -166,7 +166,7 @@ RefTexture make_ref_texture(const PreparedScene& prepared, const TextureCaseSpec
                                 " texture");
   r.api = ref_api(prepared, t->state);
   r.sampler = ref_sampler(t->state);
-  for (const PreparedLevel& l : levels_of(*t)) {
+  for (const scene::PreparedLevel& l : levels_of(*t)) {
     switch (t->target) {
       case texture::TextureTarget::k2D:
         r.tex2d.levels.push_back(ref_level(l, t->format, 0, l.width, l.height, 1));
@@ -193,13 +193,13 @@ RefTexture make_ref_texture(const PreparedScene& prepared, const TextureCaseSpec
 }
 
 /// A LookupValue's numbers, as the interpreter receives them (uniforms are fp32).
-std::vector<double> resolve(const PreparedScene& prepared, const LookupValue& v, size_t want, const char* what) {
+std::vector<double> resolve(const scene::PreparedScene& prepared, const LookupValue& v, size_t want, const char* what) {
   std::vector<double> out;
   if (v.uniform.empty()) {
     out = v.values;
   } else {
-    const PreparedUniform* u = nullptr;
-    for (const PreparedUniform& p : prepared.uniforms)
+    const scene::PreparedUniform* u = nullptr;
+    for (const scene::PreparedUniform& p : prepared.uniforms)
       if (p.name == v.uniform) u = &p;
     if (!u) throw std::invalid_argument(std::string(what) + ": uniform '" + v.uniform + "' is not set by the scene");
     size_t first = 0;
@@ -241,7 +241,7 @@ InputSlots slots_of(const interp::FragmentCapture& c) {
 /// The per-case evaluator: the reference lookup at one pixel, and the data the verifier needs.
 class Evaluator {
  public:
-  Evaluator(const PreparedScene& prepared, const TextureCaseSpec& spec,
+  Evaluator(const scene::PreparedScene& prepared, const TextureCaseSpec& spec,
             const interp::FragmentCapture& capture)
       : spec_(spec), capture_(capture), tex_(make_ref_texture(prepared, spec)), slots_(slots_of(capture)) {
     for (const TextureLookup& l : spec.lookups) {
@@ -483,7 +483,7 @@ std::vector<std::string> texture_capture_inputs(const TextureCaseSpec& spec) {
   return in;
 }
 
-EngineRun run_texture_reference(const Scene& scene, const PreparedScene& prepared, const TextureCaseSpec& spec,
+EngineRun run_texture_reference(const scene::Scene& scene, const scene::PreparedScene& prepared, const TextureCaseSpec& spec,
                                 const interp::FragmentCapture& capture) {
   EngineRun run;
   run.name = "texture-reference";
@@ -529,7 +529,7 @@ EngineRun run_texture_reference(const Scene& scene, const PreparedScene& prepare
   return run;
 }
 
-ReferenceJudgement judge_against_reference(const Scene& scene, const PreparedScene& prepared,
+ReferenceJudgement judge_against_reference(const scene::Scene& scene, const scene::PreparedScene& prepared,
                                            const TextureCaseSpec& spec, const interp::FragmentCapture& capture,
                                            const compare::EngineImage& interp_image, const compare::EngineImage& reference_image) {
   ReferenceJudgement j;

@@ -11,8 +11,9 @@
 #include "frontend/frontend.h"
 #include "harness/compare_command.h"
 #include "harness/emit_cpp_command.h"
-#include "harness/image_io.h"
-#include "harness/scene.h"
+#include "scene/image_io.h"
+#include "harness/engines.h"
+#include "scene/scene.h"
 #include "harness/test_command.h"
 #include "ir/print.h"
 
@@ -45,9 +46,9 @@ int cmd_ir(const std::string& file, const std::string& stage_name, bool no_opt) 
 }
 
 int cmd_render(const std::string& scene_path, const std::string& out, int threads, const std::string& engine) {
-  harness::Scene scene;
+  scene::Scene scene;
   Diagnostics diags;
-  if (!harness::load_scene(scene_path, &scene, &diags)) {
+  if (!scene::load_scene(scene_path, &scene, &diags)) {
     print_diags(diags);
     return 1;
   }
@@ -59,7 +60,7 @@ int cmd_render(const std::string& scene_path, const std::string& out, int thread
   if (!ok) return 1;
   std::string err;
   Stopwatch t0;
-  if (!out.empty() && !harness::write_image(out, fb, &err)) {
+  if (!out.empty() && !scene::write_image(out, fb, &err)) {
     std::fprintf(stderr, "%s\n", err.c_str());
     return 1;
   }

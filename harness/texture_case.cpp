@@ -10,9 +10,10 @@
 #include <sstream>
 
 #include "base/stopwatch.h"
-#include "harness/prepared_scene.h"
-#include "harness/scene.h"
-#include "harness/scene_fields.h"
+#include "base/text_file.h"
+#include "scene/prepared_scene.h"
+#include "scene/scene.h"
+#include "scene/fields.h"
 #include "reference/mesa/osmesa_renderer.h"
 
 namespace fragcheck::harness {
@@ -283,7 +284,7 @@ bool parse_texture_case_spec(const json& j, TextureCaseSpec* out, std::string* e
 
 bool expand_texture_case_file(const std::string& path, std::vector<TextureCase>* out, std::string* error) {
   std::string text;
-  if (!scene_detail::read_file(path, &text)) {
+  if (!read_text_file(path, &text)) {
     *error = path + ": error: cannot read texture case file";
     return false;
   }
@@ -423,13 +424,13 @@ TextureCaseRow run_case(const TextureCase& c, const TextureRunOptions& opts, std
     row.reason = why;
     return row;
   };
-  Scene scene;
+  scene::Scene scene;
   Diagnostics diags;
   std::string text;
-  scene_detail::read_file(c.file, &text);
-  if (!load_scene_json(c.file, text, c.scene, &scene, &diags)) return fail(diag_text(diags));
-  PreparedScene prepared;
-  if (!prepare_scene(scene, &prepared, &diags)) return fail(diag_text(diags));
+  read_text_file(c.file, &text);
+  if (!scene::load_scene_json(c.file, text, c.scene, &scene, &diags)) return fail(diag_text(diags));
+  scene::PreparedScene prepared;
+  if (!scene::prepare_scene(scene, &prepared, &diags)) return fail(diag_text(diags));
 
   interp::FragmentCapture capture;
   capture.inputs = texture_capture_inputs(c.spec);

@@ -97,7 +97,7 @@ struct ReferenceJudgement {
 /// Compares the interpreter's image with the reference's, and asks the lookup verifier
 /// (reference/texture/lookup_verifier.h) about each pixel more than one step off. `capture`
 /// holds the fragment inputs the lookups read (the pixels both images share).
-ReferenceJudgement judge_against_reference(const Scene& scene, const PreparedScene& prepared,
+ReferenceJudgement judge_against_reference(const scene::Scene& scene, const scene::PreparedScene& prepared,
                                            const TextureCaseSpec& spec, const interp::FragmentCapture& capture,
                                            const compare::EngineImage& interp_image, const compare::EngineImage& reference_image);
 

@@ -10,6 +10,7 @@ include(codegen/generated_headers.cmake)  # headers emitted by `fragcheck emit-c
 # One ctest test per GoogleTest suite (register_suites.cmake.in says why); run a single test
 # with `build/tests/fragcheck_tests --gtest_filter=Suite.Name`.
 set(FRAGCHECK_TESTS_EXE "$<TARGET_FILE:fragcheck_tests>")
+set(FRAGCHECK_TEST_TMP "${CMAKE_CURRENT_BINARY_DIR}/tmp")
 configure_file(register_suites.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/register_suites.cmake.gen @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/register_suites.cmake
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/register_suites.cmake.gen)

@@ -17,7 +17,8 @@
 #include "codegen/emit_batch.h"
 #include "codegen/host_compiler.h"
 #include "frontend/frontend.h"
-#include "harness/scene.h"
+#include "harness/engines.h"
+#include "scene/scene.h"
 #include "interp/compiled_stage.h"
 #include "tests/support/render.h"
 
@@ -320,9 +321,9 @@ TEST(CppEngine, BundledScenesRenderTheSameWords) {
   for (const char* name : {"phong", "gouraud", "textured-sphere"}) {
     SCOPED_TRACE(name);
     std::string path = std::string(FRAGCHECK_SOURCE_DIR) + "/examples/" + name + "/scene.json";
-    harness::Scene scene;
+    scene::Scene scene;
     Diagnostics diags;
-    ASSERT_TRUE(harness::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
+    ASSERT_TRUE(scene::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
     interp::Framebuffer a, b;
     harness::StageTimes t;
     ASSERT_TRUE(harness::render_scene(scene, 1, &a, &t, &diags)) << format_diagnostics(diags);

@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "harness/prepared_scene.h"
-#include "harness/scene.h"
+#include "scene/prepared_scene.h"
+#include "scene/scene.h"
 #include "harness/texture_case.h"
 
 namespace fragcheck::harness {
@@ -245,11 +245,11 @@ TEST(TextureCase, TheVerifierJudgesPixelsOnATexelBoundary) {
   TextureCaseSpec spec;
   std::string err;
   ASSERT_TRUE(parse_texture_case_spec(j["texture_case"], &spec, &err)) << err;
-  Scene scene;
+  scene::Scene scene;
   Diagnostics diags;
-  ASSERT_TRUE(load_scene_json(file, j["scene"].dump(), j["scene"], &scene, &diags));
-  PreparedScene prepared;
-  ASSERT_TRUE(prepare_scene(scene, &prepared, &diags));
+  ASSERT_TRUE(scene::load_scene_json(file, j["scene"].dump(), j["scene"], &scene, &diags));
+  scene::PreparedScene prepared;
+  ASSERT_TRUE(scene::prepare_scene(scene, &prepared, &diags));
   interp::FragmentCapture capture;
   capture.inputs = texture_capture_inputs(spec);
   EngineRun in = run_interpreter(scene, prepared, 1, &capture);

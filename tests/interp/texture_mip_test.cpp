@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "harness/engines.h"
-#include "harness/image_io.h"
-#include "harness/prepared_scene.h"
-#include "harness/scene.h"
+#include "scene/image_io.h"
+#include "scene/prepared_scene.h"
+#include "scene/scene.h"
 #include "texture/texture.h"
 #include "texture/mipmap.h"
 #include "texture/sample.h"
@@ -354,7 +354,7 @@ class MipDir {
     for (size_t i = 3; i < fb.color[0].size(); i += 4) fb.color[0][i] = 1.0f;
     std::string error;
     std::string path = (dir_ / name).string();
-    EXPECT_TRUE(harness::write_image(path, fb, &error)) << error;
+    EXPECT_TRUE(scene::write_image(path, fb, &error)) << error;
     return path;
   }
 
@@ -378,11 +378,11 @@ std::string mip_scene(const std::string& min_filter, int size, const std::string
 })";
 }
 
-bool load(const MipDir& d, const std::string& scene_text, harness::Scene* scene, harness::PreparedScene* prepared,
+bool load(const MipDir& d, const std::string& scene_text, scene::Scene* scene, scene::PreparedScene* prepared,
           std::string* log) {
   Diagnostics diags;
-  bool ok = harness::load_scene(d.write("scene.json", scene_text), scene, &diags) &&
-            harness::prepare_scene(*scene, prepared, &diags);
+  bool ok = scene::load_scene(d.write("scene.json", scene_text), scene, &diags) &&
+            scene::prepare_scene(*scene, prepared, &diags);
   *log = format_diagnostics(diags);
   return ok;
 }
@@ -398,19 +398,19 @@ uniform sampler2D u_tex;
 void main() { gl_FragColor = texture2D(u_tex, v_uv * 3.0); }
 )");
   for (const char* f : {"nearest", "linear"}) {
-    harness::Scene scene;
-    harness::PreparedScene prepared;
+    scene::Scene scene;
+    scene::PreparedScene prepared;
     std::string log;
     ASSERT_TRUE(load(d, mip_scene(f, 16), &scene, &prepared, &log)) << log;
     ASSERT_EQ(prepared.textures.size(), 1u);
     EXPECT_EQ(prepared.textures[0].levels.size(), 1u) << f;
     EXPECT_EQ(harness::gl_request(scene, prepared).textures[0].levels.size(), 1u) << f;
   }
-  harness::Scene scene;
-  harness::PreparedScene prepared;
+  scene::Scene scene;
+  scene::PreparedScene prepared;
   std::string log;
   ASSERT_TRUE(load(d, mip_scene("linear_mipmap_nearest", 16), &scene, &prepared, &log)) << log;
-  const harness::PreparedTexture& t = prepared.textures[0];
+  const scene::PreparedTexture& t = prepared.textures[0];
   ASSERT_EQ(t.levels.size(), 6u);  // 32, 16, 8, 4, 2, 1
   EXPECT_EQ(t.levels.back().width, 1);
   std::vector<texture::MipImage8> expect = texture::generate_mipmaps(t.levels[0].data.data(), 32, 32);
@@ -431,8 +431,8 @@ varying vec2 v_uv;
 uniform sampler2D u_tex;
 void main() { gl_FragColor = texture2D(u_tex, v_uv); }
 )");
-  harness::Scene scene;
-  harness::PreparedScene prepared;
+  scene::Scene scene;
+  scene::PreparedScene prepared;
   std::string log;
   ASSERT_TRUE(load(d,
                    mip_scene("linear_mipmap_linear", 8,
@@ -446,8 +446,8 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv); }
   EXPECT_EQ(s.max_level, 2);
   for (const char* bad : {R"(, "base_level": -1)", R"(, "max_level": 1.5)", R"(, "min_lod": "x")",
                           R"(, "max_lod": 1e9)"}) {
-    harness::Scene sc;
-    harness::PreparedScene pr;
+    scene::Scene sc;
+    scene::PreparedScene pr;
     EXPECT_FALSE(load(d, mip_scene("linear", 8, bad), &sc, &pr, &log)) << bad;
     EXPECT_NE(log.find("scene.json:"), std::string::npos) << log;
     EXPECT_NE(log.find("must be"), std::string::npos) << log;
@@ -469,8 +469,8 @@ varying vec2 v_uv;
 uniform sampler2D u_tex;
 void main() { gl_FragColor = texture2D(u_tex, v_uv * 1.5); }
 )");
-  harness::Scene scene;
-  harness::PreparedScene prepared;
+  scene::Scene scene;
+  scene::PreparedScene prepared;
   std::string log;
   ASSERT_TRUE(load(d, mip_scene("linear_mipmap_linear", 128), &scene, &prepared, &log)) << log;
   ASSERT_EQ(prepared.textures[0].levels.size(), 9u);  // 256 down to 1

@@ -1,4 +1,4 @@
-#include "harness/scene.h"
+#include "scene/scene.h"
 
 #include <chrono>
 #include <cmath>
@@ -7,22 +7,21 @@
 #include <sstream>
 
 #include "frontend/frontend.h"
-#include "harness/image_io.h"
-#include "harness/engines.h"
-#include "harness/prepared_scene.h"
-#include "harness/scene_fields.h"
+#include "scene/image_io.h"
+#include "scene/prepared_scene.h"
+#include "scene/fields.h"
 #include "interp/program.h"
 #include "interp/uniforms.h"
 
-namespace fragcheck::harness {
+namespace fragcheck::scene {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using namespace scene_detail;
+using namespace detail;
 
 bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
   scene->path = path;
-  if (!read_file(path, &scene->text)) {
+  if (!read_text_file(path, &scene->text)) {
     diags->push_back(Diagnostic{Severity::kError, path, 0, 0, "cannot read scene file"});
     return false;
   }
@@ -147,17 +146,5 @@ bool load_scene_json(const std::string& path, const std::string& text, const jso
   return true;
 }
 
-bool render_scene(const Scene& scene, int threads, interp::Framebuffer* fb, StageTimes* times,
-                  Diagnostics* diags, const interp::KernelProvider* kernels) {
-  PreparedScene prepared;
-  if (!prepare_scene(scene, &prepared, diags)) return false;
-  times->compile_ms = prepared.compile_ms;
-  times->textures_ms = prepared.textures_ms;
-  InterpDraw d = draw_with_interpreter(scene, prepared, threads, nullptr, fb, kernels);
-  times->vertex_ms = d.result.stats.vertex_ms;
-  times->fragment_ms = d.result.stats.fragment_ms;
-  diags->insert(diags->end(), d.result.diagnostics.begin(), d.result.diagnostics.end());
-  return d.result.ok;
-}
 
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::scene

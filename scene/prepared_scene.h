@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "harness/image_io.h"
-#include "harness/scene.h"
+#include "scene/image_io.h"
+#include "scene/scene.h"
 #include "interp/program.h"
 #include "interp/renderer.h"
 #include "texture/texel_format.h"
 
-namespace fragcheck::harness {
+namespace fragcheck::scene {
 
 struct PreparedUniform {
   std::string name;            // top-level GLSL name
@@ -66,7 +66,5 @@ struct UniformLeaf {
 };
 std::vector<UniformLeaf> uniform_leaves(const PreparedUniform& u);
 
-/// The render state the interpreter uses for the scene (api, depth, cull, threads).
-interp::RenderState render_state(const Scene& scene, const PreparedScene& prepared, int threads);
 
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::scene

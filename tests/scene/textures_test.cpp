@@ -13,9 +13,9 @@
 #include <fstream>
 
 #include "harness/engines.h"
-#include "harness/prepared_scene.h"
-#include "harness/scene.h"
-#include "harness/scene_textures.h"
+#include "scene/prepared_scene.h"
+#include "scene/scene.h"
+#include "scene/prepare_texture.h"
 #include "texture/mipmap.h"
 #include "ir/semantics.h"
 
@@ -23,9 +23,9 @@ namespace fragcheck {
 namespace {
 
 namespace fs = std::filesystem;
-using harness::PreparedLevel;
-using harness::PreparedScene;
-using harness::PreparedTexture;
+using scene::PreparedLevel;
+using scene::PreparedScene;
+using scene::PreparedTexture;
 using texture::TexelFormat;
 using texture::TextureTarget;
 
@@ -96,7 +96,7 @@ std::string fs_2d() { return fs3("sampler2D", "texture(s, v_uv)"); }
 
 struct Prepared {
   bool loaded = false, prepared = false;
-  harness::Scene scene;
+  scene::Scene scene;
   PreparedScene p;
   Diagnostics diags;
   std::string log() const { return format_diagnostics(diags); }
@@ -121,9 +121,9 @@ Prepared prepare(const Dir& d, const std::string& sampler, const std::string& fs
                                            "    \"s\": " + sampler + "\n"
                                            "  }\n}\n");
   Prepared r;
-  EXPECT_NO_THROW(r.loaded = harness::load_scene(path, &r.scene, &r.diags));
+  EXPECT_NO_THROW(r.loaded = scene::load_scene(path, &r.scene, &r.diags));
   if (r.loaded) {
-    EXPECT_NO_THROW(r.prepared = harness::prepare_scene(r.scene, &r.p, &r.diags));
+    EXPECT_NO_THROW(r.prepared = scene::prepare_scene(r.scene, &r.p, &r.diags));
   }
   return r;
 }
@@ -173,12 +173,12 @@ TEST(TexturePattern, CheckerRgba8FollowsTheDocumentedColours) {
 }
 
 TEST(TexturePattern, CheckerLevelsAndSlicesHaveTheirOwnColours) {
-  harness::TexturePattern p;
-  p.kind = harness::TexturePattern::Kind::kChecker;
+  scene::TexturePattern p;
+  p.kind = scene::TexturePattern::Kind::kChecker;
   p.width = 4096;
   p.height = 1;
   p.levels = 0;  // the whole chain: 13 levels
-  auto l = harness::pattern_levels(p, TextureTarget::k2D, TexelFormat::kRgba8);
+  auto l = scene::pattern_levels(p, TextureTarget::k2D, TexelFormat::kRgba8);
   ASSERT_EQ(l.size(), 13u);
   for (size_t i = 0; i < l.size(); ++i) {
     EXPECT_EQ(l[i].data[1], 19 * i) << i;  // texel (0, 0) is "on"
@@ -190,7 +190,7 @@ TEST(TexturePattern, CheckerLevelsAndSlicesHaveTheirOwnColours) {
   p.height = 2;
   p.depth = 10;
   p.levels = 1;
-  auto a = harness::pattern_levels(p, TextureTarget::k2DArray, TexelFormat::kRgba8);
+  auto a = scene::pattern_levels(p, TextureTarget::k2DArray, TexelFormat::kRgba8);
   for (int z = 0; z < 10; ++z) {
     const uint8_t* t = &a[0].data[size_t(z) * 16];  // texel (0, 0) of layer z: on when z is even
     EXPECT_EQ(t[0], z % 2 == 0 ? 255 : 0) << z;
@@ -201,38 +201,38 @@ TEST(TexturePattern, CheckerLevelsAndSlicesHaveTheirOwnColours) {
 TEST(TexturePattern, EveryKindIsDeterministicAndNoiseFollowsTheSeed) {
   for (const char* kind : {"checker", "gradient", "noise", "numbered"})
     for (TexelFormat f : {TexelFormat::kRgba8, TexelFormat::kRgba16f, TexelFormat::kRgba32ui, TexelFormat::kDepth32f}) {
-      harness::TexturePattern p;
-      p.kind = std::string(kind) == "checker"    ? harness::TexturePattern::Kind::kChecker
-               : std::string(kind) == "gradient" ? harness::TexturePattern::Kind::kGradient
-               : std::string(kind) == "noise"    ? harness::TexturePattern::Kind::kNoise
-                                                 : harness::TexturePattern::Kind::kNumbered;
+      scene::TexturePattern p;
+      p.kind = std::string(kind) == "checker"    ? scene::TexturePattern::Kind::kChecker
+               : std::string(kind) == "gradient" ? scene::TexturePattern::Kind::kGradient
+               : std::string(kind) == "noise"    ? scene::TexturePattern::Kind::kNoise
+                                                 : scene::TexturePattern::Kind::kNumbered;
       p.width = 7;
       p.height = 4;
       p.depth = 3;
       p.levels = 0;
-      auto a = harness::pattern_levels(p, TextureTarget::k2DArray, f);
-      auto b = harness::pattern_levels(p, TextureTarget::k2DArray, f);
+      auto a = scene::pattern_levels(p, TextureTarget::k2DArray, f);
+      auto b = scene::pattern_levels(p, TextureTarget::k2DArray, f);
       ASSERT_EQ(a.size(), 3u) << kind;  // 7x4, 3x2, 1x1
       for (size_t i = 0; i < a.size(); ++i) {
         EXPECT_EQ(a[i].data, b[i].data) << kind;
         EXPECT_EQ(a[i].depth, 3) << kind;  // array layers stay
         EXPECT_EQ(a[i].data.size(), size_t(a[i].width) * a[i].height * 3 * texture::format_info(f).bytes_per_texel());
       }
-      if (p.kind == harness::TexturePattern::Kind::kNoise) {
+      if (p.kind == scene::TexturePattern::Kind::kNoise) {
         p.seed = 1;
-        EXPECT_NE(harness::pattern_levels(p, TextureTarget::k2DArray, f)[0].data, a[0].data) << kind;
+        EXPECT_NE(scene::pattern_levels(p, TextureTarget::k2DArray, f)[0].data, a[0].data) << kind;
       }
     }
 }
 
 TEST(TexturePattern, FormatsGetTheirDocumentedRanges) {
-  harness::TexturePattern p;
-  p.kind = harness::TexturePattern::Kind::kChecker;
+  scene::TexturePattern p;
+  p.kind = scene::TexturePattern::Kind::kChecker;
   p.width = p.height = 2;
   PreparedTexture t;
   auto check = [&](TexelFormat f, double on0, double off0) {
     t.format = f;
-    auto l = harness::pattern_levels(p, TextureTarget::k2D, f);
+    auto l = scene::pattern_levels(p, TextureTarget::k2D, f);
     EXPECT_EQ(comp(t, l[0], 0, 0, 0, 0), on0) << texture::format_info(f).name;
     EXPECT_EQ(comp(t, l[0], 1, 0, 0, 0), off0) << texture::format_info(f).name;
   };
@@ -247,25 +247,25 @@ TEST(TexturePattern, FormatsGetTheirDocumentedRanges) {
   check(TexelFormat::kLuminance8, 255, 0);
   // rgba16f values are binary16 values: G of an "on" texel at level 0 is code 0 -> -0.25, and
   // a gradient's steps are rounded to half precision.
-  p.kind = harness::TexturePattern::Kind::kGradient;
+  p.kind = scene::TexturePattern::Kind::kGradient;
   p.width = 7;
   t.format = TexelFormat::kRgba16f;
-  auto l = harness::pattern_levels(p, TextureTarget::k2D, TexelFormat::kRgba16f);
+  auto l = scene::pattern_levels(p, TextureTarget::k2D, TexelFormat::kRgba16f);
   double v = comp(t, l[0], 3, 0, 0, 0);  // code 255 * 3 / 6 = 127
   EXPECT_EQ(v, double(ir::sem::half2f(ir::sem::f2half(float(127 / 255.0 * 1.5 - 0.25)))));
   EXPECT_NE(v, 127 / 255.0 * 1.5 - 0.25);
 }
 
 TEST(TexturePattern, NumberedEncodesCoordinates) {
-  harness::TexturePattern p;
-  p.kind = harness::TexturePattern::Kind::kNumbered;
+  scene::TexturePattern p;
+  p.kind = scene::TexturePattern::Kind::kNumbered;
   p.width = 300;
   p.height = 2;
   p.depth = 4;
   p.levels = 2;
   PreparedTexture t;
   t.format = TexelFormat::kRgba32i;
-  auto l = harness::pattern_levels(p, TextureTarget::k3D, t.format);
+  auto l = scene::pattern_levels(p, TextureTarget::k3D, t.format);
   ASSERT_EQ(l.size(), 2u);
   EXPECT_EQ(l[1].width, 150);
   EXPECT_EQ(l[1].depth, 2);  // 3D halves the depth
@@ -275,12 +275,12 @@ TEST(TexturePattern, NumberedEncodesCoordinates) {
   EXPECT_EQ(comp(t, l[1], 123, 0, 1, 2), -(1 + 3000000.0));
   EXPECT_EQ(comp(t, l[1], 123, 0, 1, 3), -(1 + 4000000.0));
   t.format = TexelFormat::kRgba8;
-  l = harness::pattern_levels(p, TextureTarget::k3D, t.format);
+  l = scene::pattern_levels(p, TextureTarget::k3D, t.format);
   EXPECT_EQ(comp(t, l[0], 299, 1, 3, 0), 299 - 256);
   EXPECT_EQ(comp(t, l[0], 299, 1, 3, 2), 3);
   EXPECT_EQ(comp(t, l[1], 0, 0, 0, 3), 254);  // 255 - level
   t.format = TexelFormat::kRgba32f;
-  l = harness::pattern_levels(p, TextureTarget::k3D, t.format);
+  l = scene::pattern_levels(p, TextureTarget::k3D, t.format);
   EXPECT_EQ(comp(t, l[0], 17, 1, 2, 0), 17.5);
   EXPECT_EQ(comp(t, l[0], 17, 1, 2, 1), 1.25);
   EXPECT_EQ(comp(t, l[0], 17, 1, 2, 2), 2.125);
@@ -663,11 +663,11 @@ TEST(TextureSceneErrors, UnboundSamplerKeepsItsWarning) {
   d.write("shader.frag", fs3("samplerCube", "texture(s, vec3(v_uv, 1.0))"));
   std::string path = d.write("scene.json", "{ \"width\": 4, \"height\": 4, \"vertex_shader\": \"shader.vert\","
                                            " \"fragment_shader\": \"shader.frag\", \"geometry\": {\"type\": \"fullscreen_quad\"} }");
-  harness::Scene scene;
+  scene::Scene scene;
   Diagnostics diags;
-  ASSERT_TRUE(harness::load_scene(path, &scene, &diags));
+  ASSERT_TRUE(scene::load_scene(path, &scene, &diags));
   PreparedScene p;
-  ASSERT_TRUE(harness::prepare_scene(scene, &p, &diags)) << format_diagnostics(diags);
+  ASSERT_TRUE(scene::prepare_scene(scene, &p, &diags)) << format_diagnostics(diags);
   ASSERT_EQ(diags.size(), 1u);
   EXPECT_EQ(diags[0].severity, Severity::kWarning);
   EXPECT_NE(diags[0].message.find("sampler 's' has no texture bound; it samples (0, 0, 0, 1)"), std::string::npos);

@@ -1,4 +1,4 @@
-#include "harness/scene_fields.h"
+#include "scene/fields.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,19 +6,11 @@
 #include <fstream>
 #include <sstream>
 
-namespace fragcheck::harness::scene_detail {
+namespace fragcheck::scene::detail {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-bool read_file(const std::string& path, std::string* out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  *out = s.str();
-  return true;
-}
 
 int line_of_key(const std::string& text, const std::vector<std::string>& path) {
   size_t at = std::string::npos, from = 0;
@@ -130,4 +122,4 @@ std::string resolve(const std::string& scene_path, const std::string& rel) {
   return (fs::path(scene_path).parent_path() / p).lexically_normal().string();
 }
 
-}  // namespace fragcheck::harness::scene_detail
+}  // namespace fragcheck::scene::detail

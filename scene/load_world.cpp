@@ -5,9 +5,9 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "harness/scene_fields.h"
+#include "scene/fields.h"
 
-namespace fragcheck::harness::scene_detail {
+namespace fragcheck::scene::detail {
 
 using nlohmann::json;
 
@@ -244,9 +244,9 @@ bool parse_world(SceneErrors& err, const json& j, Scene* scene) {
   return true;
 }
 
-}  // namespace fragcheck::harness::scene_detail
+}  // namespace fragcheck::scene::detail
 
-namespace fragcheck::harness {
+namespace fragcheck::scene {
 
 namespace {
 
@@ -346,4 +346,4 @@ bool derived_uniform(const Scene& scene, const std::string& name, std::vector<do
   return true;
 }
 
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::scene

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "harness/scene_fields.h"
+#include "scene/fields.h"
 
-namespace fragcheck::harness::scene_detail {
+namespace fragcheck::scene::detail {
 
 using nlohmann::json;
 
@@ -347,4 +347,4 @@ bool parse_sampler(SceneErrors& err, const std::string& scene_path, const std::s
   return SamplerParser(err, scene_path, name, s, b).parse();
 }
 
-}  // namespace fragcheck::harness::scene_detail
+}  // namespace fragcheck::scene::detail

@@ -3,11 +3,11 @@
 // shape so that the ray-casting oracle can intersect exactly what was tessellated.
 #include <cmath>
 
-#include "harness/scene_fields.h"
+#include "scene/fields.h"
 #include "mesh/generated_geometry.h"
 #include "mesh/obj_loader.h"
 
-namespace fragcheck::harness::scene_detail {
+namespace fragcheck::scene::detail {
 
 using nlohmann::json;
 
@@ -239,4 +239,4 @@ bool parse_geometry(SceneErrors& err, const json& g, Scene* scene) {
   return false;
 }
 
-}  // namespace fragcheck::harness::scene_detail
+}  // namespace fragcheck::scene::detail

@@ -1,5 +1,5 @@
 // Scene files: JSON (comments allowed) naming the shaders, geometry, uniforms, textures and
-// output size. `render_scene` draws one with the interpreter.
+// output size.
 #pragma once
 
 #include <array>
@@ -15,7 +15,7 @@
 #include "texture/texel_format.h"
 #include "base/diagnostic.h"
 
-namespace fragcheck::harness {
+namespace fragcheck::scene {
 
 /// Generated texels (docs/scene-format.md "pattern"): deterministic, no file.
 struct TexturePattern {
@@ -142,13 +142,5 @@ bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags);
 bool load_scene_json(const std::string& path, const std::string& text, const nlohmann::json& j, Scene* scene,
                      Diagnostics* diags);
 
-struct StageTimes {
-  double compile_ms = 0, textures_ms = 0, vertex_ms = 0, fragment_ms = 0;
-};
 
-/// Compile the scene's shaders, bind everything and draw into `fb` (sized by the scene).
-/// `kernels` set: the cpp engine (codegen/cpp_engine.h).
-bool render_scene(const Scene& scene, int threads, interp::Framebuffer* fb, StageTimes* times,
-                  Diagnostics* diags, const interp::KernelProvider* kernels = nullptr);
-
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::scene

@@ -10,8 +10,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "harness/engines.h"
-#include "harness/prepared_scene.h"
-#include "harness/scene.h"
+#include "scene/prepared_scene.h"
+#include "scene/scene.h"
 #include "reference/mesa/osmesa_renderer.h"
 
 namespace fragcheck {
@@ -84,8 +84,8 @@ std::string world_scene(const std::string& geometry, const std::string& uniforms
 
 struct Loaded {
   bool ok = false;
-  harness::Scene scene;
-  harness::PreparedScene prepared;
+  scene::Scene scene;
+  scene::PreparedScene prepared;
   Diagnostics diags;
 };
 
@@ -93,11 +93,11 @@ void load(const WorldDir& dir, const std::string& scene_text, Loaded* out) {
   dir.write("w.vert", kVS);
   dir.write("w.frag", kFS);
   std::string path = dir.write("scene.json", scene_text);
-  out->ok = harness::load_scene(path, &out->scene, &out->diags) &&
-            harness::prepare_scene(out->scene, &out->prepared, &out->diags);
+  out->ok = scene::load_scene(path, &out->scene, &out->diags) &&
+            scene::prepare_scene(out->scene, &out->prepared, &out->diags);
 }
 
-const harness::PreparedUniform* find(const harness::PreparedScene& p, const std::string& name) {
+const scene::PreparedUniform* find(const scene::PreparedScene& p, const std::string& name) {
   for (const auto& u : p.uniforms)
     if (u.name == name) return &u;
   return nullptr;
@@ -128,7 +128,7 @@ TEST(SceneWorld, CameraModelAndBindingsReachTheUniforms) {
   ASSERT_NE(light, nullptr);
   EXPECT_EQ(light->values, (std::vector<double>{2, 3, 4}));
   EXPECT_EQ(l.scene.camera.eye, glm::dvec3(0, 0, 4));
-  EXPECT_EQ(l.scene.shape.kind, harness::AnalyticShape::Kind::kSphere);
+  EXPECT_EQ(l.scene.shape.kind, scene::AnalyticShape::Kind::kSphere);
   // 16 slices x 8 stacks, the two pole rows' degenerate triangles left out.
   EXPECT_EQ(l.scene.indices.size() / 3, size_t(16 * 8 * 2 - 2 * 16));
 }
@@ -294,12 +294,12 @@ TEST(SceneWorld, PhongOracleOnInterpolatedInputsMatchesTheInterpreter) {
 
 TEST(SceneWorld, BundledPhongExamplesMatchTheOracleInFloat) {
   for (const char* name : {"phong", "textured-sphere"}) {
-    harness::Scene scene;
-    harness::PreparedScene prepared;
+    scene::Scene scene;
+    scene::PreparedScene prepared;
     Diagnostics diags;
     std::string path = std::string(FRAGCHECK_SOURCE_DIR) + "/examples/" + name + "/scene.json";
-    ASSERT_TRUE(harness::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
-    ASSERT_TRUE(harness::prepare_scene(scene, &prepared, &diags)) << format_diagnostics(diags);
+    ASSERT_TRUE(scene::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
+    ASSERT_TRUE(scene::prepare_scene(scene, &prepared, &diags)) << format_diagnostics(diags);
     interp::FragmentCapture cap;
     cap.inputs = harness::phong_capture_inputs(scene);
     harness::EngineRun interp = harness::run_interpreter(scene, prepared, 1, &cap);
@@ -321,12 +321,12 @@ TEST(SceneWorld, BundledExamplesAgreeWithSoftpipe) {
   o.timeout_seconds = 120;
   auto softpipe = reference::make_osmesa_renderer(o);
   for (const char* name : {"phong", "gouraud", "textured-sphere"}) {
-    harness::Scene scene;
-    harness::PreparedScene prepared;
+    scene::Scene scene;
+    scene::PreparedScene prepared;
     Diagnostics diags;
     std::string path = std::string(FRAGCHECK_SOURCE_DIR) + "/examples/" + name + "/scene.json";
-    ASSERT_TRUE(harness::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
-    ASSERT_TRUE(harness::prepare_scene(scene, &prepared, &diags)) << format_diagnostics(diags);
+    ASSERT_TRUE(scene::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
+    ASSERT_TRUE(scene::prepare_scene(scene, &prepared, &diags)) << format_diagnostics(diags);
     harness::EngineRun interp = harness::run_interpreter(scene, prepared, 1, nullptr);
     ASSERT_TRUE(interp.ok) << interp.error;
     harness::EngineRun mesa = harness::run_gl(*softpipe, scene, prepared);

@@ -1,11 +1,11 @@
-#include "harness/scene_textures.h"
+#include "scene/prepare_texture.h"
 
 #include <algorithm>
 
-#include "harness/image_io.h"
+#include "scene/image_io.h"
 #include "texture/mipmap.h"
 
-namespace fragcheck::harness {
+namespace fragcheck::scene {
 
 using texture::TexelFormat;
 using texture::TexelKind;
@@ -171,7 +171,7 @@ namespace {
 
 class TextureBuilder {
  public:
-  TextureBuilder(scene_detail::SceneErrors& err, const SamplerBinding& b, PreparedTexture* t)
+  TextureBuilder(detail::SceneErrors& err, const SamplerBinding& b, PreparedTexture* t)
       : err_(err), b_(b), t_(t) {}
 
   bool build() {
@@ -250,8 +250,8 @@ class TextureBuilder {
           return false;
         }
         texels += uint64_t(g.width) * uint64_t(g.height);
-        if (t_->levels.empty() && texels > scene_detail::kMaxTexels) {
-          error_at(key, lf.field, "level 0 has more than " + std::to_string(scene_detail::kMaxTexels) + " texels");
+        if (t_->levels.empty() && texels > detail::kMaxTexels) {
+          error_at(key, lf.field, "level 0 has more than " + std::to_string(detail::kMaxTexels) + " texels");
           return false;
         }
         level.data.insert(level.data.end(), g.data.begin(), g.data.end());
@@ -306,14 +306,14 @@ class TextureBuilder {
     return true;
   }
 
-  scene_detail::SceneErrors& err_;
+  detail::SceneErrors& err_;
   const SamplerBinding& b_;
   PreparedTexture* t_;
 };
 
 }  // namespace
 
-bool prepare_texture(scene_detail::SceneErrors& err, const SamplerBinding& b, const ir::Type& type,
+bool prepare_texture(detail::SceneErrors& err, const SamplerBinding& b, const ir::Type& type,
                      PreparedTexture* t) {
   std::string why, key;
   if (!texture_fits_sampler(b, type, &why, &key)) {
@@ -326,4 +326,4 @@ bool prepare_texture(scene_detail::SceneErrors& err, const SamplerBinding& b, co
   return TextureBuilder(err, b, t).build();
 }
 
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::scene

@@ -1,5 +1,5 @@
-// Field readers shared by the scene file's sections (scene.cpp, scene_world.cpp,
-// scene_geometry.cpp): every error names the scene file and the line of the offending key.
+// Field readers shared by the scene file's sections (load_scene.cpp, load_world.cpp,
+// load_geometry.cpp): every error names the scene file and the line of the offending key.
 #pragma once
 
 #include <cstdint>
@@ -9,12 +9,11 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "harness/scene.h"
+#include "scene/scene.h"
 #include "base/diagnostic.h"
+#include "base/text_file.h"
 
-namespace fragcheck::harness::scene_detail {
-
-bool read_file(const std::string& path, std::string* out);
+namespace fragcheck::scene::detail {
 
 /// Line of "key" in the scene text. A path of keys finds each one after the previous
 /// ("samplers", "s_tex0", "min_filter"), so a key that occurs in several objects is found in
@@ -45,19 +44,19 @@ bool mat4_value(const nlohmann::json& v, glm::dmat4* out);
 
 std::string resolve(const std::string& scene_path, const std::string& rel);
 
-}  // namespace fragcheck::harness::scene_detail
+}  // namespace fragcheck::scene::detail
 
-namespace fragcheck::harness::scene_detail {
+namespace fragcheck::scene::detail {
 
 /// Sections of the scene file, each in its own file: camera, model, lights, material, phong,
-/// tolerance (scene_world.cpp) and geometry (scene_geometry.cpp).
+/// tolerance (load_world.cpp) and geometry (load_geometry.cpp).
 bool parse_world(SceneErrors& err, const nlohmann::json& j, Scene* scene);
 bool parse_geometry(SceneErrors& err, const nlohmann::json& g, Scene* scene);
 /// Most texels a texture's level 0 may hold in all its slices, faces or layers (hostile scene
 /// files: 4096 x 4096 float RGBA is 256 MiB in the interpreter).
 constexpr uint64_t kMaxTexels = uint64_t(4096) * 4096;
-/// One entry of "samplers" (scene_samplers.cpp): target, format, texel source, sampler state.
+/// One entry of "samplers" (load_samplers.cpp): target, format, texel source, sampler state.
 bool parse_sampler(SceneErrors& err, const std::string& scene_path, const std::string& name,
                    const nlohmann::json& s, SamplerBinding* b);
 
-}  // namespace fragcheck::harness::scene_detail
+}  // namespace fragcheck::scene::detail

@@ -6,7 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "harness/scene.h"
+#include "harness/engines.h"
+#include "scene/scene.h"
 
 namespace fragcheck {
 namespace {
@@ -85,8 +86,8 @@ struct Outcome {
 
 Outcome run(const std::string& scene_path, bool render = true) {
   Outcome o;
-  harness::Scene scene;
-  EXPECT_NO_THROW(o.loaded = harness::load_scene(scene_path, &scene, &o.diags));
+  scene::Scene scene;
+  EXPECT_NO_THROW(o.loaded = scene::load_scene(scene_path, &scene, &o.diags));
   if (!o.loaded || !render) return o;
   harness::StageTimes t;
   EXPECT_NO_THROW(o.rendered = harness::render_scene(scene, 1, &o.fb, &t, &o.diags));

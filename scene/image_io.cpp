@@ -1,4 +1,4 @@
-#include "harness/image_io.h"
+#include "scene/image_io.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -8,7 +8,7 @@
 
 #include "texture/mipmap.h"
 
-namespace fragcheck::harness {
+namespace fragcheck::scene {
 
 namespace {
 
@@ -253,4 +253,4 @@ bool write_image(const std::string& path, const interp::Framebuffer& fb, std::st
   return ok;
 }
 
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::scene

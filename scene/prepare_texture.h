@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "harness/prepared_scene.h"
-#include "harness/scene.h"
-#include "harness/scene_fields.h"
+#include "scene/prepared_scene.h"
+#include "scene/scene.h"
+#include "scene/fields.h"
 #include "ir/types.h"
 
-namespace fragcheck::harness {
+namespace fragcheck::scene {
 
 /// The pattern's own levels (docs/scene-format.md "pattern"): level 0 only unless the pattern
 /// gives `levels`, each level at the chain's size for that level.
@@ -24,7 +24,7 @@ bool texture_fits_sampler(const SamplerBinding& b, const ir::Type& type, std::st
 
 /// Fill `t`'s target, format, levels and state from
 /// the scene binding; errors name the scene field.
-bool prepare_texture(scene_detail::SceneErrors& err, const SamplerBinding& b, const ir::Type& type,
+bool prepare_texture(detail::SceneErrors& err, const SamplerBinding& b, const ir::Type& type,
                      PreparedTexture* t);
 
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::scene

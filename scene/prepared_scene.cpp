@@ -1,16 +1,16 @@
-#include "harness/prepared_scene.h"
+#include "scene/prepared_scene.h"
 
 #include <functional>
 
 #include "base/stopwatch.h"
 #include "frontend/frontend.h"
-#include "harness/scene_fields.h"
-#include "harness/scene_textures.h"
+#include "scene/fields.h"
+#include "scene/prepare_texture.h"
 
-namespace fragcheck::harness {
+namespace fragcheck::scene {
 
 using nlohmann::json;
-using namespace scene_detail;
+using namespace detail;
 
 namespace {
 
@@ -94,11 +94,11 @@ std::vector<UniformLeaf> uniform_leaves(const PreparedUniform& u) {
 bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
   SceneErrors err{scene, diags};
   Stopwatch t0;
-  if (!read_file(scene.vertex_shader, &out->vertex_text)) {
+  if (!read_text_file(scene.vertex_shader, &out->vertex_text)) {
     err.error("vertex_shader", "cannot read vertex shader '" + scene.vertex_shader + "'");
     return false;
   }
-  if (!read_file(scene.fragment_shader, &out->fragment_text)) {
+  if (!read_text_file(scene.fragment_shader, &out->fragment_text)) {
     err.error("fragment_shader", "cannot read fragment shader '" + scene.fragment_shader + "'");
     return false;
   }
@@ -186,13 +186,5 @@ bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
   return true;
 }
 
-interp::RenderState render_state(const Scene& scene, const PreparedScene& prepared, int threads) {
-  interp::RenderState state;
-  state.api = prepared.api;
-  state.threads = threads;
-  state.depth_test = scene.depth_test;
-  state.cull = scene.cull;
-  return state;
-}
 
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::scene

@@ -9,7 +9,7 @@
 #include "texture/texture.h"
 #include "texture/texel_format.h"
 
-namespace fragcheck::harness {
+namespace fragcheck::scene {
 
 /// An 8-bit RGBA image, row 0 = bottom (t near 0), as every engine receives its texels.
 struct Image8 {
@@ -42,4 +42,4 @@ bool load_image_levels(const std::string& path, texture::TexelFormat format, boo
 /// Write draw buffer 0: .exr keeps float values, any other extension gets RGBA8.
 bool write_image(const std::string& path, const interp::Framebuffer& fb, std::string* error);
 
-}  // namespace fragcheck::harness
+}  // namespace fragcheck::scene
