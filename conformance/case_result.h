@@ -1,4 +1,5 @@
-// Outcome of one conformance case, shared by every runner and reporter.
+// The outcome of one conformance case, shared by every test format and reporter, and the
+// options every runner takes.
 #pragma once
 
 #include <string>
@@ -14,8 +15,8 @@ enum class Outcome { kPass, kFail, kSkip };
 const char* outcome_name(Outcome o);
 
 struct CaseResult {
-  std::string suite;   // "deqp" or "piglit" or "cases"
-  std::string file;    // the .test / .shader_test path
+  std::string suite;   // the format: "deqp", "piglit", "texture"
+  std::string file;    // the test file the case comes from
   std::string name;    // dEQP: group.sub.case_vertex; piglit: file path relative to tests/
   Outcome outcome = Outcome::kPass;
   std::string reason;  // why it failed or was skipped (first line is the summary)
@@ -24,12 +25,10 @@ struct CaseResult {
 
 struct RunOptions {
   int threads = 1;  // renderer threads per draw
-  const interp::KernelProvider* kernels = nullptr;  // set: the cpp engine (codegen/cpp_engine.h)
+  /// The evaluator the cases run on: nullptr the interpreter, else compiled kernels (the cpp
+  /// engine, engines/registry.h evaluator_kernels).
+  const interp::KernelProvider* kernels = nullptr;
+  double mesa_timeout_s = 60;  // formats that also render on Mesa: seconds before a render is killed
 };
-
-/// dEQP shader-library file: every case expanded (both -> _vertex and _fragment).
-std::vector<CaseResult> run_deqp_file(const std::string& path, const RunOptions& opts);
-/// piglit shader_runner file: one case.
-CaseResult run_piglit_file(const std::string& path, const RunOptions& opts);
 
 }  // namespace fragcheck::conformance

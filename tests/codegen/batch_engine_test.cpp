@@ -17,7 +17,9 @@
 #include "codegen/emit_batch.h"
 #include "codegen/host_compiler.h"
 #include "frontend/frontend.h"
-#include "harness/engines.h"
+#include "engines/evaluator_engine.h"
+#include "engines/gl_engine.h"
+#include "engines/phong_engine.h"
 #include "scene/scene.h"
 #include "interp/compiled_stage.h"
 #include "tests/support/render.h"
@@ -325,9 +327,9 @@ TEST(CppEngine, BundledScenesRenderTheSameWords) {
     Diagnostics diags;
     ASSERT_TRUE(scene::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
     interp::Framebuffer a, b;
-    harness::StageTimes t;
-    ASSERT_TRUE(harness::render_scene(scene, 1, &a, &t, &diags)) << format_diagnostics(diags);
-    ASSERT_TRUE(harness::render_scene(scene, 1, &b, &t, &diags, &provider())) << format_diagnostics(diags);
+    engines::StageTimes t;
+    ASSERT_TRUE(engines::render_scene(scene, 1, &a, &t, &diags)) << format_diagnostics(diags);
+    ASSERT_TRUE(engines::render_scene(scene, 1, &b, &t, &diags, &provider())) << format_diagnostics(diags);
     ASSERT_EQ(a.color.size(), b.color.size());
     for (size_t k = 0; k < a.color.size(); ++k)
       EXPECT_EQ(0, std::memcmp(a.color[k].data(), b.color[k].data(), a.color[k].size() * sizeof(float)));

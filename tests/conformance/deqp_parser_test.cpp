@@ -1,6 +1,6 @@
 // Tests of the dEQP shader-library parser and case expander on small inline .test texts, and
 // (when ../shared/conformance exists) on every real gles2/gles3 file.
-#include "conformance/deqp_parser.h"
+#include "conformance/deqp/parser.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <map>
 #include <string>
 
-#include "conformance/deqp_expand.h"
+#include "conformance/deqp/expand.h"
 
 namespace fragcheck::conformance::deqp {
 namespace {

@@ -1,5 +1,5 @@
 // Tests for the piglit .shader_test parser and [require] evaluation (no engine involved).
-#include "conformance/piglit_parser.h"
+#include "conformance/piglit/parser.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "conformance/piglit_require.h"
+#include "conformance/piglit/require.h"
 
 namespace fragcheck::conformance::piglit {
 namespace {

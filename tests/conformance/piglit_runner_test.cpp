@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "conformance/case_result.h"
+#include "conformance/piglit/runner.h"
 
 namespace fragcheck::conformance {
 namespace {

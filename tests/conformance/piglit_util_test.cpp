@@ -1,5 +1,5 @@
 // Tests for the piglit-util reproductions (texel images, matrices, C casts); engine-free.
-#include "conformance/piglit_util.h"
+#include "conformance/piglit/util.h"
 
 #include <gtest/gtest.h>
 

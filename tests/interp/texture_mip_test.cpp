@@ -10,7 +10,10 @@
 #include <fstream>
 #include <vector>
 
-#include "harness/engines.h"
+#include "compare/metrics.h"
+#include "engines/evaluator_engine.h"
+#include "engines/gl_engine.h"
+#include "engines/phong_engine.h"
 #include "scene/image_io.h"
 #include "scene/prepared_scene.h"
 #include "scene/scene.h"
@@ -404,7 +407,7 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv * 3.0); }
     ASSERT_TRUE(load(d, mip_scene(f, 16), &scene, &prepared, &log)) << log;
     ASSERT_EQ(prepared.textures.size(), 1u);
     EXPECT_EQ(prepared.textures[0].levels.size(), 1u) << f;
-    EXPECT_EQ(harness::gl_request(scene, prepared).textures[0].levels.size(), 1u) << f;
+    EXPECT_EQ(engines::gl_request(scene, prepared).textures[0].levels.size(), 1u) << f;
   }
   scene::Scene scene;
   scene::PreparedScene prepared;
@@ -415,7 +418,7 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv * 3.0); }
   EXPECT_EQ(t.levels.back().width, 1);
   std::vector<texture::MipImage8> expect = texture::generate_mipmaps(t.levels[0].data.data(), 32, 32);
   for (size_t i = 0; i < expect.size(); ++i) EXPECT_EQ(t.levels[i + 1].data, expect[i].rgba8) << i;
-  reference::GlRenderRequest r = harness::gl_request(scene, prepared);
+  reference::GlRenderRequest r = engines::gl_request(scene, prepared);
   ASSERT_EQ(r.textures[0].levels.size(), 6u);
   EXPECT_EQ(r.textures[0].levels[3].width, 4);
   EXPECT_EQ(r.textures[0].levels[3].data, t.levels[3].data);
@@ -474,14 +477,14 @@ void main() { gl_FragColor = texture2D(u_tex, v_uv * 1.5); }
   std::string log;
   ASSERT_TRUE(load(d, mip_scene("linear_mipmap_linear", 128), &scene, &prepared, &log)) << log;
   ASSERT_EQ(prepared.textures[0].levels.size(), 9u);  // 256 down to 1
-  harness::EngineRun interp = harness::run_interpreter(scene, prepared, 1, nullptr);
+  engines::EngineRun interp = engines::run_interpreter(scene, prepared, 1, nullptr);
   ASSERT_TRUE(interp.ok) << interp.error;
   reference::OsmesaOptions o;
   o.driver = reference::OsmesaOptions::Driver::kSoftpipe;
   o.worker_path = FRAGCHECK_MESA_WORKER;
   o.timeout_seconds = 120;
   auto softpipe = reference::make_osmesa_renderer(o);
-  harness::EngineRun mesa = harness::run_gl(*softpipe, scene, prepared);
+  engines::EngineRun mesa = engines::run_gl(*softpipe, scene, prepared);
   ASSERT_TRUE(mesa.ok) << mesa.error;
   compare::CompareReport c = compare::compare_images(interp.image, mesa.image, compare::Tolerance{});
   ASSERT_GT(c.compared, 16000u);

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "harness/engines.h"
+#include "engines/evaluator_engine.h"
+#include "engines/gl_engine.h"
+#include "engines/phong_engine.h"
 #include "scene/scene.h"
 
 namespace fragcheck {
@@ -89,8 +91,8 @@ Outcome run(const std::string& scene_path, bool render = true) {
   scene::Scene scene;
   EXPECT_NO_THROW(o.loaded = scene::load_scene(scene_path, &scene, &o.diags));
   if (!o.loaded || !render) return o;
-  harness::StageTimes t;
-  EXPECT_NO_THROW(o.rendered = harness::render_scene(scene, 1, &o.fb, &t, &o.diags));
+  engines::StageTimes t;
+  EXPECT_NO_THROW(o.rendered = engines::render_scene(scene, 1, &o.fb, &t, &o.diags));
   return o;
 }
 

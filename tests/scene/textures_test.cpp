@@ -12,7 +12,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "harness/engines.h"
+#include "engines/evaluator_engine.h"
+#include "engines/gl_engine.h"
+#include "engines/phong_engine.h"
 #include "scene/prepared_scene.h"
 #include "scene/scene.h"
 #include "scene/prepare_texture.h"
@@ -813,7 +815,7 @@ TEST(TextureGlRequest, MapsTargetFormatLevelsAndState) {
     Dir d;
     Prepared r = prepare(d, c.sampler, c.fs);
     ASSERT_TRUE(r.prepared) << c.sampler << r.log();
-    reference::GlRenderRequest req = harness::gl_request(r.scene, r.p);
+    reference::GlRenderRequest req = engines::gl_request(r.scene, r.p);
     ASSERT_EQ(req.textures.size(), 1u);
     const reference::GlTexture& g = req.textures[0];
     EXPECT_EQ(g.target, c.target) << c.sampler;
@@ -837,14 +839,14 @@ TEST(TextureGlRequest, Es2ScenesUseUnsizedFormatsAndStateIsPassed) {
   for (auto [fmt, internal] : {std::pair{"rgba8", 0x1908u}, {"rgb8", 0x1907u}, {"luminance", 0x1909u}}) {
     Prepared r = prepare(d, std::string(R"({"pattern": {"kind": "checker"}, "format": ")") + fmt + "\"}", fs2, kVS2);
     ASSERT_TRUE(r.prepared) << r.log();
-    EXPECT_EQ(harness::gl_request(r.scene, r.p).textures[0].internal_format, internal) << fmt;
+    EXPECT_EQ(engines::gl_request(r.scene, r.p).textures[0].internal_format, internal) << fmt;
   }
   Prepared r = prepare(d, R"({"pattern": {"kind": "checker"}, "min_filter": "linear_mipmap_nearest",
                               "wrap_t": "clamp_to_edge", "min_lod": 0.25, "max_lod": 2.5, "base_level": 1,
                               "max_level": 3})",
                        fs2, kVS2);
   ASSERT_TRUE(r.prepared) << r.log();
-  reference::GlRenderRequest req = harness::gl_request(r.scene, r.p);
+  reference::GlRenderRequest req = engines::gl_request(r.scene, r.p);
   const reference::GlTexture& g = req.textures[0];
   EXPECT_EQ(g.min_filter, 0x2701u);
   EXPECT_EQ(g.wrap_t, 0x812Fu);

@@ -9,7 +9,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "harness/engines.h"
+#include "compare/metrics.h"
+#include "engines/evaluator_engine.h"
+#include "engines/gl_engine.h"
+#include "engines/phong_engine.h"
 #include "scene/prepared_scene.h"
 #include "scene/scene.h"
 #include "reference/mesa/osmesa_renderer.h"
@@ -225,7 +228,7 @@ TEST(SceneWorld, ObjMeshRendersWithSmoothNormals) {
   load(dir, world_scene(R"({"type": "obj", "file": "quad.obj"})"), &l);
   ASSERT_TRUE(l.ok) << format_diagnostics(l.diags);
   EXPECT_EQ(l.scene.indices.size(), 6u);
-  harness::EngineRun r = harness::run_interpreter(l.scene, l.prepared, 1, nullptr);
+  engines::EngineRun r = engines::run_interpreter(l.scene, l.prepared, 1, nullptr);
   ASSERT_TRUE(r.ok) << r.error;
   size_t covered = 0;
   for (uint8_t c : r.image.covered) covered += c;
@@ -239,7 +242,7 @@ TEST(SceneWorld, CaptureRecordsTheInputsTheShaderReceived) {
   ASSERT_TRUE(l.ok) << format_diagnostics(l.diags);
   interp::FragmentCapture cap;
   cap.inputs = {"v_worldpos", "v_normal"};
-  harness::EngineRun r = harness::run_interpreter(l.scene, l.prepared, 1, &cap);
+  engines::EngineRun r = engines::run_interpreter(l.scene, l.prepared, 1, &cap);
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(cap.stride, 6u);
   EXPECT_EQ(cap.covered, r.image.covered);
@@ -260,9 +263,9 @@ TEST(SceneWorld, CaptureRecordsTheInputsTheShaderReceived) {
   interp::FragmentCapture bad;
   bad.inputs = {"v_texcoord"};
   interp::Framebuffer fb;
-  harness::InterpDraw d = harness::draw_with_interpreter(l.scene, l.prepared, 1, &bad, &fb);
-  EXPECT_FALSE(d.result.ok);
-  EXPECT_NE(format_diagnostics(d.result.diagnostics).find("'v_texcoord' is not read"), std::string::npos);
+  interp::DrawResult d = engines::draw_with_interpreter(l.scene, l.prepared, 1, &bad, &fb);
+  EXPECT_FALSE(d.ok);
+  EXPECT_NE(format_diagnostics(d.diagnostics).find("'v_texcoord' is not read"), std::string::npos);
 }
 
 TEST(SceneWorld, PhongOracleOnInterpolatedInputsMatchesTheInterpreter) {
@@ -271,10 +274,10 @@ TEST(SceneWorld, PhongOracleOnInterpolatedInputsMatchesTheInterpreter) {
   load(dir, world_scene(R"({"type": "sphere", "tessellation": 24})"), &l);
   ASSERT_TRUE(l.ok) << format_diagnostics(l.diags);
   interp::FragmentCapture cap;
-  cap.inputs = harness::phong_capture_inputs(l.scene);
-  harness::EngineRun interp = harness::run_interpreter(l.scene, l.prepared, 1, &cap);
+  cap.inputs = engines::phong_capture_inputs(l.scene);
+  engines::EngineRun interp = engines::run_interpreter(l.scene, l.prepared, 1, &cap);
   ASSERT_TRUE(interp.ok);
-  harness::EngineRun phong = harness::run_phong_interpolated(l.scene, l.prepared, cap);
+  engines::EngineRun phong = engines::run_phong_interpolated(l.scene, l.prepared, cap);
   ASSERT_TRUE(phong.ok) << phong.error;
   compare::Tolerance tol;
   tol.abs = 1e-5;
@@ -284,7 +287,7 @@ TEST(SceneWorld, PhongOracleOnInterpolatedInputsMatchesTheInterpreter) {
   EXPECT_LT(c.max_abs, 1e-5);
   EXPECT_EQ(c.over_tolerance, 0u);
   // The ray-cast mode sees the true sphere: close, but the tessellation shows at the rim.
-  harness::EngineRun ray = harness::run_phong_raycast(l.scene, l.prepared);
+  engines::EngineRun ray = engines::run_phong_raycast(l.scene, l.prepared);
   ASSERT_TRUE(ray.ok) << ray.error;
   compare::CompareReport cr = compare::compare_images(interp.image, ray.image, compare::Tolerance{});
   EXPECT_GT(cr.compared, 300u);
@@ -301,10 +304,10 @@ TEST(SceneWorld, BundledPhongExamplesMatchTheOracleInFloat) {
     ASSERT_TRUE(scene::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
     ASSERT_TRUE(scene::prepare_scene(scene, &prepared, &diags)) << format_diagnostics(diags);
     interp::FragmentCapture cap;
-    cap.inputs = harness::phong_capture_inputs(scene);
-    harness::EngineRun interp = harness::run_interpreter(scene, prepared, 1, &cap);
+    cap.inputs = engines::phong_capture_inputs(scene);
+    engines::EngineRun interp = engines::run_interpreter(scene, prepared, 1, &cap);
     ASSERT_TRUE(interp.ok) << interp.error;
-    harness::EngineRun phong = harness::run_phong_interpolated(scene, prepared, cap);
+    engines::EngineRun phong = engines::run_phong_interpolated(scene, prepared, cap);
     ASSERT_TRUE(phong.ok) << phong.error;
     compare::CompareReport c = compare::compare_images(interp.image, phong.image, compare::Tolerance{});
     EXPECT_LT(c.max_abs, 1e-5) << name;
@@ -327,9 +330,9 @@ TEST(SceneWorld, BundledExamplesAgreeWithSoftpipe) {
     std::string path = std::string(FRAGCHECK_SOURCE_DIR) + "/examples/" + name + "/scene.json";
     ASSERT_TRUE(scene::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
     ASSERT_TRUE(scene::prepare_scene(scene, &prepared, &diags)) << format_diagnostics(diags);
-    harness::EngineRun interp = harness::run_interpreter(scene, prepared, 1, nullptr);
+    engines::EngineRun interp = engines::run_interpreter(scene, prepared, 1, nullptr);
     ASSERT_TRUE(interp.ok) << interp.error;
-    harness::EngineRun mesa = harness::run_gl(*softpipe, scene, prepared);
+    engines::EngineRun mesa = engines::run_gl(*softpipe, scene, prepared);
     ASSERT_TRUE(mesa.ok) << mesa.error;
     compare::CompareReport c = compare::compare_images(interp.image, mesa.image, compare::Tolerance{});
     EXPECT_GT(c.compared, 20000u) << name;

@@ -1,0 +1,51 @@
+// `fragcheck ir SHADER [--stage vertex|fragment] [--no-opt]`: the shader's IR after passes, as
+// the text dump the IR tests compare (ir/print.h).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+
+#include "base/text_file.h"
+#include "cli/commands.h"
+#include "cli/output.h"
+#include "frontend/frontend.h"
+#include "ir/print.h"
+
+namespace fragcheck::cli {
+
+namespace {
+
+struct IrOptions {
+  std::string file, stage;
+  bool no_opt = false;
+};
+
+int run_ir(const IrOptions& o) {
+  std::string text;
+  if (!read_text_file(o.file, &text)) {
+    std::fprintf(stderr, "%s: error: cannot read file\n", o.file.c_str());
+    return 2;
+  }
+  ir::Stage stage = o.stage == "vertex" || (o.stage.empty() && o.file.ends_with(".vert")) ? ir::Stage::kVertex
+                                                                                          : ir::Stage::kFragment;
+  frontend::CompileOptions opts;
+  opts.optimize = !o.no_opt;
+  frontend::StageResult r = frontend::compile_stage({text, o.file}, stage, opts);
+  print_diagnostics(r.diagnostics);
+  if (!r.ok) return 1;
+  std::fputs(ir::print_module(r.module).c_str(), stdout);
+  return 0;
+}
+
+}  // namespace
+
+Command add_ir_command(CLI::App& app) {
+  auto o = std::make_shared<IrOptions>();
+  CLI::App* cmd = app.add_subcommand("ir", "print a shader's IR after passes");
+  cmd->add_option("file", o->file, "shader file (.vert = vertex, else fragment)")->required();
+  cmd->add_option("--stage", o->stage, "vertex or fragment")->check(CLI::IsMember({"vertex", "fragment"}));
+  cmd->add_flag("--no-opt", o->no_opt, "skip constant folding and DCE");
+  return {cmd, [o] { return run_ir(*o); }};
+}
+
+}  // namespace fragcheck::cli

@@ -1,0 +1,25 @@
+#include "conformance/piglit/format.h"
+
+#include "conformance/piglit/runner.h"
+
+namespace fragcheck::conformance::piglit {
+
+namespace {
+
+class PiglitFormat : public TestFormat {
+ public:
+  std::string_view name() const override { return "piglit"; }
+  std::string_view description() const override { return "piglit .shader_test files"; }
+  bool accepts(const std::string& path) const override { return path.ends_with(".shader_test"); }
+  std::vector<CaseResult> run(const std::vector<std::string>& files, const RunOptions& options) override {
+    std::vector<CaseResult> all;
+    for (const std::string& f : files) all.push_back(run_piglit_file(f, options));
+    return all;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<TestFormat> make_format() { return std::make_unique<PiglitFormat>(); }
+
+}  // namespace fragcheck::conformance::piglit
