@@ -35,7 +35,7 @@ endif()
 # Strict IEEE: results must stay within the spec's precision, so no fast-math anywhere.
 add_compile_options(-fno-fast-math -ffp-contract=off)
 
-include_directories(${CMAKE_SOURCE_DIR})
+include(cmake/fragcheck_layers.cmake)
 
 add_subdirectory(base)
 add_subdirectory(reference)

@@ -3,6 +3,7 @@
 # ir/semantics.h from this source tree, and the host compiler defaults to the one CMake found.
 file(GLOB FRAGCHECK_CODEGEN_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_library(fragcheck_codegen STATIC ${FRAGCHECK_CODEGEN_SOURCES})
+fragcheck_expose(fragcheck_codegen codegen/*.h codegen/runtime)
 target_link_libraries(fragcheck_codegen PUBLIC fragcheck_interp fragcheck_ir ${CMAKE_DL_LIBS} PRIVATE fragcheck_warnings)
 target_compile_definitions(fragcheck_codegen PRIVATE
   FRAGCHECK_HOST_CXX="${CMAKE_CXX_COMPILER}"

@@ -1,5 +1,6 @@
 file(GLOB FRAGCHECK_INTERP_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_library(fragcheck_interp STATIC ${FRAGCHECK_INTERP_SOURCES})
+fragcheck_expose(fragcheck_interp interp)
 target_link_libraries(fragcheck_interp PUBLIC fragcheck_ir fragcheck_texture Threads::Threads PRIVATE fragcheck_warnings)
 target_compile_options(fragcheck_interp PRIVATE -fno-strict-aliasing)
 target_compile_options(fragcheck_interp PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

@@ -1,11 +1,16 @@
 file(GLOB_RECURSE FRAGCHECK_TEST_SOURCES CONFIGURE_DEPENDS */*_test.cpp support/*.cpp)
 add_executable(fragcheck_tests ${FRAGCHECK_TEST_SOURCES})
-target_link_libraries(fragcheck_tests PRIVATE fragcheck_cli GTest::gtest_main GTest::gmock fragcheck_warnings)
+fragcheck_expose(fragcheck_tests tests/support tests/texture/*.h)
+target_link_libraries(fragcheck_tests PRIVATE fragcheck_cli fragcheck_mesh fragcheck_reference fragcheck_codegen
+  fragcheck_codegen_header fragcheck_frontend fragcheck_interp fragcheck_texture fragcheck_ir fragcheck_base
+  fragcheck_engines fragcheck_scene fragcheck_compare fragcheck_conformance_deqp fragcheck_conformance_piglit
+  fragcheck_conformance_texture_cases GTest::gtest_main GTest::gmock fragcheck_warnings)
 target_compile_definitions(fragcheck_tests PRIVATE
   FRAGCHECK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FRAGCHECK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 target_compile_definitions(fragcheck_tests PRIVATE FRAGCHECK_MESA_WORKER="$<TARGET_FILE:fragcheck-mesa-worker>")
 add_dependencies(fragcheck_tests fragcheck-mesa-worker)
+add_subdirectory(layering)
 include(codegen/generated_headers.cmake)  # headers emitted by `fragcheck emit-cpp` at build time
 # One ctest test per GoogleTest suite (register_suites.cmake.in says why); run a single test
 # with `build/tests/fragcheck_tests --gtest_filter=Suite.Name`.
