@@ -1,4 +1,4 @@
-file(GLOB FRAGCHECK_INTERP_SOURCES CONFIGURE_DEPENDS *.cpp)
+file(GLOB FRAGCHECK_INTERP_SOURCES CONFIGURE_DEPENDS *.cpp pipeline/*.cpp)
 add_library(fragcheck_interp STATIC ${FRAGCHECK_INTERP_SOURCES})
 target_link_libraries(fragcheck_interp PUBLIC fragcheck_ir fragcheck_texture Threads::Threads PRIVATE fragcheck_warnings)
 target_compile_options(fragcheck_interp PRIVATE -fno-strict-aliasing)
