@@ -20,6 +20,8 @@
 #include "interp/executor.h"
 #include "interp/kernel_clones.h"
 #include "interp/policy.h"
+#include "interp/pipeline/stage_setup.h"
+#include "interp/pipeline/vertex_stage.h"
 #include "interp/renderer.h"
 #include "interp/thread_pool.h"
 
@@ -27,131 +29,7 @@ namespace fragcheck::interp {
 
 namespace {
 
-struct StageIo {
-  // vertex outputs: gl_Position then every other output, flattened
-  uint32_t varying_floats = 0;
-  struct Map {
-    ir::Reg vs_first;
-    uint32_t count;
-    uint32_t offset;        // into the per-vertex varying array
-    std::string link_name;  // ir::varying_link_name of the output
-  };
-  std::vector<Map> vs_outputs;
-  ir::Reg position = ir::kNoReg;
-};
-
-struct Vertex {
-  float clip[4];
-  std::vector<float> varyings;
-};
-
-void bind_uniforms(Executor<Fp32Policy>& ex, const ir::Module& m, const UniformStore* store) {
-  if (!store) return;
-  for (const ir::InterfaceVar& u : m.uniforms) {
-    const std::vector<uint32_t>* v = store->values(u.name);
-    if (v && u.first != ir::kNoReg) ex.set_uniform_words(u.first, *v);
-  }
-}
-
-Diagnostic runtime_diag(const ir::Module& m, const RuntimeError& e) {
-  Diagnostic d;
-  d.file = m.files.empty() ? "" : m.files[std::min<size_t>(e.loc.file, m.files.size() - 1)];
-  d.line = int(e.loc.line);
-  d.column = int(e.loc.column);
-  d.message = e.what();
-  return d;
-}
-
-// ---- vertex stage -------------------------------------------------------------------------
-
-bool run_vertices(const Program& prog, const DrawCall& call, const RenderState& state,
-                  const std::vector<uint32_t>& vertex_ids, StageIo& io, std::vector<Vertex>& out,
-                  DrawResult& result, StageKernelFn kernel) {
-  const ir::Module& vs = prog.vertex();
-  Executor<Fp32Policy> ex(prog.compiled_vertex(), state.budget);
-  ex.set_kernel(kernel);
-  bind_uniforms(ex, vs, call.uniforms);
-  ex.set_textures(&call.textures, state.api);
-  for (const ir::InterfaceVar& o : vs.outputs) {
-    if (o.builtin == ir::Builtin::kPosition) {
-      io.position = o.first;
-      continue;
-    }
-    if (o.builtin != ir::Builtin::kNone) continue;
-    io.vs_outputs.push_back({o.first, o.type.slot_count(), io.varying_floats, ir::varying_link_name(o.name)});
-    io.varying_floats += o.type.slot_count();
-  }
-  // attribute sources
-  struct AttrSrc {
-    const ir::InterfaceVar* in;
-    const VertexAttrib* data;
-  };
-  std::vector<AttrSrc> attrs;
-  for (const ir::InterfaceVar& in : vs.inputs) {
-    const VertexAttrib* a = nullptr;
-    for (const VertexAttrib& va : call.attribs)
-      if (va.name == in.name) a = &va;
-    attrs.push_back({&in, a});
-  }
-  out.resize(vertex_ids.size());
-  for (size_t base = 0; base < vertex_ids.size(); base += kLanes) {
-    size_t n = std::min<size_t>(kLanes, vertex_ids.size() - base);
-    for (const AttrSrc& as : attrs) {
-      const ir::InterfaceVar& in = *as.in;
-      if (in.first == ir::kNoReg) continue;
-      uint32_t slots = in.type.slot_count();
-      for (uint32_t k = 0; k < slots; ++k) {
-        uint32_t* r = ex.reg(in.first + k);
-        ir::ScalarType st = in.type.slot_scalar(k);
-        for (size_t l = 0; l < kLanes; ++l) {
-          float v;
-          uint32_t id = l < n ? vertex_ids[base + l] : 0;
-          if (in.builtin == ir::Builtin::kVertexId) {
-            r[l] = id;
-            continue;
-          }
-          if (in.builtin == ir::Builtin::kInstanceId) {
-            r[l] = 0;
-            continue;
-          }
-          // Component k of the vertex's data; absent vector components default to (0, 0, 0, 1)
-          // as GL's current attribute value does. Matrices take all their columns in order.
-          int comps = as.data ? as.data->components : 0;
-          uint32_t comp = k;
-          if (as.data && int(comp) < comps && size_t(id) * comps + comp < as.data->data.size())
-            v = as.data->data[size_t(id) * comps + comp];
-          else
-            v = (comp == 3 && !in.type.is_matrix()) ? 1.0f : 0.0f;
-          if (st == ir::ScalarType::kFloat) r[l] = std::bit_cast<uint32_t>(v);
-          else if (st == ir::ScalarType::kInt) r[l] = uint32_t(int32_t(v));
-          else if (st == ir::ScalarType::kUint) r[l] = uint32_t(v);
-          else r[l] = v != 0.0f;
-        }
-      }
-    }
-    uint64_t active = n == kLanes ? ~0ull : ((1ull << n) - 1);
-    try {
-      ex.run(active);
-    } catch (const RuntimeError& e) {
-      result.ok = false;
-      result.diagnostics.push_back(runtime_diag(vs, e));
-      return false;
-    } catch (const std::exception& e) {
-      result.ok = false;
-      result.diagnostics.push_back(Diagnostic{Severity::kError, vs.files.empty() ? "" : vs.files[0], 0, 0,
-                                              std::string("internal error in the vertex stage: ") + e.what()});
-      return false;
-    }
-    for (size_t l = 0; l < n; ++l) {
-      Vertex& v = out[base + l];
-      for (int k = 0; k < 4; ++k) v.clip[k] = io.position != ir::kNoReg ? ex.freg(io.position + k)[l] : 0.0f;
-      v.varyings.resize(io.varying_floats);
-      for (const auto& m : io.vs_outputs)
-        for (uint32_t k = 0; k < m.count; ++k) v.varyings[m.offset + k] = std::bit_cast<float>(ex.reg(m.vs_first + k)[l]);
-    }
-  }
-  return true;
-}
+using pipeline::Vertex;
 
 // ---- clipping and setup --------------------------------------------------------------------
 
@@ -333,29 +211,16 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     std::string why;
     if (!state.kernels->kernels_for(prog, &kernels, &why)) {
       result.ok = false;
-      const ir::Module& fs = prog.fragment();
-      result.diagnostics.push_back(Diagnostic{Severity::kError, fs.files.empty() ? "" : fs.files[0], 0, 0, why});
+      result.diagnostics.push_back(pipeline::module_error(prog.fragment(), why));
       return result;
     }
   }
   Stopwatch t0;
-  // Vertex ids in draw order.
-  std::vector<uint32_t> ids;
+  std::vector<uint32_t> ids = pipeline::vertex_ids(call);
   uint32_t count = call.count;
-  for (uint32_t k = 0; k < count; ++k) {
-    uint32_t i = call.first + k;
-    ids.push_back(call.indices.empty() ? i : (i < call.indices.size() ? call.indices[i] : 0));
-  }
-  // Run each distinct vertex once.
-  std::vector<uint32_t> unique = ids;
-  std::sort(unique.begin(), unique.end());
-  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
-  StageIo io;
-  std::vector<Vertex> shaded;
-  if (!run_vertices(prog, call, state, unique, io, shaded, result, kernels.vertex)) return result;
-  auto vertex_of = [&](uint32_t id) -> const Vertex& {
-    return shaded[size_t(std::lower_bound(unique.begin(), unique.end(), id) - unique.begin())];
-  };
+  pipeline::ShadedVertices shaded;
+  if (!pipeline::run_vertex_stage(prog, call, state, kernels.vertex, ids, &shaded, &result)) return result;
+  auto vertex_of = [&](uint32_t id) -> const Vertex& { return shaded.of(id); };
   result.stats.vertex_ms = t0.ms();
   Stopwatch t1;
 
@@ -470,9 +335,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     else if (in.builtin == ir::Builtin::kFrontFacing) front_facing = in.first;
     else if (in.builtin == ir::Builtin::kPointCoord) point_coord = in.first;
     if (in.builtin != ir::Builtin::kNone) continue;
-    int off = -1;
-    for (const auto& m : io.vs_outputs)
-      if (m.link_name == in.name) off = int(m.offset);
+    int off = shaded.layout.offset_of(in.name);
     for (uint32_t k = 0; k < in.type.slot_count(); ++k) {
       if (off < 0) {
         unwritten.push_back(in.first + k);
@@ -616,9 +479,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   auto worker = [&](int band, int tid) {
     if (!executors[size_t(tid)]) {
       auto e = std::make_unique<Executor<Fp32Policy>>(prog.compiled_fragment(), state.budget);
-      e->set_kernel(kernels.fragment);
-      bind_uniforms(*e, fs, call.uniforms);
-      e->set_textures(&call.textures, state.api);
+      pipeline::bind_stage(*e, fs, call, state, kernels.fragment);
       for (ir::Reg r : unwritten) std::fill_n(e->reg(r), kLanes, 0u);
       if (point_coord != ir::kNoReg) std::fill_n(e->reg(point_coord), 2 * kLanes, 0u);
       executors[size_t(tid)] = std::move(e);
@@ -657,16 +518,13 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
         live = ex.run(quads) & cover;
       } catch (const RuntimeError& e) {
         std::lock_guard<std::mutex> lock(err_mutex);
-        errors.push_back({batch.first_key, runtime_diag(fs, e)});
+        errors.push_back({batch.first_key, pipeline::runtime_diagnostic(fs, e)});
         failed = true;
         return;
       } catch (const std::exception& e) {
         // An internal check failed on a pool thread: report it instead of terminating.
         std::lock_guard<std::mutex> lock(err_mutex);
-        Diagnostic d;
-        d.file = fs.files.empty() ? "" : fs.files[0];
-        d.message = std::string("internal error while shading: ") + e.what();
-        errors.push_back({batch.first_key, d});
+        errors.push_back({batch.first_key, pipeline::module_error(fs, std::string("internal error while shading: ") + e.what())});
         failed = true;
         return;
       }
