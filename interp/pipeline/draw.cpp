@@ -21,6 +21,10 @@
 #include "interp/kernel_clones.h"
 #include "interp/policy.h"
 #include "interp/pipeline/stage_setup.h"
+#include "interp/pipeline/primitive_assembly.h"
+#include "interp/pipeline/tile_coverage.h"
+#include "interp/pipeline/tile_lanes.h"
+#include "interp/pipeline/triangle_setup.h"
 #include "interp/pipeline/vertex_stage.h"
 #include "interp/renderer.h"
 #include "interp/thread_pool.h"
@@ -29,153 +33,10 @@ namespace fragcheck::interp {
 
 namespace {
 
-using pipeline::Vertex;
-
-// ---- clipping and setup --------------------------------------------------------------------
-
-struct Tri {
-  // window-space vertices
-  int64_t x[3], y[3];  // 24.8 fixed point
-  float z[3], inv_w[3];
-  const float* var[3];
-  const float* flat;   // provoking vertex varyings
-  bool front;
-  int minx, miny, maxx, maxy;  // pixel bounds (inclusive)
-  double inv_area;
-  int64_t area2;
-};
-
-Vertex lerp_vertex(const Vertex& a, const Vertex& b, float t) {
-  Vertex v;
-  for (int k = 0; k < 4; ++k) v.clip[k] = a.clip[k] + (b.clip[k] - a.clip[k]) * t;
-  v.varyings.resize(a.varyings.size());
-  for (size_t k = 0; k < a.varyings.size(); ++k) v.varyings[k] = a.varyings[k] + (b.varyings[k] - a.varyings[k]) * t;
-  return v;
-}
-
-// Clip a polygon against one plane dist(v) >= 0.
-template <class D>
-std::vector<Vertex> clip_plane(const std::vector<Vertex>& poly, D dist) {
-  std::vector<Vertex> out;
-  for (size_t i = 0; i < poly.size(); ++i) {
-    const Vertex& a = poly[i];
-    const Vertex& b = poly[(i + 1) % poly.size()];
-    float da = dist(a), db = dist(b);
-    if (da >= 0) out.push_back(a);
-    // interpolate from the inside vertex: exact when the outside one is huge
-    if ((da >= 0) != (db >= 0))
-      out.push_back(da >= 0 ? lerp_vertex(a, b, da / (da - db)) : lerp_vertex(b, a, db / (db - da)));
-  }
-  return out;
-}
-
-/// Per-triangle edge-function steps from a tile's first pixel centre to each lane, in
-/// lane order. They are exact integers held in double.
-struct EdgeSteps {
-  int64_t edx[3], edy[3];
-  bool top_left[3];
-  int corner_lane[4];  // lanes of the tile's corner pixels (0,0), (7,0), (0,7), (7,7)
-  alignas(64) double step[3][kLanes];
-};
-
-void edge_steps(const Tri& tri, const int* lane_x, const int* lane_y, EdgeSteps* es) {
-  // Edge e is opposite vertex e: E_e(p) = dx (p.y - y0) - dy (p.x - x0), inside when > 0,
-  // or when 0 on a top or left edge.
-  for (int e = 0; e < 3; ++e) {
-    int i0 = (e + 1) % 3, i1 = (e + 2) % 3;
-    es->edx[e] = tri.x[i1] - tri.x[i0];
-    es->edy[e] = tri.y[i1] - tri.y[i0];
-    // Left edges, and horizontal edges with the triangle above them: D3D's top-left rule read
-    // in GL window coordinates with row 0 first, which is what llvmpipe does (bottom_edge_rule).
-    es->top_left[e] = es->edy[e] < 0 || (es->edy[e] == 0 && es->edx[e] > 0);
-    for (int l = 0; l < kLanes; ++l)
-      es->step[e][l] = double(es->edx[e] * 256 * lane_y[l] - es->edy[e] * 256 * lane_x[l]);
-  }
-  for (int l = 0; l < kLanes; ++l) {
-    if (lane_y[l] == 0 && lane_x[l] == 0) es->corner_lane[0] = l;
-    if (lane_y[l] == 0 && lane_x[l] == 7) es->corner_lane[1] = l;
-    if (lane_y[l] == 7 && lane_x[l] == 0) es->corner_lane[2] = l;
-    if (lane_y[l] == 7 && lane_x[l] == 7) es->corner_lane[3] = l;
-  }
-}
-
-/// Coverage of one 8x8 tile by `tri` (GL top-left rule at pixel centres, depth clipping) and
-/// the screen-space barycentrics and window z of all 64 lanes (left unset when no lane is
-/// covered). Edge functions are exact
-/// integers in 24.8 fixed point, summed in double, which holds them exactly, so the loop
-/// vectorizes without changing a bit.
-FRAGCHECK_KERNEL_CLONES uint64_t cover_tile(const Tri& tri, const EdgeSteps& es, int tx, int ty,
-                                            const int* lane_x, const int* lane_y,
-                                            float (*b)[kLanes], float* fz) {
-  double base[3];
-  int64_t ox = int64_t(tx) * 8 * 256 + 128, oy = int64_t(ty) * 8 * 256 + 128;
-  for (int e = 0; e < 3; ++e) {
-    int i0 = (e + 1) % 3;
-    base[e] = double(es.edx[e] * (oy - tri.y[i0]) - es.edy[e] * (ox - tri.x[i0]));
-  }
-  int x0 = tx * 8, y0 = ty * 8;
-  // Each edge function at the tile's four corner pixels; it is linear over the tile, so these
-  // bound it everywhere in the tile. All four strictly outside one edge: no pixel is inside it
-  // (most tiles of a triangle's bounding box that are not covered leave here, before any
-  // per-lane work); all strictly inside every edge: see `full` below.
-  bool inside_corners = true;
-  for (int e = 0; e < 3; ++e) {
-    bool outside = true;
-    for (int c = 0; c < 4; ++c) {
-      double v = base[e] + es.step[e][es.corner_lane[c]];
-      outside = outside && v < 0.0;
-      inside_corners = inside_corners && v > 0.0;
-    }
-    if (outside) return 0;
-  }
-  // Barycentrics and window z of every lane: plain double/float loops that vectorize.
-  for (int e = 0; e < 3; ++e)
-    for (int l = 0; l < kLanes; ++l) b[e][l] = float((base[e] + es.step[e][l]) * tri.inv_area);
-  for (int l = 0; l < kLanes; ++l) fz[l] = b[0][l] * tri.z[0] + b[1][l] * tri.z[1] + b[2][l] * tri.z[2];
-  // A tile strictly inside all three edges at its four corner pixels is inside them everywhere
-  // (edge functions are linear). With the pixel bounds and every lane's depth in range too, the
-  // per-lane test below would accept all 64 lanes, so it is skipped.
-  bool full = inside_corners && x0 >= tri.minx && x0 + 7 <= tri.maxx && y0 >= tri.miny && y0 + 7 <= tri.maxy;
-  if (full) {
-    int depth_ok = 1;
-    for (int l = 0; l < kLanes; ++l) depth_ok &= (fz[l] >= 0.0f) & (fz[l] <= 1.0f);
-    if (depth_ok) return ~0ull;
-  }
-  int tl0 = es.top_left[0], tl1 = es.top_left[1], tl2 = es.top_left[2];
-  uint8_t inside[kLanes];
-  for (int l = 0; l < kLanes; ++l) {
-    int px = x0 + lane_x[l], py = y0 + lane_y[l];
-    double e0 = base[0] + es.step[0][l], e1 = base[1] + es.step[1][l], e2 = base[2] + es.step[2][l];
-    int in = (px >= tri.minx) & (px <= tri.maxx) & (py >= tri.miny) & (py <= tri.maxy);
-    in &= (e0 > 0.0) | ((e0 == 0.0) & tl0);
-    in &= (e1 > 0.0) | ((e1 == 0.0) & tl1);
-    in &= (e2 > 0.0) | ((e2 == 0.0) & tl2);
-    in &= (fz[l] >= 0.0f) & (fz[l] <= 1.0f);  // depth clipping
-    inside[l] = uint8_t(in);
-  }
-  uint64_t cover = 0;
-  for (int l = 0; l < kLanes; ++l) cover |= uint64_t(inside[l]) << l;
-  return cover;
-}
-
 /// Interpolates one varying for all lanes: perspective-correct or linear weights.
 FRAGCHECK_KERNEL_CLONES void interpolate(const float (*w)[kLanes], float a0, float a1, float a2,
                                          float* out) {
   for (int l = 0; l < kLanes; ++l) out[l] = w[0][l] * a0 + w[1][l] * a1 + w[2][l] * a2;
-}
-
-/// Perspective-correct weights of every lane (helpers included) and 1/w for gl_FragCoord.w.
-FRAGCHECK_KERNEL_CLONES void perspective_weights(const Tri& tri, const float (*b)[kLanes],
-                                                 float (*pw)[kLanes], float* fw) {
-  for (int l = 0; l < kLanes; ++l) {
-    float s0 = b[0][l] * tri.inv_w[0], s1 = b[1][l] * tri.inv_w[1], s2 = b[2][l] * tri.inv_w[2];
-    float sum = s0 + s1 + s2;
-    float inv = 1.0f / sum;
-    pw[0][l] = s0 * inv;
-    pw[1][l] = s1 * inv;
-    pw[2][l] = s2 * inv;
-    fw[l] = sum;
-  }
 }
 
 /// Writes one fully covered, fully live 8x8 tile of float outputs row by row: `src[k]` holds
@@ -217,105 +78,15 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   }
   Stopwatch t0;
   std::vector<uint32_t> ids = pipeline::vertex_ids(call);
-  uint32_t count = call.count;
   pipeline::ShadedVertices shaded;
   if (!pipeline::run_vertex_stage(prog, call, state, kernels.vertex, ids, &shaded, &result)) return result;
-  auto vertex_of = [&](uint32_t id) -> const Vertex& { return shaded.of(id); };
   result.stats.vertex_ms = t0.ms();
   Stopwatch t1;
 
-  // Primitive assembly: (a, b, c) with c as GL's provoking (last) vertex.
-  std::vector<std::array<uint32_t, 3>> tris;
-  if (call.topology == Topology::kTriangles) {
-    for (uint32_t k = 0; k + 2 < count; k += 3) tris.push_back({ids[k], ids[k + 1], ids[k + 2]});
-  } else if (call.topology == Topology::kTriangleStrip) {
-    for (uint32_t k = 0; k + 2 < count; ++k)
-      tris.push_back(k % 2 == 0 ? std::array<uint32_t, 3>{ids[k], ids[k + 1], ids[k + 2]}
-                                : std::array<uint32_t, 3>{ids[k + 1], ids[k], ids[k + 2]});
-  } else {
-    for (uint32_t k = 1; k + 1 < count; ++k) tris.push_back({ids[0], ids[k], ids[k + 1]});
-  }
-
-  int vx = state.viewport_x, vy = state.viewport_y;
-  int vw = state.viewport_w < 0 ? fb.width : state.viewport_w;
-  int vh = state.viewport_h < 0 ? fb.height : state.viewport_h;
-  // Guard band: clip x and y at 2^16 pixels around the viewport centre, so window coordinates
-  // stay where 24.8 edge functions are exact in double and the clamp below never bends an edge
-  // (clamping a far vertex would distort coverage and varyings).
-  const float guard_x = float(65536.0 * 2.0 / std::max(vw, 1)), guard_y = float(65536.0 * 2.0 / std::max(vh, 1));
-  // Vertices made by clipping; a deque keeps their addresses stable as it grows. Triangles
-  // that need no clipping (nearly all) point at the shaded vertices directly.
-  std::deque<Vertex> clipped_store;
-  std::vector<Tri> setup;
-  std::vector<const Vertex*> poly_vertices;
-  for (const auto& t : tris) {
-    const Vertex* corners[3] = {&vertex_of(t[0]), &vertex_of(t[1]), &vertex_of(t[2])};
-    const float* flat_src = corners[2]->varyings.data();
-    bool need_clip = false;
-    for (const Vertex* v : corners)
-      need_clip = need_clip || v->clip[2] < -v->clip[3] || v->clip[3] <= 0 ||
-                  std::fabs(v->clip[0]) > guard_x * v->clip[3] || std::fabs(v->clip[1]) > guard_y * v->clip[3];
-    poly_vertices.assign(corners, corners + 3);
-    if (need_clip) {
-      std::vector<Vertex> poly{*corners[0], *corners[1], *corners[2]};
-      poly = clip_plane(poly, [](const Vertex& v) { return v.clip[2] + v.clip[3]; });
-      poly = clip_plane(poly, [](const Vertex& v) { return v.clip[3] - 1e-6f; });
-      poly = clip_plane(poly, [guard_x](const Vertex& v) { return guard_x * v.clip[3] - v.clip[0]; });
-      poly = clip_plane(poly, [guard_x](const Vertex& v) { return guard_x * v.clip[3] + v.clip[0]; });
-      poly = clip_plane(poly, [guard_y](const Vertex& v) { return guard_y * v.clip[3] - v.clip[1]; });
-      poly = clip_plane(poly, [guard_y](const Vertex& v) { return guard_y * v.clip[3] + v.clip[1]; });
-      poly_vertices.clear();
-      for (Vertex& v : poly) {
-        clipped_store.push_back(std::move(v));
-        poly_vertices.push_back(&clipped_store.back());
-      }
-    }
-    if (poly_vertices.size() < 3) continue;
-    for (size_t k = 1; k + 1 < poly_vertices.size(); ++k) {
-      const Vertex* vs[3] = {poly_vertices[0], poly_vertices[k], poly_vertices[k + 1]};
-      Tri tri;
-      bool finite = true;
-      for (int i = 0; i < 3; ++i) {
-        float w = vs[i]->clip[3];
-        float xn = vs[i]->clip[0] / w, yn = vs[i]->clip[1] / w, zn = vs[i]->clip[2] / w;
-        double xw = (double(xn) + 1.0) * 0.5 * vw + vx;
-        double yw = (double(yn) + 1.0) * 0.5 * vh + vy;
-        finite = finite && std::isfinite(xw) && std::isfinite(yw);  // NaN/inf positions draw nothing
-        double lim = 1 << 22;  // keep fixed point in range (guard band)
-        tri.x[i] = int64_t(std::llround(std::clamp(xw, -lim, lim) * 256.0));
-        tri.y[i] = int64_t(std::llround(std::clamp(yw, -lim, lim) * 256.0));
-        tri.z[i] = zn * 0.5f + 0.5f;
-        tri.inv_w[i] = 1.0f / w;
-        tri.var[i] = vs[i]->varyings.data();
-      }
-      tri.flat = flat_src;
-      if (!finite) continue;
-      int64_t area2 = (tri.x[1] - tri.x[0]) * (tri.y[2] - tri.y[0]) - (tri.x[2] - tri.x[0]) * (tri.y[1] - tri.y[0]);
-      if (area2 == 0) continue;
-      bool ccw = area2 > 0;
-      tri.front = ccw == state.front_ccw;
-      if (state.cull == RenderState::Cull::kBack && !tri.front) continue;
-      if (state.cull == RenderState::Cull::kFront && tri.front) continue;
-      if (!ccw) {  // make counter-clockwise so inside means all edge functions >= 0
-        std::swap(tri.x[1], tri.x[2]);
-        std::swap(tri.y[1], tri.y[2]);
-        std::swap(tri.z[1], tri.z[2]);
-        std::swap(tri.inv_w[1], tri.inv_w[2]);
-        std::swap(tri.var[1], tri.var[2]);
-        area2 = -area2;
-      }
-      tri.area2 = area2;
-      tri.inv_area = 1.0 / double(area2);
-      int64_t mnx = std::min({tri.x[0], tri.x[1], tri.x[2]}), mxx = std::max({tri.x[0], tri.x[1], tri.x[2]});
-      int64_t mny = std::min({tri.y[0], tri.y[1], tri.y[2]}), mxy = std::max({tri.y[0], tri.y[1], tri.y[2]});
-      tri.minx = int(std::max<int64_t>({int64_t(vx), 0, (mnx >> 8) - 1}));
-      tri.miny = int(std::max<int64_t>({int64_t(vy), 0, (mny >> 8) - 1}));
-      tri.maxx = int(std::min<int64_t>({int64_t(vx + vw - 1), int64_t(fb.width - 1), (mxx >> 8) + 1}));
-      tri.maxy = int(std::min<int64_t>({int64_t(vy + vh - 1), int64_t(fb.height - 1), (mxy >> 8) + 1}));
-      if (tri.minx > tri.maxx || tri.miny > tri.maxy) continue;
-      setup.push_back(tri);
-    }
-  }
+  pipeline::TriangleList triangle_list;
+  pipeline::setup_triangles(pipeline::assemble_triangles(call.topology, ids), shaded, pipeline::viewport_of(state, fb),
+                            state, &triangle_list);
+  const std::vector<pipeline::Triangle>& setup = triangle_list.triangles;
   result.stats.triangles = setup.size();
 
   // Fragment stage interface, resolved once: where each input register's value comes from
@@ -422,15 +193,9 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   std::mutex err_mutex;
   std::vector<std::pair<uint64_t, Diagnostic>> errors;
   std::vector<RenderStats> per_thread(static_cast<size_t>(threads));
-  // Pixel offset of each lane inside its 8x8 tile.
-  int lane_x[kLanes], lane_y[kLanes];
-  for (int l = 0; l < kLanes; ++l) {
-    int q = l >> 2, sub = l & 3;
-    lane_x[l] = (q % 4) * 2 + (sub & 1);
-    lane_y[l] = (q / 4) * 2 + (sub >> 1);
-  }
-  uint8_t lane_of_pixel[kLanes];
-  for (int l = 0; l < kLanes; ++l) lane_of_pixel[lane_y[l] * 8 + lane_x[l]] = uint8_t(l);
+  const int* lane_x = pipeline::kTileLanes.x;
+  const int* lane_y = pipeline::kTileLanes.y;
+  const uint8_t* lane_of_pixel = pipeline::kTileLanes.lane_of_pixel;
   // Whole tiles are written row by row when nothing between the shader and the framebuffer
   // looks at single fragments: no depth test, no gl_FragDepth, no capture, float outputs only.
   bool float_outputs = true;
@@ -490,8 +255,8 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     std::vector<float> tile_in(input_slots.size() * kLanes);
     std::vector<Batch> rows(size_t(std::max(0, ty1 - ty0)));
     for (Batch& r : rows) r.in.assign(input_slots.size() * kLanes, 0u);
-    auto steps_store = std::make_unique<EdgeSteps>();
-    EdgeSteps& steps = *steps_store;
+    auto steps_store = std::make_unique<pipeline::EdgeSteps>();
+    pipeline::EdgeSteps& steps = *steps_store;
     bool failed = false;
     std::vector<const uint32_t*> out_src(outputs.size() * 4);
 
@@ -581,14 +346,14 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     };
 
     for (size_t ti = 0; ti < setup.size() && !failed; ++ti) {
-      const Tri& tri = setup[ti];
-      edge_steps(tri, lane_x, lane_y, &steps);
+      const pipeline::Triangle& tri = setup[ti];
+      pipeline::edge_steps(tri, lane_x, lane_y, &steps);
       int tminy = std::max(ty0, tri.miny / 8), tmaxy = std::min(ty1 - 1, tri.maxy / 8);
       for (int ty = tminy; ty <= tmaxy && !failed; ++ty)
         for (int tx = tri.minx / 8; tx <= tri.maxx / 8 && !failed; ++tx) {
-          uint64_t cover = cover_tile(tri, steps, tx, ty, lane_x, lane_y, b, fz);
+          uint64_t cover = pipeline::cover_tile(tri, steps, tx, ty, lane_x, lane_y, b, fz);
           if (!cover) continue;
-          perspective_weights(tri, b, pw, fw);
+          pipeline::perspective_weights(tri, b, pw, fw);
           Batch& batch = rows[size_t(ty - ty0)];
           // A fully covered tile is a batch by itself, lane for lane what packing would build:
           // its inputs go straight into the registers (the capture reads them from the batch,
