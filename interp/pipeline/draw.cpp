@@ -21,6 +21,7 @@
 #include "interp/kernel_clones.h"
 #include "interp/policy.h"
 #include "interp/pipeline/stage_setup.h"
+#include "interp/pipeline/fragment_interface.h"
 #include "interp/pipeline/primitive_assembly.h"
 #include "interp/pipeline/tile_coverage.h"
 #include "interp/pipeline/tile_lanes.h"
@@ -89,98 +90,9 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   const std::vector<pipeline::Triangle>& setup = triangle_list.triangles;
   result.stats.triangles = setup.size();
 
-  // Fragment stage interface, resolved once: where each input register's value comes from
-  // and where each output register goes.
   const ir::Module& fs = prog.fragment();
-  struct VaryingSlot {
-    ir::Reg reg;
-    uint32_t offset;  // into the vertex varyings
-    enum Mode : uint8_t { kPerspective, kLinear, kFlat } mode;
-  };
-  std::vector<VaryingSlot> varyings;
-  ir::Reg frag_coord = ir::kNoReg, front_facing = ir::kNoReg, point_coord = ir::kNoReg;
-  std::vector<ir::Reg> unwritten;  // inputs the vertex shader does not provide: zero
-  for (const ir::InterfaceVar& in : fs.inputs) {
-    if (in.first == ir::kNoReg || !in.used) continue;
-    if (in.builtin == ir::Builtin::kFragCoord) frag_coord = in.first;
-    else if (in.builtin == ir::Builtin::kFrontFacing) front_facing = in.first;
-    else if (in.builtin == ir::Builtin::kPointCoord) point_coord = in.first;
-    if (in.builtin != ir::Builtin::kNone) continue;
-    int off = shaded.layout.offset_of(in.name);
-    for (uint32_t k = 0; k < in.type.slot_count(); ++k) {
-      if (off < 0) {
-        unwritten.push_back(in.first + k);
-        continue;
-      }
-      // Integer varyings are flat by rule (GLSL ES 3.00 §4.3.4); they travel as their bits.
-      bool is_float = in.type.slot_scalar(k) == ir::ScalarType::kFloat;
-      VaryingSlot::Mode mode = !is_float || in.interpolation == ir::Interpolation::kFlat ? VaryingSlot::kFlat
-                               : in.interpolation == ir::Interpolation::kNoPerspective ? VaryingSlot::kLinear
-                                                                                       : VaryingSlot::kPerspective;
-      varyings.push_back({in.first + k, uint32_t(off) + k, mode});
-    }
-  }
-  int buffers = int(fb.color.size());
-  struct OutputSlot {
-    int buffer;
-    ir::Reg reg[4];
-    ir::ScalarType type[4];
-    uint32_t count;
-  };
-  std::vector<OutputSlot> outputs;
-  ir::Reg frag_depth = ir::kNoReg;
-  for (const ir::InterfaceVar& o : fs.outputs) {
-    if (o.first == ir::kNoReg || !o.used) continue;  // never written: the buffer keeps its value
-    if (o.builtin == ir::Builtin::kFragDepth) {
-      frag_depth = o.first;
-      continue;
-    }
-    int first_buffer = 0, n_buffers = 1;
-    uint32_t per = o.type.is_array() ? o.type.element->slot_count() : o.type.slot_count();
-    if (o.builtin == ir::Builtin::kFragColor) n_buffers = buffers;  // ES 1.00 broadcast
-    else if (o.builtin == ir::Builtin::kFragData) n_buffers = int(o.type.array_size);
-    else {
-      first_buffer = std::max(0, o.location);
-      n_buffers = o.type.is_array() ? int(o.type.array_size) : 1;
-    }
-    for (int bi = 0; bi < n_buffers && first_buffer + bi < buffers; ++bi) {
-      uint32_t base = o.builtin == ir::Builtin::kFragColor ? 0 : uint32_t(bi) * per;
-      OutputSlot slot{first_buffer + bi, {}, {}, std::min<uint32_t>(per, 4)};
-      for (uint32_t k = 0; k < slot.count; ++k) {
-        slot.reg[k] = o.first + base + k;
-        slot.type[k] = o.type.slot_scalar(base + k);
-      }
-      outputs.push_back(slot);
-    }
-  }
-
-  // Captured inputs: (register, value index in the pixel record) pairs.
-  std::vector<std::pair<ir::Reg, uint32_t>> captured;
-  if (FragmentCapture* cap = call.capture) {
-    cap->width = fb.width;
-    cap->height = fb.height;
-    cap->offsets.clear();
-    uint32_t stride = 0;
-    for (const std::string& name : cap->inputs) {
-      const ir::InterfaceVar* found = nullptr;
-      for (const ir::InterfaceVar& in : fs.inputs)
-        if (in.name == name && in.first != ir::kNoReg && in.used) found = &in;
-      if (!found) {
-        result.ok = false;
-        Diagnostic d;
-        d.file = fs.files.empty() ? "" : fs.files[0];
-        d.message = "fragment input '" + name + "' is not read by the fragment shader, so it cannot be captured";
-        result.diagnostics.push_back(d);
-        return result;
-      }
-      cap->offsets.push_back(stride);
-      for (uint32_t k = 0; k < found->type.slot_count(); ++k) captured.push_back({found->first + k, stride + k});
-      stride += found->type.slot_count();
-    }
-    cap->stride = stride;
-    cap->values.assign(size_t(fb.width) * fb.height * stride, 0.0f);
-    cap->covered.assign(size_t(fb.width) * fb.height, 0);
-  }
+  pipeline::FragmentInterface io;
+  if (!pipeline::resolve_fragment_interface(fs, shaded.layout, call, state, fb, &io, &result)) return result;
 
   ThreadPool& pool = ThreadPool::shared();
   int tiles_y = (fb.height + 7) / 8;
@@ -196,38 +108,6 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
   const int* lane_x = pipeline::kTileLanes.x;
   const int* lane_y = pipeline::kTileLanes.y;
   const uint8_t* lane_of_pixel = pipeline::kTileLanes.lane_of_pixel;
-  // Whole tiles are written row by row when nothing between the shader and the framebuffer
-  // looks at single fragments: no depth test, no gl_FragDepth, no capture, float outputs only.
-  bool float_outputs = true;
-  for (const OutputSlot& o : outputs) {
-    for (uint32_t k = 0; k < o.count; ++k) float_outputs = float_outputs && o.type[k] == ir::ScalarType::kFloat;
-    float_outputs = float_outputs && (reinterpret_cast<uintptr_t>(fb.color[size_t(o.buffer)].data()) & 15) == 0;
-  }
-  const bool whole_tile_writes = float_outputs && !state.depth_test && frag_depth == ir::kNoReg && !call.capture;
-
-  // The fragment stage's per-lane inputs, in one list: each varying slot, then gl_FragCoord
-  // (x, y, z, w) and gl_FrontFacing when read. A batch of 16 quads is assembled from these
-  // before it runs, so quads of several small triangles share one batch.
-  struct InputSlot {
-    ir::Reg reg;
-    enum Kind : uint8_t { kVarying, kFragX, kFragY, kFragZ, kFragW, kFrontFacing } kind;
-    uint32_t varying = 0;  // index into `varyings` for kVarying
-  };
-  std::vector<InputSlot> input_slots;
-  for (uint32_t v = 0; v < varyings.size(); ++v) input_slots.push_back({varyings[v].reg, InputSlot::kVarying, v});
-  if (frag_coord != ir::kNoReg) {
-    input_slots.push_back({frag_coord, InputSlot::kFragX});
-    input_slots.push_back({frag_coord + 1, InputSlot::kFragY});
-    input_slots.push_back({frag_coord + 2, InputSlot::kFragZ});
-    input_slots.push_back({frag_coord + 3, InputSlot::kFragW});
-  }
-  if (front_facing != ir::kNoReg) input_slots.push_back({front_facing, InputSlot::kFrontFacing});
-  // Where each captured register sits among the input slots.
-  std::vector<std::pair<size_t, uint32_t>> captured_slots;
-  for (const auto& [reg, index] : captured)
-    for (size_t k = 0; k < input_slots.size(); ++k)
-      if (input_slots[k].reg == reg) captured_slots.push_back({k, index});
-
   /// Up to 16 quads waiting to be shaded together. Batches are assembled per tile row, in
   /// triangle order, so what shares a batch never depends on the thread count or the bands,
   /// and a row's batches run in order, which keeps GL's primitive order for every pixel.
@@ -235,7 +115,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     int quads = 0;
     uint64_t cover = 0;
     uint64_t first_key = 0;   // (triangle, tile) of the first quad, orders runtime errors
-    std::vector<uint32_t> in; // input_slots.size() * kLanes
+    std::vector<uint32_t> in; // io.inputs.size() * kLanes
     int px[kLanes], py[kLanes];
     float fz[kLanes];
     int tile_x = 0, tile_y = 0;  // of a whole tile shaded directly (px, py, fz not filled)
@@ -245,20 +125,20 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
     if (!executors[size_t(tid)]) {
       auto e = std::make_unique<Executor<Fp32Policy>>(prog.compiled_fragment(), state.budget);
       pipeline::bind_stage(*e, fs, call, state, kernels.fragment);
-      for (ir::Reg r : unwritten) std::fill_n(e->reg(r), kLanes, 0u);
-      if (point_coord != ir::kNoReg) std::fill_n(e->reg(point_coord), 2 * kLanes, 0u);
+      for (ir::Reg r : io.unwritten) std::fill_n(e->reg(r), kLanes, 0u);
+      if (io.point_coord != ir::kNoReg) std::fill_n(e->reg(io.point_coord), 2 * kLanes, 0u);
       executors[size_t(tid)] = std::move(e);
     }
     Executor<Fp32Policy>& ex = *executors[size_t(tid)];
     int ty0 = tiles_y * band / bands, ty1 = tiles_y * (band + 1) / bands;
     alignas(64) float b[3][kLanes], pw[3][kLanes], fz[kLanes], fw[kLanes];
-    std::vector<float> tile_in(input_slots.size() * kLanes);
+    std::vector<float> tile_in(io.inputs.size() * kLanes);
     std::vector<Batch> rows(size_t(std::max(0, ty1 - ty0)));
-    for (Batch& r : rows) r.in.assign(input_slots.size() * kLanes, 0u);
+    for (Batch& r : rows) r.in.assign(io.inputs.size() * kLanes, 0u);
     auto steps_store = std::make_unique<pipeline::EdgeSteps>();
     pipeline::EdgeSteps& steps = *steps_store;
     bool failed = false;
-    std::vector<const uint32_t*> out_src(outputs.size() * 4);
+    std::vector<const uint32_t*> out_src(io.outputs.size() * 4);
 
     // Shade one batch and write its surviving fragments; a runtime error stops the band.
     // `loaded`: the inputs are already in the executor's registers (a full tile shaded directly).
@@ -268,15 +148,15 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
       batch.quads = 0;  // emptied whatever happens: the caller keeps filling it
       batch.cover = 0;
       if (lanes == 0 || failed) return;
-      for (size_t k = 0; k < input_slots.size() && !loaded; ++k) {
-        uint32_t* r = ex.reg(input_slots[k].reg);
+      for (size_t k = 0; k < io.inputs.size() && !loaded; ++k) {
+        uint32_t* r = ex.reg(io.inputs[k].reg);
         std::copy_n(&batch.in[k * kLanes], lanes, r);
         std::fill(r + lanes, r + kLanes, 0u);  // unused lanes: masked off, but deterministic
       }
       // The interpreter may reuse any register once its value is dead, so constant inputs are
       // rewritten for every batch too.
-      for (ir::Reg r : unwritten) std::fill_n(ex.reg(r), kLanes, 0u);
-      if (point_coord != ir::kNoReg) std::fill_n(ex.reg(point_coord), 2 * kLanes, 0u);
+      for (ir::Reg r : io.unwritten) std::fill_n(ex.reg(r), kLanes, 0u);
+      if (io.point_coord != ir::kNoReg) std::fill_n(ex.reg(io.point_coord), 2 * kLanes, 0u);
       uint64_t quads = lanes == kLanes ? ~0ull : (1ull << lanes) - 1;
       uint64_t live;
       try {
@@ -294,8 +174,8 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
         return;
       }
       per_thread[size_t(tid)].batches++;
-      if (loaded && live == ~0ull && whole_tile_writes) {
-        for (const OutputSlot& o : outputs) {
+      if (loaded && live == ~0ull && io.whole_tile_writes) {
+        for (const pipeline::OutputSlot& o : io.outputs) {
           const float* src[4];
           for (uint32_t k = 0; k < o.count; ++k) src[k] = ex.freg(o.reg[k]);
           write_full_tile(fb.pixel(batch.tile_x * 8, batch.tile_y * 8, o.buffer), size_t(fb.width) * 4, src,
@@ -312,13 +192,13 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
         std::copy_n(fz, kLanes, batch.fz);
       }
       // Register of each output component, looked up once per batch.
-      for (size_t oi = 0; oi < outputs.size(); ++oi)
-        for (uint32_t k = 0; k < outputs[oi].count; ++k) out_src[oi * 4 + k] = ex.reg(outputs[oi].reg[k]);
+      for (size_t oi = 0; oi < io.outputs.size(); ++oi)
+        for (uint32_t k = 0; k < io.outputs[oi].count; ++k) out_src[oi * 4 + k] = ex.reg(io.outputs[oi].reg[k]);
       for (int l = 0; l < lanes; ++l) {
         if (!((live >> l) & 1)) continue;
         int px = batch.px[l], py = batch.py[l];
         float z = batch.fz[l];
-        if (frag_depth != ir::kNoReg) z = std::clamp(ex.freg(frag_depth)[l], 0.0f, 1.0f);
+        if (io.frag_depth != ir::kNoReg) z = std::clamp(ex.freg(io.frag_depth)[l], 0.0f, 1.0f);
         float& depth = fb.depth[size_t(py) * fb.width + px];
         if (state.depth_test) {
           if (!(z < depth)) continue;
@@ -329,11 +209,11 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
           size_t pixel = size_t(py) * fb.width + px;
           cap->covered[pixel] = 1;
           float* rec = cap->values.data() + pixel * cap->stride;
-          for (const auto& [slot, index] : captured_slots)
+          for (const auto& [slot, index] : io.captured)
             rec[index] = std::bit_cast<float>(batch.in[slot * kLanes + size_t(l)]);
         }
-        for (size_t oi = 0; oi < outputs.size(); ++oi) {
-          const OutputSlot& o = outputs[oi];
+        for (size_t oi = 0; oi < io.outputs.size(); ++oi) {
+          const pipeline::OutputSlot& o = io.outputs[oi];
           float* dst = fb.pixel(px, py, o.buffer);
           for (uint32_t k = 0; k < o.count; ++k) {
             uint32_t bits = out_src[oi * 4 + k][l];
@@ -364,29 +244,29 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
           if (direct && batch.quads > 0) flush(batch, false);
           if (failed) break;
           // Every input of the whole tile, then the covered quads move into the row's batch.
-          for (size_t k = 0; k < input_slots.size(); ++k) {
-            float* r = direct ? ex.freg(input_slots[k].reg) : &tile_in[k * kLanes];
-            const InputSlot& in = input_slots[k];
+          for (size_t k = 0; k < io.inputs.size(); ++k) {
+            float* r = direct ? ex.freg(io.inputs[k].reg) : &tile_in[k * kLanes];
+            const pipeline::InputSlot& in = io.inputs[k];
             switch (in.kind) {
-              case InputSlot::kVarying: {
-                const VaryingSlot& v = varyings[in.varying];
+              case pipeline::InputSlot::kVarying: {
+                const pipeline::VaryingSlot& v = io.varyings[in.varying];
                 float a0 = tri.var[0][v.offset], a1 = tri.var[1][v.offset], a2 = tri.var[2][v.offset];
                 switch (v.mode) {
-                  case VaryingSlot::kPerspective: interpolate(pw, a0, a1, a2, r); break;
-                  case VaryingSlot::kLinear: interpolate(b, a0, a1, a2, r); break;
-                  case VaryingSlot::kFlat: std::fill_n(r, kLanes, tri.flat[v.offset]); break;
+                  case pipeline::VaryingSlot::kPerspective: interpolate(pw, a0, a1, a2, r); break;
+                  case pipeline::VaryingSlot::kLinear: interpolate(b, a0, a1, a2, r); break;
+                  case pipeline::VaryingSlot::kFlat: std::fill_n(r, kLanes, tri.flat[v.offset]); break;
                 }
                 break;
               }
-              case InputSlot::kFragX:
+              case pipeline::InputSlot::kFragX:
                 for (int l = 0; l < kLanes; ++l) r[l] = float(tx * 8 + lane_x[l]) + 0.5f;
                 break;
-              case InputSlot::kFragY:
+              case pipeline::InputSlot::kFragY:
                 for (int l = 0; l < kLanes; ++l) r[l] = float(ty * 8 + lane_y[l]) + 0.5f;
                 break;
-              case InputSlot::kFragZ: std::copy_n(fz, kLanes, r); break;
-              case InputSlot::kFragW: std::copy_n(fw, kLanes, r); break;
-              case InputSlot::kFrontFacing:
+              case pipeline::InputSlot::kFragZ: std::copy_n(fz, kLanes, r); break;
+              case pipeline::InputSlot::kFragW: std::copy_n(fw, kLanes, r); break;
+              case pipeline::InputSlot::kFrontFacing:
                 std::fill_n(reinterpret_cast<uint32_t*>(r), kLanes, tri.front ? 1u : 0u);
                 break;
             }
@@ -405,7 +285,7 @@ DrawResult draw(const Program& prog, const DrawCall& call, const RenderState& st
             if (!qcover) continue;
             if (batch.quads == 0) batch.first_key = (uint64_t(ti) << 32) | uint64_t(ty * 65536 + tx);
             int d = batch.quads * 4, src = q * 4;
-            for (size_t k = 0; k < input_slots.size(); ++k)
+            for (size_t k = 0; k < io.inputs.size(); ++k)
               std::memcpy(&batch.in[k * kLanes + size_t(d)], &tile_in[k * kLanes + size_t(src)], 4 * sizeof(float));
             for (int j = 0; j < 4; ++j) {
               batch.px[d + j] = tx * 8 + lane_x[src + j];
