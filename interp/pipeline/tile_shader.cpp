@@ -79,7 +79,7 @@ void TileShader::shade_triangle(size_t index, const Triangle& tri) {
 }
 
 void TileShader::finish() {
-  for (Batch& r : rows_) flush(r, false);
+  for (Batch& r : rows_) flush(r);
 #if defined(__SSE2__)
   _mm_sfence();  // streaming stores (write_full_tile) are visible before the band counts as done
 #endif
@@ -99,15 +99,10 @@ void TileShader::shade_tile(uint64_t key, const Triangle& tri, int tx, int ty, u
   }
   // Quads still waiting in the row's batch come from earlier triangles: shading them
   // first keeps GL's primitive order and lets this tile go straight to the registers.
-  if (batch.quads > 0) flush(batch, false);
+  if (batch.quads > 0) flush(batch);
   if (failed_) return;
   load_inputs(tri, tx, ty, true);
-  batch.first_key = key;
-  batch.tile_x = tx;
-  batch.tile_y = ty;
-  batch.cover = ~0ull;
-  batch.quads = 16;
-  flush(batch, true);
+  shade_whole_tile(batch, key, tx, ty);
 }
 
 // Every input of the whole tile: into the executor's registers (`direct`), or into tile_in_
@@ -160,70 +155,74 @@ void TileShader::pack_quads(Batch& batch, uint64_t key, int tx, int ty, uint64_t
       batch.fz[d + j] = fz_[src + j];
     }
     batch.cover |= qcover << d;
-    if (++batch.quads == 16) flush(batch, false);
+    if (++batch.quads == 16) flush(batch);
   }
 }
 
-// Shade one batch and write its surviving fragments; a runtime error stops the band.
-// `loaded`: the inputs are already in the executor's registers (a full tile shaded directly).
-void TileShader::flush(Batch& batch, bool loaded) {
+// Shades the tile whose inputs load_inputs put into the registers. Should it take the
+// per-lane path after all, the row's batch (empty) holds its positions and depths.
+void TileShader::shade_whole_tile(Batch& batch, uint64_t key, int tx, int ty) {
+  uint64_t live;
+  if (!run(key, kLanes, ~0ull, &live)) return;
+  if (live == ~0ull && io_.whole_tile_writes) {
+    write_whole_tile(tx, ty);
+    return;
+  }
+  // a whole tile after all takes the per-lane path: its positions and depths
+  for (int l = 0; l < kLanes; ++l) {
+    batch.px[l] = tx * 8 + kTileLanes.x[l];
+    batch.py[l] = ty * 8 + kTileLanes.y[l];
+  }
+  std::copy_n(fz_, kLanes, batch.fz);
+  write_lanes(batch, kLanes, live);
+}
+
+// Shades the quads packed into `batch` and writes their surviving fragments.
+void TileShader::flush(Batch& batch) {
   int lanes = batch.quads * 4;
   uint64_t cover = batch.cover;
   batch.quads = 0;  // emptied whatever happens: the caller keeps filling it
   batch.cover = 0;
   if (lanes == 0 || failed_) return;
-  if (!loaded) load_batch(batch, lanes);
-  // The interpreter may reuse any register once its value is dead, so constant inputs are
-  // rewritten for every batch too.
-  for (ir::Reg r : io_.unwritten) std::fill_n(ex_.reg(r), kLanes, 0u);
-  if (io_.point_coord != ir::kNoReg) std::fill_n(ex_.reg(io_.point_coord), 2 * kLanes, 0u);
-  uint64_t live;
-  if (!run(batch, lanes, cover, &live)) return;
-  stats_.batches++;
-  if (loaded && live == ~0ull && io_.whole_tile_writes) {
-    write_whole_tile(batch);
-    return;
-  }
-  if (loaded) {  // a whole tile after all takes the per-lane path: its positions and depths
-    for (int l = 0; l < kLanes; ++l) {
-      batch.px[l] = batch.tile_x * 8 + kTileLanes.x[l];
-      batch.py[l] = batch.tile_y * 8 + kTileLanes.y[l];
-    }
-    std::copy_n(fz_, kLanes, batch.fz);
-  }
-  write_lanes(batch, lanes, live);
-}
-
-void TileShader::load_batch(const Batch& batch, int lanes) {
   for (size_t k = 0; k < io_.inputs.size(); ++k) {
     uint32_t* r = ex_.reg(io_.inputs[k].reg);
     std::copy_n(&batch.in[k * kLanes], lanes, r);
     std::fill(r + lanes, r + kLanes, 0u);  // unused lanes: masked off, but deterministic
   }
+  uint64_t live;
+  if (run(batch.first_key, lanes, cover, &live)) write_lanes(batch, lanes, live);
 }
 
-// Runs the shader over the batch's quads; `live` gets the covered lanes it did not discard.
-// False when it failed: the band records the error and stops.
-bool TileShader::run(const Batch& batch, int lanes, uint64_t cover, uint64_t* live) {
+// Runs the shader over the first `lanes` lanes; `live` gets the lanes of `cover` it did not
+// discard. A runtime error stops the band: false, with the error kept for the draw under
+// `key`, the (triangle, tile) of the batch's first quad.
+bool TileShader::run(uint64_t key, int lanes, uint64_t cover, uint64_t* live) {
+  // The interpreter may reuse any register once its value is dead, so constant inputs are
+  // rewritten for every batch too.
+  for (ir::Reg r : io_.unwritten) std::fill_n(ex_.reg(r), kLanes, 0u);
+  if (io_.point_coord != ir::kNoReg) std::fill_n(ex_.reg(io_.point_coord), 2 * kLanes, 0u);
   uint64_t quads = lanes == kLanes ? ~0ull : (1ull << lanes) - 1;
   try {
     *live = ex_.run(quads) & cover;
-    return true;
   } catch (const RuntimeError& e) {
-    error_ = BandError{batch.first_key, runtime_diagnostic(fs_, e)};
+    error_ = BandError{key, runtime_diagnostic(fs_, e)};
+    failed_ = true;
+    return false;
   } catch (const std::exception& e) {
     // An internal check failed on a pool thread: report it instead of terminating.
-    error_ = BandError{batch.first_key, module_error(fs_, std::string("internal error while shading: ") + e.what())};
+    error_ = BandError{key, module_error(fs_, std::string("internal error while shading: ") + e.what())};
+    failed_ = true;
+    return false;
   }
-  failed_ = true;
-  return false;
+  stats_.batches++;
+  return true;
 }
 
-void TileShader::write_whole_tile(const Batch& batch) {
+void TileShader::write_whole_tile(int tx, int ty) {
   for (const OutputSlot& o : io_.outputs) {
     const float* src[4];
     for (uint32_t k = 0; k < o.count; ++k) src[k] = ex_.freg(o.reg[k]);
-    write_full_tile(fb_.pixel(batch.tile_x * 8, batch.tile_y * 8, o.buffer), size_t(fb_.width) * 4, src, o.count,
+    write_full_tile(fb_.pixel(tx * 8, ty * 8, o.buffer), size_t(fb_.width) * 4, src, o.count,
                     kTileLanes.lane_of_pixel);
   }
   stats_.fragments += kLanes;

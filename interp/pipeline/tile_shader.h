@@ -68,16 +68,18 @@ class TileShader {
     std::vector<uint32_t> in;  // io.inputs.size() * kLanes
     int px[kLanes], py[kLanes];
     float fz[kLanes];
-    int tile_x = 0, tile_y = 0;  // of a whole tile shaded directly (px, py, fz not filled)
   };
 
-  void shade_tile(uint64_t key, const Triangle& tri, int tx, int ty, uint64_t cover);
-  void load_inputs(const Triangle& tri, int tx, int ty, bool direct);
-  void pack_quads(Batch& batch, uint64_t key, int tx, int ty, uint64_t cover);
-  void flush(Batch& batch, bool loaded);
-  void load_batch(const Batch& batch, int lanes);
-  bool run(const Batch& batch, int lanes, uint64_t cover, uint64_t* live);
-  void write_whole_tile(const Batch& batch);
+  // The steps of a tile, defined in tile_shader.cpp (their only caller). `inline` lets GCC
+  // merge them back into shade_triangle as it did the lambdas they replace, so that a whole
+  // tile calls nothing but the kernels and the executor.
+  inline void shade_tile(uint64_t key, const Triangle& tri, int tx, int ty, uint64_t cover);
+  inline void load_inputs(const Triangle& tri, int tx, int ty, bool direct);
+  inline void pack_quads(Batch& batch, uint64_t key, int tx, int ty, uint64_t cover);
+  inline void shade_whole_tile(Batch& batch, uint64_t key, int tx, int ty);
+  void flush(Batch& batch);
+  inline bool run(uint64_t key, int lanes, uint64_t cover, uint64_t* live);
+  inline void write_whole_tile(int tx, int ty);
   void write_lanes(const Batch& batch, int lanes, uint64_t live);
 
   const FragmentInterface& io_;
