@@ -75,8 +75,8 @@ bool prepare_capture(const ir::Module& fs, const Framebuffer& fb, FragmentCaptur
       if (in.name == name && in.first != ir::kNoReg && in.used) found = &in;
     if (!found) {
       result->ok = false;
-      result->diagnostics.push_back(
-          module_error(fs, "fragment input '" + name + "' is not read by the fragment shader, so it cannot be captured"));
+      result->diagnostics.push_back(module_error(
+          fs, "fragment input '" + name + "' is not read by the fragment shader, so it cannot be captured"));
       return false;
     }
     cap->offsets.push_back(stride);

@@ -36,6 +36,7 @@ struct OutputSlot {
   uint32_t count;
 };
 
+/// The fragment shader's interface for one draw; shared read-only by every band.
 struct FragmentInterface {
   std::vector<VaryingSlot> varyings;
   ir::Reg frag_coord = ir::kNoReg, front_facing = ir::kNoReg, point_coord = ir::kNoReg;

@@ -11,7 +11,8 @@ std::vector<TriangleIds> assemble_triangles(Topology topology, const std::vector
     for (uint32_t k = 0; k + 2 < count; k += 3) tris.push_back({ids[k], ids[k + 1], ids[k + 2]});
   } else if (topology == Topology::kTriangleStrip) {
     for (uint32_t k = 0; k + 2 < count; ++k)
-      tris.push_back(k % 2 == 0 ? TriangleIds{ids[k], ids[k + 1], ids[k + 2]} : TriangleIds{ids[k + 1], ids[k], ids[k + 2]});
+      tris.push_back(k % 2 == 0 ? TriangleIds{ids[k], ids[k + 1], ids[k + 2]}
+                                : TriangleIds{ids[k + 1], ids[k], ids[k + 2]});
   } else {
     for (uint32_t k = 1; k + 1 < count; ++k) tris.push_back({ids[0], ids[k], ids[k + 1]});
   }

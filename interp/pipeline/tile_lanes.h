@@ -9,6 +9,7 @@
 
 namespace fragcheck::interp::pipeline {
 
+/// The pixel of each lane and the lane of each pixel.
 struct TileLanes {
   int x[kLanes], y[kLanes];       // pixel offset of each lane inside its tile
   uint8_t lane_of_pixel[kLanes];  // [y * 8 + x]: the lane of tile pixel (x, y)

@@ -105,8 +105,6 @@ void TileShader::shade_tile(uint64_t key, const Triangle& tri, int tx, int ty, u
   shade_whole_tile(batch, key, tx, ty);
 }
 
-// Every input of the whole tile: into the executor's registers (`direct`), or into tile_in_
-// for pack_quads to move the covered quads into the row's batch.
 void TileShader::load_inputs(const Triangle& tri, int tx, int ty, bool direct) {
   const int* lane_x = kTileLanes.x;
   const int* lane_y = kTileLanes.y;
@@ -159,8 +157,8 @@ void TileShader::pack_quads(Batch& batch, uint64_t key, int tx, int ty, uint64_t
   }
 }
 
-// Shades the tile whose inputs load_inputs put into the registers. Should it take the
-// per-lane path after all, the row's batch (empty) holds its positions and depths.
+// Should the tile take the per-lane path after all, the row's batch (empty: shade_tile
+// flushed it) holds its positions and depths.
 void TileShader::shade_whole_tile(Batch& batch, uint64_t key, int tx, int ty) {
   uint64_t live;
   if (!run(key, kLanes, ~0ull, &live)) return;
@@ -177,7 +175,6 @@ void TileShader::shade_whole_tile(Batch& batch, uint64_t key, int tx, int ty) {
   write_lanes(batch, kLanes, live);
 }
 
-// Shades the quads packed into `batch` and writes their surviving fragments.
 void TileShader::flush(Batch& batch) {
   int lanes = batch.quads * 4;
   uint64_t cover = batch.cover;
@@ -193,9 +190,6 @@ void TileShader::flush(Batch& batch) {
   if (run(batch.first_key, lanes, cover, &live)) write_lanes(batch, lanes, live);
 }
 
-// Runs the shader over the first `lanes` lanes; `live` gets the lanes of `cover` it did not
-// discard. A runtime error stops the band: false, with the error kept for the draw under
-// `key`, the (triangle, tile) of the batch's first quad.
 bool TileShader::run(uint64_t key, int lanes, uint64_t cover, uint64_t* live) {
   // The interpreter may reuse any register once its value is dead, so constant inputs are
   // rewritten for every batch too.
@@ -249,7 +243,8 @@ void TileShader::write_lanes(const Batch& batch, int lanes, uint64_t live) {
       size_t pixel = size_t(py) * fb_.width + px;
       cap->covered[pixel] = 1;
       float* rec = cap->values.data() + pixel * cap->stride;
-      for (const auto& [slot, index] : io_.captured) rec[index] = std::bit_cast<float>(batch.in[slot * kLanes + size_t(l)]);
+      for (const auto& [slot, index] : io_.captured)
+        rec[index] = std::bit_cast<float>(batch.in[slot * kLanes + size_t(l)]);
     }
     for (size_t oi = 0; oi < io_.outputs.size(); ++oi) {
       const OutputSlot& o = io_.outputs[oi];

@@ -43,6 +43,7 @@ struct BandError {
 /// Shades tile rows [row_begin, row_end) of a draw with one thread's executor.
 class TileShader {
  public:
+  /// `ex` is bound to the draw (bands.cpp) and used by this band alone while it runs.
   TileShader(const ShadingContext& ctx, Executor<Fp32Policy>& ex, int row_begin, int row_end);
 
   /// Rasterizes triangle number `index` of the draw over the band and shades what it covers
@@ -53,6 +54,7 @@ class TileShader {
 
   /// True once a batch failed: the band stops there, and error() says why.
   bool failed() const { return failed_; }
+  /// The runtime error that stopped the band, if one did.
   const std::optional<BandError>& error() const { return error_; }
   /// Fragments written and batches shaded (the other fields stay 0).
   const RenderStats& stats() const { return stats_; }
@@ -73,13 +75,25 @@ class TileShader {
   // The steps of a tile, defined in tile_shader.cpp (their only caller). `inline` lets GCC
   // merge them back into shade_triangle as it did the lambdas they replace, so that a whole
   // tile calls nothing but the kernels and the executor.
+
+  /// Tile (tx, ty), `cover` its covered lanes and `key` its (triangle, tile): shaded
+  /// directly when whole, else its covered quads packed into the row's batch.
   inline void shade_tile(uint64_t key, const Triangle& tri, int tx, int ty, uint64_t cover);
+  /// Every input of the tile's 64 lanes: into the executor's registers (`direct`), or into
+  /// tile_in_ for pack_quads.
   inline void load_inputs(const Triangle& tri, int tx, int ty, bool direct);
+  /// Moves the covered quads of tile_in_ into `batch`, shading it each time it fills up.
   inline void pack_quads(Batch& batch, uint64_t key, int tx, int ty, uint64_t cover);
+  /// Shades a whole tile whose inputs are in the registers and writes it.
   inline void shade_whole_tile(Batch& batch, uint64_t key, int tx, int ty);
+  /// Shades the quads packed into `batch`, writes their surviving fragments, empties it.
   void flush(Batch& batch);
+  /// Runs the shader over the first `lanes` lanes; `live` gets the lanes of `cover` it did
+  /// not discard. False on a runtime error, kept under `key` (the band stops).
   inline bool run(uint64_t key, int lanes, uint64_t cover, uint64_t* live);
+  /// Writes the outputs of a fully live tile (tx, ty) row by row.
   inline void write_whole_tile(int tx, int ty);
+  /// Writes the `live` lanes of a shaded batch one by one: depth test, capture, outputs.
   void write_lanes(const Batch& batch, int lanes, uint64_t live);
 
   const FragmentInterface& io_;
