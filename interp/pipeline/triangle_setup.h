@@ -29,8 +29,8 @@ struct Triangle {
   // window-space vertices
   int64_t x[3], y[3];  // 24.8 fixed point
   float z[3], inv_w[3];
-  const float* var[3];
-  const float* flat;   // provoking vertex varyings
+  const float* var[3];  // varyings of each corner
+  const float* flat;    // provoking vertex varyings
   bool front;
   int minx, miny, maxx, maxy;  // pixel bounds (inclusive)
   double inv_area;

@@ -1,6 +1,6 @@
 // The vertex stage (vertex_stage.h): batches of up to 64 distinct vertices, one per lane.
-// Shading each distinct id once gives every use of a vertex the same bits, which the
-// rasterizer needs so that triangles sharing an edge agree on it.
+// Each distinct id runs once, however many triangles share it (about six in a closed mesh),
+// and primitive assembly looks the results up by id.
 #include "interp/pipeline/vertex_stage.h"
 
 #include <algorithm>
