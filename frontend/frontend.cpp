@@ -565,7 +565,7 @@ FunctionsResult lower_functions_here(const ShaderSource& src, ir::Stage stage, c
   for (TIntermNode* c : seq->getSequence()) {
     glslang::TIntermAggregate* a = c->getAsAggregate();
     if (!a || a->getOp() != glslang::EOpFunction || a->getName() == "main(") continue;
-    FunctionModule f;
+    ir::FunctionModule f;
     f.mangled = a->getName().c_str();
     f.name = f.mangled.substr(0, f.mangled.find('('));
     f.line = a->getLoc().line;
@@ -582,8 +582,8 @@ FunctionsResult lower_functions_here(const ShaderSource& src, ir::Stage stage, c
         // Inputs after the parameters' are the stage's: a function reading one (a varying,
         // gl_FragCoord) depends on more than its arguments and the uniforms.
         size_t params = 0;
-        for (const FunctionParam& fp : f.params)
-          params += fp.qualifier != FunctionParam::Qualifier::kOut && fp.type.slot_count() > 0;
+        for (const ir::FunctionParam& fp : f.params)
+          params += fp.qualifier != ir::FunctionParam::Qualifier::kOut && fp.type.slot_count() > 0;
         for (size_t k = params; k < m.inputs.size(); ++k)
           if (m.inputs[k].used && f.cannot_generate.empty())
             f.cannot_generate = "cannot generate: reads the stage input '" + m.inputs[k].name + "'";

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "base/diagnostic.h"
+#include "ir/function_module.h"
 #include "ir/module.h"
 
 namespace fragcheck::frontend {
@@ -60,32 +61,12 @@ BuildResult build_program(const ShaderSource& vertex, const ShaderSource& fragme
 BuildResult build_program(const std::vector<ShaderSource>& vertex,
                           const std::vector<ShaderSource>& fragment, const CompileOptions& opts);
 
-/// One user function of a shader lowered on its own, for calling it from C++ unit tests
-/// (codegen/header). Its module's inputs are the `in`/`inout` parameters (in order, named
-/// after them); its outputs are the return value (named "return", first, when not void)
-/// and the `out`/`inout` parameters; its uniforms are the shader's, with `used` set for the
-/// ones the function reads. The body is the shader's lowering (callees inlined), after the
-/// global initializers. Derivatives are 0 in these modules: there is no quad.
-struct FunctionParam {
-  enum class Qualifier : uint8_t { kIn, kOut, kInOut };
-  std::string name;
-  ir::Type type;
-  Qualifier qualifier = Qualifier::kIn;
-};
-struct FunctionModule {
-  std::string name;     // GLSL name ("phongdiffuse")
-  std::string mangled;  // glslang's signature ("phongdiffuse(vf3;vf3;"), unique per overload
-  ir::Type return_type;
-  std::vector<FunctionParam> params;
-  int line = 0;         // of the definition
-  /// Empty when the function can be generated; otherwise why not ("uses texture lookups").
-  std::string cannot_generate;
-  ir::Module module;
-};
+/// Every user function of one shader lowered on its own (ir/function_module.h says what each
+/// module holds), for emit-cpp's C++ header.
 struct FunctionsResult {
   bool ok = false;  // the source compiled (individual functions may still be refused)
   Diagnostics diagnostics;
-  std::vector<FunctionModule> functions;  // every defined function but main, in source order
+  std::vector<ir::FunctionModule> functions;  // every defined function but main, in source order
 };
 FunctionsResult lower_functions(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts);
 

@@ -17,11 +17,10 @@
 
 #include "ir/builder.h"
 #include "base/diagnostic.h"
+#include "ir/function_module.h"
 #include "ir/module.h"
 
 namespace fragcheck::frontend {
-
-struct FunctionModule;  // frontend.h
 
 /// Thrown inside lowering for input the frontend cannot handle; becomes a diagnostic.
 struct LowerError : std::runtime_error {
@@ -74,9 +73,9 @@ class Lowerer {
   /// Lower the whole stage. Errors are appended to `diags`; returns false on any error.
   bool run(Diagnostics& diags);
   /// Lower one function definition (`mangled`, glslang's name) as its own module
-  /// (lower_function.cpp, frontend.h FunctionModule). Returns false on a lowering error,
+  /// (lower_function.cpp, ir/function_module.h). Returns false on a lowering error,
   /// appended to `diags`.
-  bool run_function(const std::string& mangled, FunctionModule& out, Diagnostics& diags);
+  bool run_function(const std::string& mangled, ir::FunctionModule& out, Diagnostics& diags);
   /// After a failed run(): the error belongs to linking, not compiling.
   bool failed_at_link() const { return failed_at_link_; }
 

@@ -1,11 +1,10 @@
-// Lowering of ONE user function as its own module (frontend.h FunctionModule), for the C++
+// Lowering of ONE user function as its own module (ir/function_module.h), for the C++
 // header generator's unit-test entry points. It reuses the call machinery of
 // lower_control.cpp: the function's body is lowered as an inlined call would be (callees
 // inlined, `return` leaving a ScopeStmt), with its parameters copied in from input registers
 // and its results copied out to output registers, as a call site copies them.
 #include <glslang/MachineIndependent/localintermediate.h>
 
-#include "frontend/frontend.h"
 #include "frontend/lower.h"
 #include "base/check.h"
 
@@ -78,7 +77,7 @@ void zero_derivatives(ir::Block& b, ir::Builder& builder, bool& discards) {
 
 }  // namespace
 
-bool Lowerer::run_function(const std::string& mangled, FunctionModule& out, Diagnostics& diags) {
+bool Lowerer::run_function(const std::string& mangled, ir::FunctionModule& out, Diagnostics& diags) {
   auto report = [&](const std::string& msg, const glslang::TSourceLoc& loc) {
     diags.push_back(diagnostic_at(msg, loc));
     out.cannot_generate = msg;
@@ -115,18 +114,18 @@ bool Lowerer::run_function(const std::string& mangled, FunctionModule& out, Diag
     for (size_t i = 0; i < params.size(); ++i) {
       glslang::TIntermSymbol* ps = params[i]->getAsSymbolNode();
       auto q = ps->getType().getQualifier().storage;
-      FunctionParam p;
+      ir::FunctionParam p;
       p.name = ps->getName().c_str();
       p.type = convert_type(ps->getType(), ps->getLoc());
-      p.qualifier = q == glslang::EvqOut     ? FunctionParam::Qualifier::kOut
-                    : q == glslang::EvqInOut ? FunctionParam::Qualifier::kInOut
-                                             : FunctionParam::Qualifier::kIn;
+      p.qualifier = q == glslang::EvqOut     ? ir::FunctionParam::Qualifier::kOut
+                    : q == glslang::EvqInOut ? ir::FunctionParam::Qualifier::kInOut
+                                             : ir::FunctionParam::Qualifier::kIn;
       if (p.type.is_sampler()) fail("cannot generate: takes a sampler parameter ('" + p.name + "')", ps->getLoc());
       VarInfo v;
       v.type = p.type;
       v.precision = convert_precision(ps->getType().getQualifier());
       v.first = builder_.new_variable(p.name, v.type, v.precision);
-      if (p.qualifier != FunctionParam::Qualifier::kOut && v.type.slot_count() > 0) {
+      if (p.qualifier != ir::FunctionParam::Qualifier::kOut && v.type.slot_count() > 0) {
         ir::InterfaceVar in;
         in.name = p.name;
         in.type = p.type;
@@ -135,7 +134,7 @@ bool Lowerer::run_function(const std::string& mangled, FunctionModule& out, Diag
         for (uint32_t k = 0; k < p.type.slot_count(); ++k) builder_.move(v.first + k, in.first + k);
         param_inputs.push_back(in);
       }
-      if (p.qualifier != FunctionParam::Qualifier::kIn) copy_out.emplace_back(i, v);
+      if (p.qualifier != ir::FunctionParam::Qualifier::kIn) copy_out.emplace_back(i, v);
       check_limits(ps->getLoc());
       frames_.back().locals[ps->getId()] = v;
       out.params.push_back(std::move(p));

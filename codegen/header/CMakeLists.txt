@@ -11,4 +11,4 @@ add_custom_command(
   COMMENT "Embedding the glsl_scalar runtime")
 add_library(fragcheck_codegen_header STATIC
   cpp_types.cpp entry_table.cpp function_emitter.cpp header_emitter.cpp ${FRAGCHECK_RUNTIME_TEXT})
-target_link_libraries(fragcheck_codegen_header PUBLIC fragcheck_frontend PRIVATE fragcheck_warnings)
+target_link_libraries(fragcheck_codegen_header PUBLIC fragcheck_ir PRIVATE fragcheck_warnings)

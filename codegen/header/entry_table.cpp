@@ -5,7 +5,7 @@
 
 namespace fragcheck::codegen::header {
 
-std::vector<const ir::InterfaceVar*> entry_uniforms(const frontend::FunctionModule& f) {
+std::vector<const ir::InterfaceVar*> entry_uniforms(const ir::FunctionModule& f) {
   std::vector<const ir::InterfaceVar*> out;
   for (const ir::InterfaceVar& u : f.module.uniforms)
     if (!u.type.is_sampler() && u.name.rfind("gl_", 0) != 0) out.push_back(&u);
@@ -20,7 +20,7 @@ std::string read_word(const ir::Type& t, uint32_t k, const std::string& words, u
 
 }  // namespace
 
-std::string emit_entry_table(const std::vector<const frontend::FunctionModule*>& functions, const EmitContext& ctx) {
+std::string emit_entry_table(const std::vector<const ir::FunctionModule*>& functions, const EmitContext& ctx) {
   std::string s = "\n/// Word-level entry points (emit-cpp --entry-table): inputs, outputs and uniforms as 32-bit\n"
                   "/// words in the order of the function's IR interface (frontend::FunctionModule).\n"
                   "namespace entries {\n"
@@ -28,17 +28,17 @@ std::string emit_entry_table(const std::vector<const frontend::FunctionModule*>&
                   "  void (*call)(const uint32_t* in, uint32_t* out, const uint32_t* uniforms);\n};\n";
   std::string table;
   for (size_t n = 0; n < functions.size(); ++n) {
-    const frontend::FunctionModule& f = *functions[n];
+    const ir::FunctionModule& f = *functions[n];
     std::string name = "entry_" + std::to_string(n);
     s += "\n// " + f.name + "\ninline void " + name +
          "([[maybe_unused]] const uint32_t* fc_in, [[maybe_unused]] uint32_t* fc_out, "
          "[[maybe_unused]] const uint32_t* fc_uniforms) {\n";
     uint32_t in_word = 0;
     std::string args;
-    for (const frontend::FunctionParam& p : f.params) {
+    for (const ir::FunctionParam& p : f.params) {
       std::string local = "p_" + identifier(p.name);
       s += "  " + cpp_type(p.type) + " " + local + "{};\n";
-      if (p.qualifier != frontend::FunctionParam::Qualifier::kOut)
+      if (p.qualifier != ir::FunctionParam::Qualifier::kOut)
         for (uint32_t k = 0; k < p.type.slot_count(); ++k)
           s += "  " + element_path(local, p.type, k) + " = " + read_word(p.type, k, "fc_in", in_word++) + ";\n";
       args += (args.empty() ? "" : ", ") + local;
@@ -59,8 +59,8 @@ std::string emit_entry_table(const std::vector<const frontend::FunctionModule*>&
       for (uint32_t k = 0; k < f.return_type.slot_count(); ++k)
         s += "  fc_out[" + std::to_string(out_word++) + "] = fragcheck_glsl::to_bits(" +
              element_path("fc_result", f.return_type, k) + ");\n";
-    for (const frontend::FunctionParam& p : f.params) {
-      if (p.qualifier == frontend::FunctionParam::Qualifier::kIn) continue;
+    for (const ir::FunctionParam& p : f.params) {
+      if (p.qualifier == ir::FunctionParam::Qualifier::kIn) continue;
       for (uint32_t k = 0; k < p.type.slot_count(); ++k)
         s += "  fc_out[" + std::to_string(out_word++) + "] = fragcheck_glsl::to_bits(" +
              element_path("p_" + identifier(p.name), p.type, k) + ");\n";

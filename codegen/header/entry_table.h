@@ -14,9 +14,9 @@ namespace fragcheck::codegen::header {
 
 /// `namespace entries { struct Entry {...}; inline void entry_0(...); inline constexpr Entry
 /// kAll[] = {...}; }`, to be placed inside the header's namespace after the functions.
-std::string emit_entry_table(const std::vector<const frontend::FunctionModule*>& functions, const EmitContext& ctx);
+std::string emit_entry_table(const std::vector<const ir::FunctionModule*>& functions, const EmitContext& ctx);
 
 /// The uniforms an entry reads, in word order: the module's non-sampler uniforms.
-std::vector<const ir::InterfaceVar*> entry_uniforms(const frontend::FunctionModule& f);
+std::vector<const ir::InterfaceVar*> entry_uniforms(const ir::FunctionModule& f);
 
 }  // namespace fragcheck::codegen::header

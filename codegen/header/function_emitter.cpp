@@ -63,7 +63,7 @@ void collect(const ir::Block& b, std::vector<bool>& referenced, std::vector<Rang
 
 class FunctionEmitter {
  public:
-  FunctionEmitter(const frontend::FunctionModule& f, const EmitContext& ctx) : f_(f), m_(f.module), ctx_(ctx) {}
+  FunctionEmitter(const ir::FunctionModule& f, const EmitContext& ctx) : f_(f), m_(f.module), ctx_(ctx) {}
 
   std::string run() {
     std::vector<bool> referenced(m_.regs.size(), false);
@@ -106,10 +106,10 @@ class FunctionEmitter {
   };
 
   void reserve_names() {
-    for (const frontend::FunctionParam& p : f_.params) names_.reserve(identifier(p.name));
+    for (const ir::FunctionParam& p : f_.params) names_.reserve(identifier(p.name));
     names_.reserve("uniforms");
     std::vector<ir::Type> structs;
-    for (const frontend::FunctionParam& p : f_.params) collect_structs(p.type, structs);
+    for (const ir::FunctionParam& p : f_.params) collect_structs(p.type, structs);
     collect_structs(f_.return_type, structs);
     for (const ir::InterfaceVar& u : m_.uniforms) collect_structs(u.type, structs);
     for (const ir::Type& s : structs) names_.reserve(cpp_type(s));
@@ -580,7 +580,7 @@ class FunctionEmitter {
     bool used;
   };
 
-  const frontend::FunctionModule& f_;
+  const ir::FunctionModule& f_;
   const ir::Module& m_;
   const EmitContext& ctx_;
   NameTable names_;
@@ -600,26 +600,26 @@ class FunctionEmitter {
 
 }  // namespace
 
-bool reads_uniforms(const frontend::FunctionModule& f) {
+bool reads_uniforms(const ir::FunctionModule& f) {
   for (const ir::InterfaceVar& u : f.module.uniforms)
     if (u.used && !u.type.is_sampler()) return true;
   return false;
 }
 
-std::string function_signature(const frontend::FunctionModule& f, const EmitContext& ctx) {
+std::string function_signature(const ir::FunctionModule& f, const EmitContext& ctx) {
   std::string s = cpp_type(f.return_type) + " " + identifier(f.name) + "(";
   bool first = true;
-  for (const frontend::FunctionParam& p : f.params) {
+  for (const ir::FunctionParam& p : f.params) {
     s += first ? "" : ", ";
     first = false;
-    bool by_ref = p.qualifier != frontend::FunctionParam::Qualifier::kIn;
+    bool by_ref = p.qualifier != ir::FunctionParam::Qualifier::kIn;
     s += "[[maybe_unused]] " + cpp_type(p.type) + (by_ref ? "& " : " ") + identifier(p.name);
   }
   if (reads_uniforms(f)) s += std::string(first ? "" : ", ") + "const " + ctx.uniforms_type + "& uniforms";
   return s + ")";
 }
 
-std::string emit_function(const frontend::FunctionModule& f, const EmitContext& ctx) {
+std::string emit_function(const ir::FunctionModule& f, const EmitContext& ctx) {
   return FunctionEmitter(f, ctx).run();
 }
 

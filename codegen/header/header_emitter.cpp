@@ -18,7 +18,7 @@ std::string namespace_from_path(const std::string& path) {
   return identifier(base.empty() ? "shader" : base);
 }
 
-HeaderResult emit_header(const std::vector<frontend::FunctionModule>& functions, const HeaderOptions& opts) {
+HeaderResult emit_header(const std::vector<ir::FunctionModule>& functions, const HeaderOptions& opts) {
   HeaderResult r;
   EmitContext ctx;
   ctx.file_name = opts.source_name;
@@ -26,8 +26,8 @@ HeaderResult emit_header(const std::vector<frontend::FunctionModule>& functions,
     std::istringstream in(opts.source_text);
     for (std::string l; std::getline(in, l);) ctx.source_lines.push_back(l);
   }
-  std::vector<const frontend::FunctionModule*> chosen;
-  for (const frontend::FunctionModule& f : functions) {
+  std::vector<const ir::FunctionModule*> chosen;
+  for (const ir::FunctionModule& f : functions) {
     if (!f.cannot_generate.empty()) {
       r.skipped.push_back(f.name + " (line " + std::to_string(f.line) + "): " + f.cannot_generate);
       continue;
@@ -37,8 +37,8 @@ HeaderResult emit_header(const std::vector<frontend::FunctionModule>& functions,
   // Structs and uniforms of every generated function, once each, in declaration order.
   std::vector<ir::Type> structs;
   std::vector<const ir::InterfaceVar*> uniforms;
-  for (const frontend::FunctionModule* f : chosen) {
-    for (const frontend::FunctionParam& p : f->params) collect_structs(p.type, structs);
+  for (const ir::FunctionModule* f : chosen) {
+    for (const ir::FunctionParam& p : f->params) collect_structs(p.type, structs);
     collect_structs(f->return_type, structs);
     for (const ir::InterfaceVar& u : f->module.uniforms) {
       if (u.type.is_sampler() || u.name.rfind("gl_", 0) == 0) continue;
@@ -51,7 +51,7 @@ HeaderResult emit_header(const std::vector<frontend::FunctionModule>& functions,
   }
 
   std::string functions_text;
-  for (const frontend::FunctionModule* f : chosen) {
+  for (const ir::FunctionModule* f : chosen) {
     std::string decl;
     if (f->line > 0 && size_t(f->line) <= ctx.source_lines.size()) {
       decl = ctx.source_lines[size_t(f->line) - 1];

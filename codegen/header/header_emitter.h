@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "frontend/frontend.h"
+#include "ir/function_module.h"
 
 namespace fragcheck::codegen::header {
 
@@ -24,7 +24,7 @@ struct HeaderResult {
   std::vector<std::string> skipped;
 };
 
-HeaderResult emit_header(const std::vector<frontend::FunctionModule>& functions, const HeaderOptions& opts);
+HeaderResult emit_header(const std::vector<ir::FunctionModule>& functions, const HeaderOptions& opts);
 
 /// runtime/glsl_scalar.h as text (embedded at build time).
 const std::string& runtime_source();

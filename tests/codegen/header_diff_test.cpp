@@ -81,7 +81,7 @@ int compare_shader(const std::string& shader, const std::vector<EntryRef>& entri
   for (const Diagnostic& d : r.diagnostics) ADD_FAILURE() << d.str();
   int compared = 0;
   std::mt19937 rng(12345);
-  for (const frontend::FunctionModule& f : r.functions) {
+  for (const ir::FunctionModule& f : r.functions) {
     if (std::find(skip.begin(), skip.end(), f.name) != skip.end()) continue;
     EXPECT_EQ(f.cannot_generate, "") << f.name;
     const EntryRef* entry = nullptr;

@@ -1,11 +1,12 @@
 // emit-cpp end to end: which functions are generated and why others are not, the header's
-// shape, and bad input (broken, recursive, too large) giving file:line diagnostics and a
-// non-zero exit instead of a header.
+// shape, bad input (broken, recursive, too large) giving file:line diagnostics and a
+// non-zero exit instead of a header, and codegen/ depending on the IR, not the frontend.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "codegen/header/header_emitter.h"
@@ -26,8 +27,8 @@ std::string read(const std::string& path) {
   return s.str();
 }
 
-const frontend::FunctionModule* find(const frontend::FunctionsResult& r, const std::string& name) {
-  for (const frontend::FunctionModule& f : r.functions)
+const ir::FunctionModule* find(const frontend::FunctionsResult& r, const std::string& name) {
+  for (const ir::FunctionModule& f : r.functions)
     if (f.name == name) return &f;
   return nullptr;
 }
@@ -61,17 +62,17 @@ TEST(HeaderEmit, FunctionModuleInterfaceFollowsTheParameters) {
   frontend::FunctionsResult r =
       frontend::lower_functions({read(shader_path("control.frag")), "control.frag"}, ir::Stage::kFragment, {});
   ASSERT_TRUE(r.ok);
-  const frontend::FunctionModule* f = find(r, "only_out");  // (float x, out vec2 result, inout int counter)
+  const ir::FunctionModule* f = find(r, "only_out");  // (float x, out vec2 result, inout int counter)
   ASSERT_NE(f, nullptr);
   ASSERT_EQ(f->params.size(), 3u);
-  EXPECT_EQ(f->params[1].qualifier, frontend::FunctionParam::Qualifier::kOut);
+  EXPECT_EQ(f->params[1].qualifier, ir::FunctionParam::Qualifier::kOut);
   ASSERT_EQ(f->module.inputs.size(), 2u);  // x, counter
   EXPECT_EQ(f->module.inputs[0].name, "x");
   EXPECT_EQ(f->module.inputs[1].name, "counter");
   ASSERT_EQ(f->module.outputs.size(), 2u);  // void: result, counter
   EXPECT_EQ(f->module.outputs[0].name, "result");
   EXPECT_EQ(f->module.outputs[1].name, "counter");
-  const frontend::FunctionModule* g = find(r, "accumulate");
+  const ir::FunctionModule* g = find(r, "accumulate");
   ASSERT_NE(g, nullptr);
   ASSERT_EQ(g->module.outputs.size(), 2u);
   EXPECT_EQ(g->module.outputs[0].name, "return");
@@ -154,6 +155,24 @@ TEST(HeaderEmit, WritesTheHeaderFileOnlyWhenItChanges) {
   ASSERT_EQ(harness::run_emit_cpp_command(o), 0);
   EXPECT_EQ(std::filesystem::last_write_time(o.output), stamp);
   std::filesystem::remove(o.output);
+}
+
+// docs/architecture.md: frontend -> ir <- interp <- codegen. The emitter works on
+// ir::FunctionModule; the command layer (harness/) is what calls the frontend.
+TEST(HeaderEmit, CodegenIncludesNothingOfTheFrontend) {
+  namespace fs = std::filesystem;
+  const std::regex include(R"re(#\s*include\s*"frontend/)re");
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(std::string(FRAGCHECK_SOURCE_DIR) + "/codegen")) {
+    std::string ext = e.path().extension().string();
+    if (ext != ".h" && ext != ".cpp") continue;
+    ++files;
+    std::ifstream in(e.path());
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n)
+      EXPECT_FALSE(std::regex_search(line, include)) << e.path().string() << ":" << n << ": " << line;
+  }
+  EXPECT_GT(files, 10);
 }
 
 }  // namespace
