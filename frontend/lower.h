@@ -4,7 +4,8 @@
 // dynamically indexed register range), and every user function call is inlined.
 // The implementation is split by node kind: lower_decls.cpp (symbols and interfaces),
 // lower_expr.cpp (operators, constructors, access chains), lower_builtins.cpp (built-in
-// functions), lower_texture.cpp (lookups), lower_control.cpp (statements and calls).
+// functions, one per family of the spec's chapter 8), lower_texture.cpp (lookups),
+// lower_control.cpp (statements and calls).
 #pragma once
 
 #include <glslang/Include/intermediate.h>
@@ -53,6 +54,19 @@ struct LValue {
   ir::Type type;
   std::vector<Slot> slots;
   ir::Precision precision = ir::Precision::kNone;
+};
+
+/// A built-in function call with its arguments lowered (lower_builtins.cpp): what each family
+/// of built-ins reads, and the value it builds.
+struct BuiltinCall {
+  glslang::TOperator op = glslang::EOpNull;
+  std::vector<Value> args;
+  /// The call's precision widened to its arguments'; the float ops of the expansion use it.
+  ir::Precision precision = ir::Precision::kNone;
+  /// Of the first argument (float without arguments): picks the float, int or uint op.
+  ir::ScalarType scalar = ir::ScalarType::kFloat;
+  /// Of the call's type and precision, empty; the family appends the result's registers.
+  Value result;
 };
 
 struct VarInfo {
@@ -107,10 +121,39 @@ class Lowerer {
   Value make_value(const ir::Type& t, ir::Precision p);
   bool has_side_effects(TIntermNode* n);
 
-  // ---- lower_builtins.cpp
-  /// Built-in function ops; returns false when `op` is not a built-in function.
+  // ---- lower_builtins.cpp: one function per family of GLSL ES 3.00 chapter 8 (section
+  // numbers; ES 1.00 has no §8.4 packing, so its later sections are one lower). Each takes
+  // the call with its arguments lowered and returns false, having emitted nothing, for an
+  // op that is not of its family.
+  /// Built-in function ops; returns false when `op` is not a built-in function. Lookups go
+  /// to texture(), modf and ftransform to their own functions, the rest to the families.
   bool builtin(glslang::TOperator op, glslang::TIntermTyped* node,
                const std::vector<glslang::TIntermTyped*>& args, Value* out);
+  /// §8.1 angle and trigonometry: radians, degrees, sin ... atanh.
+  bool builtin_angle(BuiltinCall& call);
+  /// §8.2 exponential: pow, exp, log, exp2, log2, sqrt, inversesqrt.
+  bool builtin_exponential(BuiltinCall& call);
+  /// §8.3 common: abs ... smoothstep, isnan, isinf and the bit casts, float, int and uint.
+  bool builtin_common(BuiltinCall& call);
+  /// §8.3 modf, on its own because it writes its second argument, an l-value.
+  Value builtin_modf(const std::vector<glslang::TIntermTyped*>& args, const glslang::TSourceLoc& loc);
+  /// §8.4 floating-point pack and unpack: snorm, unorm and half 2x16.
+  bool builtin_packing(BuiltinCall& call);
+  /// §8.5 geometric: length, distance, dot, cross, normalize, faceforward, reflect, refract.
+  bool builtin_geometric(BuiltinCall& call);
+  /// Desktop GLSL's ftransform() (1.20 §8.4), on its own because it reads built-in variables,
+  /// not arguments.
+  Value builtin_ftransform(const glslang::TSourceLoc& loc);
+  /// §8.6 matrix: transpose, determinant, inverse, outerProduct (matrixCompMult is a
+  /// component-wise multiply, lower_expr.cpp's).
+  bool builtin_matrix(BuiltinCall& call);
+  /// §8.7 vector relational: any, all (the comparisons and not() are lower_expr.cpp's).
+  bool builtin_vector_relational(BuiltinCall& call);
+  /// §8.9 fragment processing: dFdx, dFdy, fwidth (GLSL ES 1.00 only with
+  /// OES_standard_derivatives).
+  bool builtin_derivative(BuiltinCall& call);
+  /// Desktop GLSL's noise1..noise4 (1.20 §8.9), lowered to the constant 0.
+  bool builtin_noise(BuiltinCall& call);
 
   // ---- lower_texture.cpp
   Value texture(glslang::TOperator op, glslang::TIntermTyped* node,
