@@ -12,4 +12,4 @@ add_custom_command(
 add_library(fragcheck_codegen_header STATIC
   cpp_types.cpp entry_table.cpp function_emitter.cpp header_emitter.cpp ${FRAGCHECK_RUNTIME_TEXT})
 fragcheck_expose(fragcheck_codegen_header codegen/header)
-target_link_libraries(fragcheck_codegen_header PUBLIC fragcheck_frontend PRIVATE fragcheck_warnings)
+target_link_libraries(fragcheck_codegen_header PUBLIC fragcheck_ir PRIVATE fragcheck_warnings)
