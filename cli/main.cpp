@@ -8,10 +8,13 @@
 
 #include "base/check.h"
 #include "cli/commands.h"
+#include "cli/version.h"
 
 int main(int argc, char** argv) {
   using namespace fragcheck;
   CLI::App app{"fragcheck: GLSL ES reference evaluator and test harness"};
+  app.set_version_flag("--version", [] { return cli::version_text(); },
+                       "print the versions of fragcheck, glslang, Mesa and the host compiler, and exit");
   app.require_subcommand(1);
   const std::vector<cli::Command> commands = {
       cli::add_ir_command(app),      cli::add_render_command(app),   cli::add_test_command(app),

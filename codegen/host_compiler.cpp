@@ -156,11 +156,26 @@ std::vector<std::string> host_compiler_command(const HostCompilerOptions& opts) 
   return words;
 }
 
+std::string runtime_include_dir() {
+  static const std::string dir = [] {
+    if (const char* env = std::getenv("FRAGCHECK_RUNTIME_INCLUDE"); env && *env) return std::string(env);
+    // An installed fragcheck (bin/fragcheck) finds them in share/fragcheck/include beside bin/.
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+      const std::filesystem::path installed = self.parent_path().parent_path() / "share" / "fragcheck" / "include";
+      if (std::filesystem::exists(installed / kRuntimeHeaders[0], ec)) return installed.string();
+    }
+    return std::string(FRAGCHECK_CODEGEN_INCLUDE);
+  }();
+  return dir;
+}
+
 std::vector<std::string> host_compile_flags() {
   // -ffp-contract=off and no fast-math: each float op is the one IEEE operation the
   // interpreter performs. -fno-math-errno only lets sqrt inline and vectorize; no value changes.
   return {"-std=c++20", "-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-fast-math", "-fno-math-errno",
-          "-fno-strict-aliasing", "-w", "-I" FRAGCHECK_CODEGEN_INCLUDE};
+          "-fno-strict-aliasing", "-w", "-I" + runtime_include_dir()};
 }
 
 std::string host_compiler_version(const HostCompilerOptions& opts) {
@@ -283,8 +298,7 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
   // The key covers everything that decides the object's bits: the source, the headers it
   // includes, the command and flags, the compiler's version.
   std::string key_text = source;
-  for (const char* h : {"/codegen/runtime/fragcheck_lanes.h", "/interp/stage_kernel.h", "/ir/semantics.h"})
-    key_text += read_file(std::string(FRAGCHECK_CODEGEN_INCLUDE) + h);
+  for (const char* h : kRuntimeHeaders) key_text += read_file(runtime_include_dir() + "/" + h);
   for (const std::string& w : host_compiler_command(opts)) key_text += "\n" + w;
   for (const std::string& f : host_compile_flags()) key_text += "\n" + f;
   key_text += "\n" + version;

@@ -31,6 +31,15 @@ struct LoadedObject {
   void* symbol(const char* name) const;
 };
 
+/// The headers emitted kernels include, relative to runtime_include_dir(); installed with the
+/// binary (share/fragcheck/include) and part of the cache key.
+inline constexpr const char* kRuntimeHeaders[] = {"codegen/runtime/fragcheck_lanes.h", "interp/stage_kernel.h",
+                                                  "ir/semantics.h"};
+/// Where the emitted kernels' includes are found: $FRAGCHECK_RUNTIME_INCLUDE, else the installed
+/// copy (share/fragcheck/include beside the running binary's bin/), else the source tree
+/// fragcheck was built from.
+std::string runtime_include_dir();
+
 /// The compiler command (first word the program, any further words its leading arguments).
 std::vector<std::string> host_compiler_command(const HostCompilerOptions& opts);
 /// The fixed flags every kernel is built with.

@@ -3,6 +3,7 @@
 #include "frontend/frontend.h"
 
 #include <glslang/Include/PoolAlloc.h>
+#include <glslang/build_info.h>
 #include <glslang/MachineIndependent/localintermediate.h>
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
@@ -718,5 +719,10 @@ BuildResult build_program_here(const std::vector<ShaderSource>& vertex,
 }
 
 }  // namespace
+
+std::string glslang_version() {
+  return std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) + "." +
+         std::to_string(GLSLANG_VERSION_PATCH) + GLSLANG_VERSION_FLAVOR;
+}
 
 }  // namespace fragcheck::frontend

@@ -70,4 +70,7 @@ struct FunctionsResult {
 };
 FunctionsResult lower_functions(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts);
 
+/// The glslang fragcheck was built with ("12.0.0").
+std::string glslang_version();
+
 }  // namespace fragcheck::frontend

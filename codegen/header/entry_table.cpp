@@ -22,7 +22,7 @@ std::string read_word(const ir::Type& t, uint32_t k, const std::string& words, u
 
 std::string emit_entry_table(const std::vector<const ir::FunctionModule*>& functions, const EmitContext& ctx) {
   std::string s = "\n/// Word-level entry points (emit-cpp --entry-table): inputs, outputs and uniforms as 32-bit\n"
-                  "/// words in the order of the function's IR interface (frontend::FunctionModule).\n"
+                  "/// words in the order of the function's IR interface (ir::FunctionModule).\n"
                   "namespace entries {\n"
                   "struct Entry {\n  const char* signature;  // glslang's mangled name\n"
                   "  void (*call)(const uint32_t* in, uint32_t* out, const uint32_t* uniforms);\n};\n";

@@ -136,8 +136,8 @@ struct SpawnedChild {
 
 // Spawns `program` with the given environment; an empty string on success, else the failing
 // call. On failure no process is left behind.
-std::string spawn_child(const std::string& program, const std::vector<std::string>& environment,
-                        SpawnedChild& child) {
+std::string spawn_child(const std::string& program, const std::vector<std::string>& arguments,
+                        const std::vector<std::string>& environment, SpawnedChild& child) {
   // stdin is a socket so the parent can write with MSG_NOSIGNAL: a child that dies before
   // reading everything then gives EPIPE instead of a SIGPIPE that would kill the harness.
   int sv[2], out[2], err[2];
@@ -170,7 +170,9 @@ std::string spawn_child(const std::string& program, const std::vector<std::strin
   posix_spawnattr_setsigmask(&sa.attr, &none);
   posix_spawnattr_setflags(&sa.attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
 
-  std::vector<char*> argv{const_cast<char*>(program.c_str()), nullptr};
+  std::vector<char*> argv{const_cast<char*>(program.c_str())};
+  for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   std::vector<char*> envp;
   envp.reserve(environment.size() + 1);
   for (const std::string& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
@@ -204,7 +206,7 @@ ChildOutcome run_child(const ChildSpec& spec) {
       Clock::now() + std::chrono::duration_cast<Clock::duration>(
                          std::chrono::duration<double>(std::max(0.0, spec.timeout_seconds)));
   SpawnedChild child;
-  if (std::string error = spawn_child(spec.program, spec.environment, child); !error.empty()) {
+  if (std::string error = spawn_child(spec.program, spec.arguments, spec.environment, child); !error.empty()) {
     outcome.error = std::move(error);
     return outcome;
   }
@@ -339,7 +341,7 @@ std::string PersistentChild::start(const std::string& program,
                                    const std::vector<std::string>& environment) {
   stop();
   SpawnedChild child;
-  if (std::string error = spawn_child(program, environment, child); !error.empty()) return error;
+  if (std::string error = spawn_child(program, {}, environment, child); !error.empty()) return error;
   pid_ = child.pid;
   // The raw descriptors live as long as the child; kill_now() and alive() close them.
   in_ = child.in.release();

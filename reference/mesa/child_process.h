@@ -17,6 +17,7 @@ namespace fragcheck::reference::mesa {
 
 struct ChildSpec {
   std::string program;                   // path to the executable; no PATH search
+  std::vector<std::string> arguments;    // argv[1..]
   std::vector<std::string> environment;  // the complete environment, "NAME=value" entries
   std::span<const uint8_t> input;        // written to the child's stdin, then end of file
   size_t max_output_bytes = 0;           // more than this on stdout and the child is killed

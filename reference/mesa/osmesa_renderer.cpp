@@ -39,7 +39,13 @@ WorkerLocation locate_worker(const std::string& configured) {
   std::error_code ec;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) return {"", "no path: /proc/self/exe cannot be read (" + ec.message() + ")"};
-  return {(self.parent_path() / "fragcheck-mesa-worker").string(), "beside the running executable"};
+  const std::filesystem::path beside = self.parent_path() / "fragcheck-mesa-worker";
+  // An installed fragcheck (bin/fragcheck) has its worker in libexec/fragcheck/.
+  const std::filesystem::path installed =
+      self.parent_path().parent_path() / "libexec" / "fragcheck" / "fragcheck-mesa-worker";
+  if (!std::filesystem::exists(beside, ec) && std::filesystem::exists(installed, ec))
+    return {installed.string(), "in libexec/fragcheck beside the running executable's bin/"};
+  return {beside.string(), "beside the running executable"};
 }
 
 bool is_executable_file(const std::string& path) {
@@ -53,6 +59,36 @@ std::string format_seconds(double s) {
   return buf;
 }
 
+/// The worker's complete environment. Every variable that changes Mesa's arithmetic is either
+/// set here or removed, so the oracle computes the same thing whatever the caller's shell
+/// exported.
+std::vector<std::string> worker_environment(const OsmesaOptions& options) {
+  const bool llvmpipe = options.driver == OsmesaOptions::Driver::kLlvmpipe;
+  std::vector<std::pair<std::string, std::string>> set;
+  std::vector<std::string> unset;
+  set.emplace_back("GALLIUM_DRIVER", llvmpipe ? "llvmpipe" : "softpipe");
+  if (options.llvmpipe_threads >= 0) {
+    set.emplace_back("LP_NUM_THREADS", std::to_string(options.llvmpipe_threads));
+  } else {
+    unset.emplace_back("LP_NUM_THREADS");
+  }
+  if (llvmpipe && options.exact) {
+    set.emplace_back("GALLIVM_PERF", "no_aos_sampling");
+    set.emplace_back("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1");
+  } else {
+    unset.emplace_back("GALLIVM_PERF");
+    unset.emplace_back("GALLIUM_OVERRIDE_CPU_CAPS");
+  }
+  // An ASan build of the worker would report leaks at exit and turn every render into a
+  // non-zero exit: Mesa never frees its screen and compiler singletons, and the worker
+  // deliberately leaves its context to process exit (gl_render.cpp). The caller's other ASan
+  // options are kept.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  set.emplace_back("ASAN_OPTIONS", asan && *asan ? std::string(asan) + ":detect_leaks=0" : "detect_leaks=0");
+  set.insert(set.end(), options.extra_env.begin(), options.extra_env.end());
+  return mesa::environment_with(environ, set, unset);
+}
+
 class OsmesaRenderer final : public GlRenderer {
  public:
   explicit OsmesaRenderer(const OsmesaOptions& options)
@@ -60,22 +96,6 @@ class OsmesaRenderer final : public GlRenderer {
     const bool llvmpipe = options.driver == OsmesaOptions::Driver::kLlvmpipe;
     name_ = llvmpipe ? "mesa-llvmpipe" : "mesa-softpipe";
     if (options.exact) name_ += "-exact";
-
-    // Every variable that changes Mesa's arithmetic is either set here or removed, so the
-    // oracle computes the same thing whatever the caller's shell exported.
-    env_set_.emplace_back("GALLIUM_DRIVER", llvmpipe ? "llvmpipe" : "softpipe");
-    if (options.llvmpipe_threads >= 0) {
-      env_set_.emplace_back("LP_NUM_THREADS", std::to_string(options.llvmpipe_threads));
-    } else {
-      env_unset_.emplace_back("LP_NUM_THREADS");
-    }
-    if (llvmpipe && options.exact) {
-      env_set_.emplace_back("GALLIVM_PERF", "no_aos_sampling");
-      env_set_.emplace_back("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1");
-    } else {
-      env_unset_.emplace_back("GALLIVM_PERF");
-      env_unset_.emplace_back("GALLIUM_OVERRIDE_CPU_CAPS");
-    }
   }
 
   std::string name() const override { return name_; }
@@ -106,18 +126,7 @@ class OsmesaRenderer final : public GlRenderer {
     return result;
   }
 
-  std::vector<std::string> child_environment() const {
-    std::vector<std::pair<std::string, std::string>> set = env_set_;
-    // An ASan build of the worker would report leaks at exit and turn every render into a
-    // non-zero exit: Mesa never frees its screen and compiler singletons, and the worker
-    // deliberately leaves its context to process exit (gl_render.cpp). The caller's other ASan
-    // options are kept.
-    const char* asan = std::getenv("ASAN_OPTIONS");
-    set.emplace_back("ASAN_OPTIONS",
-                     asan && *asan ? std::string(asan) + ":detect_leaks=0" : "detect_leaks=0");
-    set.insert(set.end(), options_.extra_env.begin(), options_.extra_env.end());
-    return mesa::environment_with(environ, set, env_unset_);
-  }
+  std::vector<std::string> child_environment() const { return worker_environment(options_); }
 
   // The failure for an exchange that did not bring a frame; the worker is gone by then.
   GlRenderResult exchange_failure(const PersistentChild::Exchange& ex, size_t max_output) const {
@@ -247,14 +256,43 @@ class OsmesaRenderer final : public GlRenderer {
   std::mutex mutex_;         // guards child_
   PersistentChild child_;    // the worker, kept between renders
   std::string name_;
-  std::vector<std::pair<std::string, std::string>> env_set_;
-  std::vector<std::string> env_unset_;
 };
 
 }  // namespace
 
 std::unique_ptr<GlRenderer> make_osmesa_renderer(const OsmesaOptions& options) {
   return std::make_unique<OsmesaRenderer>(options);
+}
+
+bool identify_mesa(const OsmesaOptions& options, MesaIdentity* out, std::string* error) {
+  const WorkerLocation worker = locate_worker(options.worker_path);
+  if (!is_executable_file(worker.path)) {
+    *error = "no Mesa worker at '" + worker.path + "' (" + worker.source + ")";
+    return false;
+  }
+  mesa::ChildSpec spec;
+  spec.program = worker.path;
+  spec.arguments = {"--version"};
+  spec.environment = worker_environment(options);
+  spec.max_output_bytes = 4096;
+  spec.timeout_seconds = options.timeout_seconds;
+  const mesa::ChildOutcome o = mesa::run_child(spec);
+  const std::string text(o.output.begin(), o.output.end());
+  auto field = [&text](const std::string& key) {
+    const size_t at = text.find(key + "=");
+    if (at == std::string::npos) return std::string();
+    const size_t from = at + key.size() + 1;
+    return text.substr(from, text.find('\n', from) - from);
+  };
+  out->worker = worker.path;
+  out->gl_version = field("GL_VERSION");
+  out->gl_renderer = field("GL_RENDERER");
+  if (o.status != mesa::ChildOutcome::Status::kExited || o.exit_code != 0 || out->gl_version.empty()) {
+    *error = "the Mesa worker '" + worker.path + "' gave no version" +
+             (o.stderr_tail.empty() ? std::string() : ": " + o.stderr_tail.substr(0, o.stderr_tail.find('\n')));
+    return false;
+  }
+  return true;
 }
 
 }  // namespace fragcheck::reference

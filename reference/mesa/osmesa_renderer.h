@@ -30,7 +30,8 @@ struct OsmesaOptions {
   /// renderer take turns) to its result, starting a worker included when one is needed; the
   /// worker is SIGKILLed after it and replaced at the next render.
   double timeout_seconds = 60;
-  /// Empty: $FRAGCHECK_MESA_WORKER, else fragcheck-mesa-worker beside /proc/self/exe.
+  /// Empty: $FRAGCHECK_MESA_WORKER, else fragcheck-mesa-worker beside /proc/self/exe, else
+  /// ../libexec/fragcheck/fragcheck-mesa-worker from there (the installed layout).
   std::string worker_path;
   /// Set in the worker's environment last, so they override everything above.
   std::vector<std::pair<std::string, std::string>> extra_env;
@@ -41,5 +42,14 @@ struct OsmesaOptions {
 /// in parallel. A result's setup_ms includes the worker's start (process, libraries, context)
 /// only in the render that started it.
 std::unique_ptr<GlRenderer> make_osmesa_renderer(const OsmesaOptions& options);
+
+/// The Mesa a worker loads, as `fragcheck-mesa-worker --version` reports it under `options`'
+/// driver and environment: GL_VERSION ("4.5 (Compatibility Profile) Mesa 22.3.6"), GL_RENDERER
+/// ("llvmpipe (LLVM 15.0.6, 256 bits)") and the worker's path.
+struct MesaIdentity {
+  std::string gl_version, gl_renderer, worker;
+};
+/// False with `error` when the worker is missing, fails or times out.
+bool identify_mesa(const OsmesaOptions& options, MesaIdentity* out, std::string* error);
 
 }  // namespace fragcheck::reference

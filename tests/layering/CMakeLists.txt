@@ -9,6 +9,7 @@ set(FRAGCHECK_FORBIDDEN_INCLUDES
   "fragcheck_texture|interp/renderer.h"             # texture units know no renderer
   "fragcheck_interp|frontend/frontend.h"            # the interpreter never sees GLSL
   "fragcheck_codegen|frontend/frontend.h"           # codegen starts from the IR
+  "fragcheck_codegen_header|frontend/frontend.h"
   "fragcheck_reference|ir/module.h"                 # oracles share nothing with what they check
   "fragcheck_reference|interp/renderer.h"
   "fragcheck_mesh|scene/scene.h"                    # meshes know no scene files

@@ -312,6 +312,11 @@ std::string create_context(std::string& renderer) {
   return {};
 }
 
+std::string gl_version() {
+  const GLubyte* v = glGetString(GL_VERSION);
+  return v ? reinterpret_cast<const char*>(v) : "";
+}
+
 GlRenderResult render_with_osmesa(const GlRenderRequest& request) {
   GlRenderResult result;
   result.width = request.width;

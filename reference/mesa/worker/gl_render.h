@@ -13,6 +13,9 @@ namespace fragcheck::reference::mesa {
 /// empty string and sets `renderer` to GL_RENDERER; else the reason.
 std::string create_context(std::string& renderer);
 
+/// GL_VERSION of the current context ("4.5 (Compatibility Profile) Mesa 22.3.6").
+std::string gl_version();
+
 /// Never throws for GL trouble: a failed compile, an incomplete framebuffer or a GL error
 /// comes back as !ok with the message. The request must have passed validate_request(). Any
 /// number of calls may follow one another: each sets every piece of GL state it depends on and

@@ -144,9 +144,23 @@ bool send(int result_fd, GlRenderResult result) {
   return true;
 }
 
+/// `fragcheck-mesa-worker --version`: the context's GL_VERSION and GL_RENDERER as two
+/// "NAME=value" lines, then exit (what `fragcheck --version` reports of Mesa).
+int print_version() {
+  std::string renderer;
+  const std::string error = mesa::create_context(renderer);
+  if (!error.empty()) {
+    std::fprintf(stderr, "fragcheck-mesa-worker: %s\n", error.c_str());
+    return 2;
+  }
+  std::printf("GL_VERSION=%s\nGL_RENDERER=%s\n", mesa::gl_version().c_str(), renderer.c_str());
+  return std::fflush(stdout) == 0 ? 0 : 3;
+}
+
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc == 2 && std::string_view(argv[1]) == "--version") return print_version();
   // The protocol owns the real stdout. Mesa and LLVM may print diagnostics; whatever they
   // print to stdout goes to stderr instead, where the parent keeps it as context.
   const int result_fd = ::dup(STDOUT_FILENO);
