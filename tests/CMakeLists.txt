@@ -40,3 +40,18 @@ add_test(NAME differential_cpp
           ${CMAKE_CURRENT_SOURCE_DIR}/conformance/run_differential.sh $<TARGET_FILE:fragcheck>
           ${CMAKE_SOURCE_DIR}/../shared all ${CMAKE_CURRENT_SOURCE_DIR}/conformance/expected subset)
 set_tests_properties(differential_cpp PROPERTIES SKIP_RETURN_CODE 77 LABELS "conformance;differential" TIMEOUT 1500)
+
+# ir/walk.h makes a statement kind without a handler a compile error: tests/ir/walk_missing_kind.cpp
+# leaves one out per case and must fail with walk.h's message; case 0 handles every kind and must
+# compile, so that the failing cases fail for that reason alone.
+foreach(walk_case 0 1 2 3)
+  add_test(NAME walk_missing_kind_${walk_case}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${CMAKE_SOURCE_DIR} -DFRAGCHECK_WALK_CASE=${walk_case}
+            ${CMAKE_CURRENT_SOURCE_DIR}/ir/walk_missing_kind.cpp)
+  if(walk_case EQUAL 0)
+    set_tests_properties(walk_missing_kind_${walk_case} PROPERTIES LABELS unit)
+  else()
+    set_tests_properties(walk_missing_kind_${walk_case} PROPERTIES LABELS unit
+      PASS_REGULAR_EXPRESSION "needs a handler for every statement kind")
+  endif()
+endforeach()

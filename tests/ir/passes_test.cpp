@@ -8,6 +8,7 @@
 #include "ir/passes/passes.h"
 #include "ir/print.h"
 #include "ir/validate.h"
+#include "ir/walk.h"
 
 namespace fragcheck::ir {
 namespace {
@@ -48,14 +49,7 @@ const Inst& inst_at(const Block& b, size_t k) { return std::get<Inst>(b.at(k).no
 
 size_t count_insts(const Block& b) {
   size_t n = 0;
-  for (const Stmt& s : b) {
-    if (std::holds_alternative<Inst>(s.node)) ++n;
-    if (const auto* f = std::get_if<IfStmt>(&s.node)) n += count_insts(f->then_block) + count_insts(f->else_block);
-    if (const auto* l = std::get_if<LoopStmt>(&s.node)) n += count_insts(l->body) + count_insts(l->continuing);
-    if (const auto* sc = std::get_if<ScopeStmt>(&s.node)) n += count_insts(sc->body);
-    if (const auto* sw = std::get_if<SwitchStmt>(&s.node))
-      for (const SwitchCase& c : sw->cases) n += count_insts(c.body);
-  }
+  for_each_inst(b, [&](const Inst&) { ++n; });
   return n;
 }
 
