@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "ir/walk.h"
+
 namespace fragcheck::ir {
 
 namespace {
@@ -83,7 +85,7 @@ class Printer {
   }
 
   void stmt(const Stmt& s, int d) {
-    std::visit([&](const auto& n) { node(n, d); }, s.node);
+    visit(s, [&](const auto& n) { node(n, d); });
   }
 
   void loc(SourceLoc l) {

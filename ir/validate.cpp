@@ -2,6 +2,7 @@
 
 #include "base/check.h"
 #include "ir/print.h"
+#include "ir/walk.h"
 
 namespace fragcheck::ir {
 
@@ -102,46 +103,31 @@ class Validator {
   }
 
   void block(const Block& b) {
-    for (const Stmt& s : b) {
-      if (const auto* i = std::get_if<Inst>(&s.node)) {
-        inst(*i);
-      } else if (const auto* f = std::get_if<IfStmt>(&s.node)) {
-        if (reg_ok(f->cond, "if") && m_.regs[f->cond].type != ScalarType::kBool)
-          error("if condition is not bool");
-        block(f->then_block);
-        block(f->else_block);
-      } else if (const auto* l = std::get_if<LoopStmt>(&s.node)) {
-        ++loops_;
-        block(l->body);
-        block(l->continuing);
-        --loops_;
-      } else if (const auto* sw = std::get_if<SwitchStmt>(&s.node)) {
-        if (reg_ok(sw->selector, "switch") && m_.regs[sw->selector].type != ScalarType::kInt &&
-            m_.regs[sw->selector].type != ScalarType::kUint)
-          error("switch selector is not an integer");
-        ++switches_;
-        for (const SwitchCase& c : sw->cases) block(c.body);
-        --switches_;
-      } else if (const auto* sc = std::get_if<ScopeStmt>(&s.node)) {
-        // A scope hides enclosing loops and switches from break/continue inside it.
-        int saved_loops = loops_, saved_switches = switches_;
-        loops_ = switches_ = 0;
-        block(sc->body);
-        loops_ = saved_loops;
-        switches_ = saved_switches;
-      } else if (const auto* j = std::get_if<JumpStmt>(&s.node)) {
-        if (j->kind == JumpKind::kBreak && loops_ == 0 && switches_ == 0)
-          error("break outside a loop or switch");
-        if (j->kind == JumpKind::kContinue && loops_ == 0) error("continue outside a loop");
-        if (j->kind == JumpKind::kDiscard && m_.stage != Stage::kFragment)
-          error("discard outside a fragment shader");
-      }
-    }
+    walk(b, Overloaded{[&](const Inst& i) { inst(i); },
+                       [&](const IfStmt& f) {
+                         if (reg_ok(f.cond, "if") && m_.regs[f.cond].type != ScalarType::kBool)
+                           error("if condition is not bool");
+                       },
+                       [&](const SwitchStmt& sw) {
+                         if (reg_ok(sw.selector, "switch") && m_.regs[sw.selector].type != ScalarType::kInt &&
+                             m_.regs[sw.selector].type != ScalarType::kUint)
+                           error("switch selector is not an integer");
+                       },
+                       [&](const JumpStmt& j, const Nesting& n) { jump(j, n); },
+                       Ignore<LoopStmt, ScopeStmt>{}});
+  }
+
+  void jump(const JumpStmt& j, const Nesting& n) {
+    // A scope hides enclosing loops and switches from break/continue inside it: Nesting counts
+    // only those inside the innermost scope.
+    if (j.kind == JumpKind::kBreak && n.loops_in_scope == 0 && n.switches_in_scope == 0)
+      error("break outside a loop or switch");
+    if (j.kind == JumpKind::kContinue && n.loops_in_scope == 0) error("continue outside a loop");
+    if (j.kind == JumpKind::kDiscard && m_.stage != Stage::kFragment) error("discard outside a fragment shader");
   }
 
   const Module& m_;
   std::vector<std::string> errors_;
-  int loops_ = 0, switches_ = 0;
 };
 
 }  // namespace

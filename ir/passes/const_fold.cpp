@@ -7,6 +7,7 @@
 #include "ir/builder.h"
 #include "ir/eval.h"
 #include "ir/passes/passes.h"
+#include "ir/walk.h"
 
 namespace fragcheck::ir {
 
@@ -60,34 +61,22 @@ class Folder {
     replace_[i.dst] = b_.const_bits(m_.regs[i.dst].type, out);
   }
 
+  // Program order, so that a temporary is replaced before its uses are met.
   void block(Block& blk) {
     Block out;
     out.reserve(blk.size());
     for (Stmt& s : blk) {
-      if (auto* i = std::get_if<Inst>(&s.node)) {
-        inst(*i);
-        out.push_back(std::move(s));
-      } else if (auto* f = std::get_if<IfStmt>(&s.node)) {
-        rewrite(f->cond);
-        block(f->then_block);
-        block(f->else_block);
-        if (is_const(f->cond)) {
-          Block& taken = m_.regs[f->cond].const_bits ? f->then_block : f->else_block;
-          for (Stmt& t : taken) out.push_back(std::move(t));
-        } else {
-          out.push_back(std::move(s));
-        }
-      } else if (auto* l = std::get_if<LoopStmt>(&s.node)) {
-        block(l->body);
-        block(l->continuing);
-        out.push_back(std::move(s));
-      } else if (auto* sw = std::get_if<SwitchStmt>(&s.node)) {
-        rewrite(sw->selector);
-        for (SwitchCase& c : sw->cases) block(c.body);
-        out.push_back(std::move(s));
-      } else if (auto* sc = std::get_if<ScopeStmt>(&s.node)) {
-        block(sc->body);
-        out.push_back(std::move(s));
+      Block* taken = nullptr;  // the branch an if on a constant condition always takes
+      visit(s, Overloaded{[&](Inst& i) { inst(i); },
+                          [&](IfStmt& f) {
+                            rewrite(f.cond);
+                            if (is_const(f.cond)) taken = m_.regs[f.cond].const_bits ? &f.then_block : &f.else_block;
+                          },
+                          [&](SwitchStmt& sw) { rewrite(sw.selector); },
+                          Ignore<LoopStmt, ScopeStmt, JumpStmt>{}});
+      for_each_child_block(s, [&](Block& child) { block(child); });
+      if (taken) {
+        for (Stmt& t : *taken) out.push_back(std::move(t));
       } else {
         out.push_back(std::move(s));
       }

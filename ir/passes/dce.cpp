@@ -5,9 +5,11 @@
 // more code dead, so mark and sweep repeat until nothing changes. Finally interface variables
 // that are never read (inputs, uniforms) or written (outputs) are marked unused, which is how
 // the harness knows which textures and attributes a scene does not need.
+#include <algorithm>
 #include <vector>
 
 #include "ir/passes/passes.h"
+#include "ir/walk.h"
 
 namespace fragcheck::ir {
 
@@ -73,23 +75,10 @@ class Dce {
   }
 
   void mark_block(const Block& b, bool* changed) {
-    for (const Stmt& s : b) {
-      if (const auto* i = std::get_if<Inst>(&s.node)) {
-        mark_inst(*i, changed);
-      } else if (const auto* f = std::get_if<IfStmt>(&s.node)) {
-        mark(f->cond, changed);
-        mark_block(f->then_block, changed);
-        mark_block(f->else_block, changed);
-      } else if (const auto* l = std::get_if<LoopStmt>(&s.node)) {
-        mark_block(l->body, changed);
-        mark_block(l->continuing, changed);
-      } else if (const auto* sw = std::get_if<SwitchStmt>(&s.node)) {
-        mark(sw->selector, changed);
-        for (const SwitchCase& c : sw->cases) mark_block(c.body, changed);
-      } else if (const auto* sc = std::get_if<ScopeStmt>(&s.node)) {
-        mark_block(sc->body, changed);
-      }
-    }
+    walk(b, Overloaded{[&](const Inst& i) { mark_inst(i, changed); },
+                       [&](const IfStmt& f) { mark(f.cond, changed); },
+                       [&](const SwitchStmt& sw) { mark(sw.selector, changed); },
+                       Ignore<LoopStmt, ScopeStmt, JumpStmt>{}});
   }
 
   static bool has_effect(const Block& b) {
@@ -104,45 +93,23 @@ class Dce {
     return false;
   }
 
-  void sweep(Block& b, bool* removed) {
-    Block out;
-    out.reserve(b.size());
-    for (Stmt& s : b) {
-      if (auto* i = std::get_if<Inst>(&s.node)) {
-        if (!inst_needed(*i)) {
-          *removed = true;
-          continue;
-        }
-      } else if (auto* f = std::get_if<IfStmt>(&s.node)) {
-        sweep(f->then_block, removed);
-        sweep(f->else_block, removed);
-        if (!has_effect(f->then_block) && !has_effect(f->else_block) && !contains_jump(*f)) {
-          *removed = true;
-          continue;
-        }
-      } else if (auto* l = std::get_if<LoopStmt>(&s.node)) {
-        sweep(l->body, removed);
-        sweep(l->continuing, removed);
-      } else if (auto* sw = std::get_if<SwitchStmt>(&s.node)) {
-        bool any = false;
-        for (SwitchCase& c : sw->cases) {
-          sweep(c.body, removed);
-          any = any || has_effect(c.body);
-        }
-        if (!any) {
-          *removed = true;
-          continue;
-        }
-      } else if (auto* sc = std::get_if<ScopeStmt>(&s.node)) {
-        sweep(sc->body, removed);
-        if (!has_effect(sc->body)) {
-          *removed = true;
-          continue;
-        }
-      }
-      out.push_back(std::move(s));
-    }
-    b = std::move(out);
+  // Innermost blocks first: whether a control statement still holds anything depends on its
+  // swept children.
+  void sweep(Block& body, bool* removed) {
+    for_each_block(body, [&](Block& b) {
+      if (std::erase_if(b, [&](const Stmt& s) { return dead(s); }) > 0) *removed = true;
+    });
+  }
+
+  bool dead(const Stmt& s) const {
+    auto any_effect = [](const SwitchCase& c) { return has_effect(c.body); };
+    return visit(s, Overloaded{
+        [&](const Inst& i) { return !inst_needed(i); },
+        [](const IfStmt& f) { return !has_effect(f.then_block) && !has_effect(f.else_block) && !contains_jump(f); },
+        [](const LoopStmt&) { return false; },
+        [&](const SwitchStmt& sw) { return std::none_of(sw.cases.begin(), sw.cases.end(), any_effect); },
+        [](const ScopeStmt& sc) { return !has_effect(sc.body); },
+        [](const JumpStmt&) { return false; }});
   }
 
   // An if holding only jumps still changes control flow (if (c) break;), so it stays.
@@ -171,33 +138,22 @@ class Dce {
     auto rd = [&](Reg r) {
       if (r != kNoReg) read[r] = true;
     };
-    for (const Stmt& s : b) {
-      if (const auto* i = std::get_if<Inst>(&s.node)) {
-        for (Reg r : i->src) rd(r);
-        if (i->op == Op::kLoadIdx)
-          for (int32_t k = 0; k < i->imm2; ++k) read[i->imm + k] = true;
-        if (i->op == Op::kStoreIdx)
-          for (int32_t k = 0; k < i->imm2; ++k) written[i->imm + k] = true;
-        if (i->op == Op::kSample) {
-          for_each_tex_operand(m_.tex_ops[i->imm], rd);
-          for (int k = 0; k < 4; ++k) written[i->dst + k] = true;
-        } else if (i->dst != kNoReg) {
-          written[i->dst] = true;
-        }
-      } else if (const auto* f = std::get_if<IfStmt>(&s.node)) {
-        rd(f->cond);
-        scan(f->then_block, read, written);
-        scan(f->else_block, read, written);
-      } else if (const auto* l = std::get_if<LoopStmt>(&s.node)) {
-        scan(l->body, read, written);
-        scan(l->continuing, read, written);
-      } else if (const auto* sw = std::get_if<SwitchStmt>(&s.node)) {
-        rd(sw->selector);
-        for (const SwitchCase& c : sw->cases) scan(c.body, read, written);
-      } else if (const auto* sc = std::get_if<ScopeStmt>(&s.node)) {
-        scan(sc->body, read, written);
-      }
-    }
+    walk(b, Overloaded{[&](const Inst& i) {
+                         for (Reg r : i.src) rd(r);
+                         if (i.op == Op::kLoadIdx)
+                           for (int32_t k = 0; k < i.imm2; ++k) read[i.imm + k] = true;
+                         if (i.op == Op::kStoreIdx)
+                           for (int32_t k = 0; k < i.imm2; ++k) written[i.imm + k] = true;
+                         if (i.op == Op::kSample) {
+                           for_each_tex_operand(m_.tex_ops[i.imm], rd);
+                           for (int k = 0; k < 4; ++k) written[i.dst + k] = true;
+                         } else if (i.dst != kNoReg) {
+                           written[i.dst] = true;
+                         }
+                       },
+                       [&](const IfStmt& f) { rd(f.cond); },
+                       [&](const SwitchStmt& sw) { rd(sw.selector); },
+                       Ignore<LoopStmt, ScopeStmt, JumpStmt>{}});
   }
 
   Module& m_;

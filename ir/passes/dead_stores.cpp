@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ir/passes/passes.h"
+#include "ir/walk.h"
 
 namespace fragcheck::ir {
 
@@ -15,7 +16,7 @@ class DeadStores {
  public:
   explicit DeadStores(Module& m) : m_(m) {}
 
-  void run() { block(m_.body); }
+  void run() { for_each_block(m_.body, [&](Block& b) { block(b); }); }
 
  private:
   void block(Block& b) {
@@ -29,7 +30,6 @@ class DeadStores {
       auto* i = std::get_if<Inst>(&s.node);
       if (!i) {
         pending.clear();
-        recurse(s);
         continue;
       }
       for (Reg r : i->src) read(r);
@@ -51,20 +51,6 @@ class DeadStores {
     for (size_t k = 0; k < b.size(); ++k)
       if (!dead[k]) out.push_back(std::move(b[k]));
     b = std::move(out);
-  }
-
-  void recurse(Stmt& s) {
-    if (auto* f = std::get_if<IfStmt>(&s.node)) {
-      block(f->then_block);
-      block(f->else_block);
-    } else if (auto* l = std::get_if<LoopStmt>(&s.node)) {
-      block(l->body);
-      block(l->continuing);
-    } else if (auto* sw = std::get_if<SwitchStmt>(&s.node)) {
-      for (SwitchCase& c : sw->cases) block(c.body);
-    } else if (auto* sc = std::get_if<ScopeStmt>(&s.node)) {
-      block(sc->body);
-    }
   }
 
   Module& m_;

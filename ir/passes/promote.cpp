@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ir/passes/passes.h"
+#include "ir/walk.h"
 
 namespace fragcheck::ir {
 
@@ -22,7 +23,10 @@ class Promoter {
         def_pos_(m.regs.size(), 0), first_read_(m.regs.size(), UINT32_MAX) {}
 
   void run() {
-    scan(m_.body, 0);
+    walk(m_.body, [&](auto& node, const Nesting& n) {
+      ++pos_;  // statements are numbered in program order
+      scan(node, n);
+    });
     std::unordered_map<Reg, Reg> replace;
     for (Reg r = 0; r < m_.regs.size(); ++r) {
       RegInfo& info = m_.regs[r];
@@ -44,81 +48,53 @@ class Promoter {
       info.cls = RegClass::kTemp;
     }
     if (replace.empty()) return;
-    rewrite(m_.body, replace);
+    walk(m_.body, Overloaded{[&](Inst& i) { for (Reg& r : i.src) rw(r, replace); },
+                             [&](IfStmt& f) { rw(f.cond, replace); },
+                             [&](SwitchStmt& sw) { rw(sw.selector, replace); },
+                             Ignore<LoopStmt, ScopeStmt, JumpStmt>{}});
+    for_each_block(m_.body, [&](Block& b) {
+      std::erase_if(b, [&](const Stmt& s) {
+        const auto* i = std::get_if<Inst>(&s.node);
+        return i && i->op == Op::kMov && replace.count(i->dst);  // the propagated copy
+      });
+    });
     for (TexOp& t : m_.tex_ops) for_each_tex_operand(t, [&](Reg& r) { rw(r, replace); });
   }
 
  private:
-  void note_write(Reg r, Inst* i, int depth) {
+  void note_write(Reg r, Inst* i, const Nesting& n) {
     if (r == kNoReg) return;
     ++writes_[r];
     def_[r] = i;
     def_pos_[r] = pos_;
-    if (depth > 0) nested_[r] = true;
+    if (n.in_control_flow()) nested_[r] = true;
   }
 
   void note_read(Reg r) {
     if (r != kNoReg && first_read_[r] == UINT32_MAX) first_read_[r] = pos_;
   }
 
-  void scan(Block& b, int depth) {
-    for (Stmt& s : b) {
-      ++pos_;
-      if (auto* i = std::get_if<Inst>(&s.node)) {
-        if (i->op == Op::kLoadIdx || i->op == Op::kStoreIdx)
-          for (int32_t k = 0; k < i->imm2; ++k) indexed_[i->imm + k] = true;
-        for (Reg r : i->src) note_read(r);
-        if (i->op == Op::kSample) {
-          for_each_tex_operand(m_.tex_ops[i->imm], [&](Reg r) { note_read(r); });
-          for (Reg k = 0; k < 4; ++k) note_write(i->dst + k, nullptr, depth);
-        } else {
-          note_write(i->dst, i, depth);
-        }
-      } else if (auto* f = std::get_if<IfStmt>(&s.node)) {
-        note_read(f->cond);
-        scan(f->then_block, depth + 1);
-        scan(f->else_block, depth + 1);
-      } else if (auto* l = std::get_if<LoopStmt>(&s.node)) {
-        scan(l->body, depth + 1);
-        scan(l->continuing, depth + 1);
-      } else if (auto* sw = std::get_if<SwitchStmt>(&s.node)) {
-        note_read(sw->selector);
-        for (SwitchCase& c : sw->cases) scan(c.body, depth + 1);
-      } else if (auto* sc = std::get_if<ScopeStmt>(&s.node)) {
-        scan(sc->body, depth);
-      }
+  void scan(Inst& i, const Nesting& n) {
+    if (i.op == Op::kLoadIdx || i.op == Op::kStoreIdx)
+      for (int32_t k = 0; k < i.imm2; ++k) indexed_[i.imm + k] = true;
+    for (Reg r : i.src) note_read(r);
+    if (i.op == Op::kSample) {
+      for_each_tex_operand(m_.tex_ops[i.imm], [&](Reg r) { note_read(r); });
+      for (Reg k = 0; k < 4; ++k) note_write(i.dst + k, nullptr, n);
+    } else {
+      note_write(i.dst, &i, n);
     }
   }
+  void scan(const IfStmt& f, const Nesting&) { note_read(f.cond); }
+  void scan(const SwitchStmt& sw, const Nesting&) { note_read(sw.selector); }
+  void scan(const LoopStmt&, const Nesting&) {}
+  void scan(const ScopeStmt&, const Nesting&) {}
+  void scan(const JumpStmt&, const Nesting&) {}
 
   static void rw(Reg& r, const std::unordered_map<Reg, Reg>& rep) {
     if (r == kNoReg) return;
     auto it = rep.find(r);
     if (it != rep.end()) r = it->second;
-  }
-
-  void rewrite(Block& b, const std::unordered_map<Reg, Reg>& rep) {
-    Block out;
-    out.reserve(b.size());
-    for (Stmt& s : b) {
-      if (auto* i = std::get_if<Inst>(&s.node)) {
-        if (i->op == Op::kMov && rep.count(i->dst)) continue;  // the propagated copy
-        for (Reg& r : i->src) rw(r, rep);
-      } else if (auto* f = std::get_if<IfStmt>(&s.node)) {
-        rw(f->cond, rep);
-        rewrite(f->then_block, rep);
-        rewrite(f->else_block, rep);
-      } else if (auto* l = std::get_if<LoopStmt>(&s.node)) {
-        rewrite(l->body, rep);
-        rewrite(l->continuing, rep);
-      } else if (auto* sw = std::get_if<SwitchStmt>(&s.node)) {
-        rw(sw->selector, rep);
-        for (SwitchCase& c : sw->cases) rewrite(c.body, rep);
-      } else if (auto* sc = std::get_if<ScopeStmt>(&s.node)) {
-        rewrite(sc->body, rep);
-      }
-      out.push_back(std::move(s));
-    }
-    b = std::move(out);
   }
 
   Module& m_;
