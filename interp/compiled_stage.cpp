@@ -7,9 +7,9 @@
 #include "interp/compiled_stage.h"
 
 #include <algorithm>
-#include <variant>
 
 #include "ir/op.h"
+#include "ir/walk.h"
 
 namespace fragcheck::interp {
 
@@ -43,38 +43,38 @@ struct Liveness {
     last[r] = std::max(last[r], pos);
   }
 
-  void block(const ir::Block& b) {
-    for (const ir::Stmt& s : b) {
-      ++pos;
-      if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
-        for (Reg r : i->src) use(r);
-        if (i->op == ir::Op::kSample) {
-          ir::for_each_tex_operand(m.tex_ops[i->imm], [&](Reg r) { use(r); });
-          for (Reg k = 0; k < 4; ++k) define(i->dst + k);
-        } else {
-          define(i->dst);
-        }
-      } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
-        use(f->cond);
-        block(f->then_block);
-        block(f->else_block);
-      } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-        uint32_t id = uint32_t(loop_end.size());
-        loop_end.push_back(0);
-        pending.emplace_back();
-        active.push_back({id, pos});
-        block(l->body);
-        block(l->continuing);
-        active.pop_back();
-        loop_end[id] = ++pos;
-      } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-        use(sw->selector);
-        for (const ir::SwitchCase& c : sw->cases) block(c.body);
-      } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-        block(sc->body);
-      }
+  void run(const ir::Block& body) {
+    ir::walk(
+        body,
+        [&](const auto& node) {
+          ++pos;  // statements are numbered in program order
+          enter(node);
+        },
+        ir::Overloaded{[&](const ir::LoopStmt&) {
+                         loop_end[active.back().first] = ++pos;
+                         active.pop_back();
+                       },
+                       ir::Ignore<ir::Inst, ir::IfStmt, ir::SwitchStmt, ir::ScopeStmt, ir::JumpStmt>{}});
+  }
+  void enter(const ir::Inst& i) {
+    for (Reg r : i.src) use(r);
+    if (i.op == ir::Op::kSample) {
+      ir::for_each_tex_operand(m.tex_ops[i.imm], [&](Reg r) { use(r); });
+      for (Reg k = 0; k < 4; ++k) define(i.dst + k);
+    } else {
+      define(i.dst);
     }
   }
+  void enter(const ir::IfStmt& f) { use(f.cond); }
+  void enter(const ir::LoopStmt&) {
+    uint32_t id = uint32_t(loop_end.size());
+    loop_end.push_back(0);
+    pending.emplace_back();
+    active.push_back({id, pos});
+  }
+  void enter(const ir::SwitchStmt& sw) { use(sw.selector); }
+  void enter(const ir::ScopeStmt&) {}
+  void enter(const ir::JumpStmt&) {}
 };
 
 struct Remapper {
@@ -83,25 +83,15 @@ struct Remapper {
     if (r != ir::kNoReg) r = slot[r];
   }
   void block(ir::Block& b) const {
-    for (ir::Stmt& s : b) {
-      if (auto* i = std::get_if<ir::Inst>(&s.node)) {
-        reg(i->dst);
-        for (Reg& r : i->src) reg(r);
-        if (i->op == ir::Op::kLoadIdx || i->op == ir::Op::kStoreIdx) i->imm = int32_t(slot[i->imm]);
-      } else if (auto* f = std::get_if<ir::IfStmt>(&s.node)) {
-        reg(f->cond);
-        block(f->then_block);
-        block(f->else_block);
-      } else if (auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-        block(l->body);
-        block(l->continuing);
-      } else if (auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-        reg(sw->selector);
-        for (ir::SwitchCase& c : sw->cases) block(c.body);
-      } else if (auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-        block(sc->body);
-      }
-    }
+    ir::walk(b, ir::Overloaded{[&](ir::Inst& i) {
+                                 reg(i.dst);
+                                 for (Reg& r : i.src) reg(r);
+                                 if (i.op == ir::Op::kLoadIdx || i.op == ir::Op::kStoreIdx)
+                                   i.imm = int32_t(slot[i.imm]);
+                               },
+                               [&](ir::IfStmt& f) { reg(f.cond); },
+                               [&](ir::SwitchStmt& sw) { reg(sw.selector); },
+                               ir::Ignore<ir::LoopStmt, ir::ScopeStmt, ir::JumpStmt>{}});
   }
 };
 
@@ -113,31 +103,21 @@ void mark(const ir::Module& m, const ir::Block& b, Marks& k) {
   auto ref = [&](Reg r) {
     if (r != ir::kNoReg) k.referenced[r] = true;
   };
-  for (const ir::Stmt& s : b) {
-    if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
-      ref(i->dst);
-      for (Reg r : i->src) ref(r);
-      if (i->op == ir::Op::kLoadIdx || i->op == ir::Op::kStoreIdx)
-        for (int32_t n = 0; n < i->imm2; ++n) k.pinned[i->imm + n] = k.referenced[i->imm + n] = true;
-      if (i->op == ir::Op::kSample) {
-        k.sample_first[i->dst] = true;
-        for (Reg n = 0; n < 4; ++n) ref(i->dst + n);
-        ir::for_each_tex_operand(m.tex_ops[i->imm], ref);
-      }
-    } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
-      ref(f->cond);
-      mark(m, f->then_block, k);
-      mark(m, f->else_block, k);
-    } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-      mark(m, l->body, k);
-      mark(m, l->continuing, k);
-    } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-      ref(sw->selector);
-      for (const ir::SwitchCase& c : sw->cases) mark(m, c.body, k);
-    } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-      mark(m, sc->body, k);
-    }
-  }
+  ir::walk(b, ir::Overloaded{[&](const ir::Inst& i) {
+                               ref(i.dst);
+                               for (Reg r : i.src) ref(r);
+                               if (i.op == ir::Op::kLoadIdx || i.op == ir::Op::kStoreIdx)
+                                 for (int32_t n = 0; n < i.imm2; ++n)
+                                   k.pinned[i.imm + n] = k.referenced[i.imm + n] = true;
+                               if (i.op == ir::Op::kSample) {
+                                 k.sample_first[i.dst] = true;
+                                 for (Reg n = 0; n < 4; ++n) ref(i.dst + n);
+                                 ir::for_each_tex_operand(m.tex_ops[i.imm], ref);
+                               }
+                             },
+                             [&](const ir::IfStmt& f) { ref(f.cond); },
+                             [&](const ir::SwitchStmt& sw) { ref(sw.selector); },
+                             ir::Ignore<ir::LoopStmt, ir::ScopeStmt, ir::JumpStmt>{}});
 }
 
 /// Zeroing a variable slot per batch is wasted when the body's straight-line start writes
@@ -158,23 +138,29 @@ struct FirstWrites {
   // Returns false where the walk must stop.
   bool block(const ir::Block& b) {
     for (const ir::Stmt& st : b) {
-      if (const auto* scope = std::get_if<ir::ScopeStmt>(&st.node)) {
-        block(scope->body);
-        return false;  // a return inside the scope may have narrowed exec after it
-      }
-      const auto* i = std::get_if<ir::Inst>(&st.node);
-      if (!i || i->op == ir::Op::kSample) return false;
-      const int n = ir::op_info(i->op).operand_count;
-      for (int k = 0; k < n; ++k)
-        if (i->src[size_t(k)] != ir::kNoReg) read(i->src[size_t(k)]);
-      if (i->op == ir::Op::kLoadIdx || i->op == ir::Op::kStoreIdx) {
-        // an indexed store writes one element of some lanes: the range counts as read
-        read_range(i->imm, i->imm2);
-        continue;
-      }
-      if (i->dst != ir::kNoReg && i->dst < written.size()) written[i->dst] = 1;
+      bool go_on = false;
+      ir::visit(st, ir::Overloaded{[&](const ir::Inst& i) {
+                                     go_on = i.op != ir::Op::kSample;
+                                     if (go_on) inst(i);
+                                   },
+                                   [&](const ir::ScopeStmt& scope) {
+                                     block(scope.body);  // a return inside it may have narrowed exec after it
+                                   },
+                                   ir::Ignore<ir::IfStmt, ir::LoopStmt, ir::SwitchStmt, ir::JumpStmt>{}});
+      if (!go_on) return false;
     }
     return true;
+  }
+  void inst(const ir::Inst& i) {
+    const int n = ir::op_info(i.op).operand_count;
+    for (int k = 0; k < n; ++k)
+      if (i.src[size_t(k)] != ir::kNoReg) read(i.src[size_t(k)]);
+    if (i.op == ir::Op::kLoadIdx || i.op == ir::Op::kStoreIdx) {
+      // an indexed store writes one element of some lanes: the range counts as read
+      read_range(i.imm, i.imm2);
+      return;
+    }
+    if (i.dst != ir::kNoReg && i.dst < written.size()) written[i.dst] = 1;
   }
 };
 
@@ -207,7 +193,7 @@ CompiledStage compile_stage(const ir::Module& m) {
       for (size_t k = 0; k < 4; ++k) pinned[r + k] = true;
 
   Liveness live(m);
-  live.block(m.body);
+  live.run(m.body);
   for (size_t id = 0; id < live.pending.size(); ++id)
     for (Reg r : live.pending[id]) live.last[r] = std::max(live.last[r], live.loop_end[id]);
 

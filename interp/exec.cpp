@@ -10,6 +10,7 @@
 #include "texture/sample.h"
 #include "base/check.h"
 #include "ir/semantics.h"
+#include "ir/walk.h"
 
 namespace fragcheck::interp {
 
@@ -116,11 +117,7 @@ void Executor<P>::count(const ir::SourceLoc& loc, uint64_t n) {
 template <class P>
 void Executor<P>::block(const ir::Block& b) {
   // The instruction budget is charged per block entered, not per instruction.
-  if (!b.empty()) {
-    ir::SourceLoc loc;
-    std::visit([&](const auto& n) { loc = n.loc; }, b.front().node);
-    count(loc, b.size());
-  }
+  if (!b.empty()) count(ir::loc_of(b.front()), b.size());
   for (const ir::Stmt& s : b) {
     if (exec_ == 0) return;
     stmt(s);
@@ -129,92 +126,110 @@ void Executor<P>::block(const ir::Block& b) {
 
 template <class P>
 void Executor<P>::stmt(const ir::Stmt& s) {
-  if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
-    inst(*i);
-  } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
-    uint64_t saved = exec_, c = mask_of(f->cond);
-    exec_ = saved & c;
-    if (exec_) block(f->then_block);
-    uint64_t then_exit = exec_;
-    exec_ = saved & ~c;
-    if (exec_) block(f->else_block);
-    exec_ |= then_exit;
-  } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-    breakables_.push_back(Breakable{0, 0, true});
-    size_t me = breakables_.size() - 1;
-    uint64_t iterations = 0;
-    while (exec_) {
-      if (++iterations > budget_.max_loop_iterations)
-        throw RuntimeError("loop ran more than " + std::to_string(budget_.max_loop_iterations) +
-                               " iterations (endless loop?)",
-                           l->loc);
-      count(l->loc, 1);
-      block(l->body);
-      exec_ |= breakables_[me].continue_mask;
-      breakables_[me].continue_mask = 0;
-      block(l->continuing);
-      exec_ |= breakables_[me].continue_mask;
-      breakables_[me].continue_mask = 0;
-    }
-    exec_ = breakables_[me].break_mask;
-    breakables_.pop_back();
-  } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-    uint64_t saved = exec_;
-    const uint32_t* sel = slot(sw->selector);
-    uint64_t any_label = 0;
-    std::vector<uint64_t> matches(sw->cases.size(), 0);
-    for (size_t c = 0; c < sw->cases.size(); ++c) {
-      for (int32_t v : sw->cases[c].values)
-        for (int l = 0; l < kLanes; ++l) matches[c] |= uint64_t(sel[l] == uint32_t(v)) << l;
-      any_label |= matches[c];
-    }
-    breakables_.push_back(Breakable{0, 0, false});
-    size_t me = breakables_.size() - 1;
-    uint64_t active = 0;
-    for (size_t c = 0; c < sw->cases.size(); ++c) {
-      uint64_t m = matches[c] | (sw->cases[c].is_default ? ~any_label : 0);
-      active |= saved & m;
-      exec_ = active;
-      if (exec_) block(sw->cases[c].body);
-      active = exec_;
-    }
-    exec_ = active | breakables_[me].break_mask;
-    // continue inside a switch belongs to the enclosing loop: forward it
-    uint64_t cont = breakables_[me].continue_mask;
-    breakables_.pop_back();
-    if (cont) {
-      for (auto it = breakables_.rbegin(); it != breakables_.rend(); ++it)
-        if (it->is_loop) {
-          it->continue_mask |= cont;
-          break;
-        }
-    }
-  } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-    returns_.push_back(0);
-    std::vector<Breakable> saved;
-    saved.swap(breakables_);  // break/continue never cross a function boundary
-    block(sc->body);
-    saved.swap(breakables_);
-    exec_ |= returns_.back();
-    returns_.pop_back();
-  } else if (const auto* j = std::get_if<ir::JumpStmt>(&s.node)) {
-    switch (j->kind) {
-      case ir::JumpKind::kBreak:
-        FC_CHECK(!breakables_.empty());
-        breakables_.back().break_mask |= exec_;
-        break;
-      case ir::JumpKind::kContinue:
-        FC_CHECK(!breakables_.empty());
-        breakables_.back().continue_mask |= exec_;  // a switch forwards it to its loop
-        break;
-      case ir::JumpKind::kReturn:
-        FC_CHECK(!returns_.empty());
-        returns_.back() |= exec_;
-        break;
-      case ir::JumpKind::kDiscard: killed_ |= exec_; break;
-    }
-    exec_ = 0;
+  ir::visit(s, ir::Overloaded{[&](const ir::Inst& i) { inst(i); },
+                              [&](const ir::IfStmt& f) { if_stmt(f); },
+                              [&](const ir::LoopStmt& l) { loop_stmt(l); },
+                              [&](const ir::SwitchStmt& sw) { switch_stmt(sw); },
+                              [&](const ir::ScopeStmt& sc) { scope_stmt(sc); },
+                              [&](const ir::JumpStmt& j) { jump(j); }});
+}
+
+template <class P>
+void Executor<P>::if_stmt(const ir::IfStmt& f) {
+  uint64_t saved = exec_, c = mask_of(f.cond);
+  exec_ = saved & c;
+  if (exec_) block(f.then_block);
+  uint64_t then_exit = exec_;
+  exec_ = saved & ~c;
+  if (exec_) block(f.else_block);
+  exec_ |= then_exit;
+}
+
+template <class P>
+void Executor<P>::loop_stmt(const ir::LoopStmt& l) {
+  breakables_.push_back(Breakable{0, 0, true});
+  size_t me = breakables_.size() - 1;
+  uint64_t iterations = 0;
+  while (exec_) {
+    if (++iterations > budget_.max_loop_iterations)
+      throw RuntimeError("loop ran more than " + std::to_string(budget_.max_loop_iterations) +
+                             " iterations (endless loop?)",
+                         l.loc);
+    count(l.loc, 1);
+    block(l.body);
+    exec_ |= breakables_[me].continue_mask;
+    breakables_[me].continue_mask = 0;
+    block(l.continuing);
+    exec_ |= breakables_[me].continue_mask;
+    breakables_[me].continue_mask = 0;
   }
+  exec_ = breakables_[me].break_mask;
+  breakables_.pop_back();
+}
+
+template <class P>
+void Executor<P>::switch_stmt(const ir::SwitchStmt& sw) {
+  uint64_t saved = exec_;
+  const uint32_t* sel = slot(sw.selector);
+  uint64_t any_label = 0;
+  std::vector<uint64_t> matches(sw.cases.size(), 0);
+  for (size_t c = 0; c < sw.cases.size(); ++c) {
+    for (int32_t v : sw.cases[c].values)
+      for (int l = 0; l < kLanes; ++l) matches[c] |= uint64_t(sel[l] == uint32_t(v)) << l;
+    any_label |= matches[c];
+  }
+  breakables_.push_back(Breakable{0, 0, false});
+  size_t me = breakables_.size() - 1;
+  uint64_t active = 0;
+  for (size_t c = 0; c < sw.cases.size(); ++c) {
+    uint64_t m = matches[c] | (sw.cases[c].is_default ? ~any_label : 0);
+    active |= saved & m;
+    exec_ = active;
+    if (exec_) block(sw.cases[c].body);
+    active = exec_;
+  }
+  exec_ = active | breakables_[me].break_mask;
+  // continue inside a switch belongs to the enclosing loop: forward it
+  uint64_t cont = breakables_[me].continue_mask;
+  breakables_.pop_back();
+  if (cont) {
+    for (auto it = breakables_.rbegin(); it != breakables_.rend(); ++it)
+      if (it->is_loop) {
+        it->continue_mask |= cont;
+        break;
+      }
+  }
+}
+
+template <class P>
+void Executor<P>::scope_stmt(const ir::ScopeStmt& sc) {
+  returns_.push_back(0);
+  std::vector<Breakable> saved;
+  saved.swap(breakables_);  // break/continue never cross a function boundary
+  block(sc.body);
+  saved.swap(breakables_);
+  exec_ |= returns_.back();
+  returns_.pop_back();
+}
+
+template <class P>
+void Executor<P>::jump(const ir::JumpStmt& j) {
+  switch (j.kind) {
+    case ir::JumpKind::kBreak:
+      FC_CHECK(!breakables_.empty());
+      breakables_.back().break_mask |= exec_;
+      break;
+    case ir::JumpKind::kContinue:
+      FC_CHECK(!breakables_.empty());
+      breakables_.back().continue_mask |= exec_;  // a switch forwards it to its loop
+      break;
+    case ir::JumpKind::kReturn:
+      FC_CHECK(!returns_.empty());
+      returns_.back() |= exec_;
+      break;
+    case ir::JumpKind::kDiscard: killed_ |= exec_; break;
+  }
+  exec_ = 0;
 }
 
 namespace {

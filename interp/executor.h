@@ -56,6 +56,11 @@ class Executor {
   };
   void block(const ir::Block& b);
   void stmt(const ir::Stmt& s);
+  void if_stmt(const ir::IfStmt& f);
+  void loop_stmt(const ir::LoopStmt& l);
+  void switch_stmt(const ir::SwitchStmt& sw);
+  void scope_stmt(const ir::ScopeStmt& sc);
+  void jump(const ir::JumpStmt& j);
   void inst(const ir::Inst& i);
   void sample(const ir::Inst& i);
   /// Lane l's λ' for a lookup: the explicit lod, or λ_base from the gradients (given, or the
