@@ -16,6 +16,7 @@
 #include "base/check.h"
 #include "interp/stage_kernel.h"
 #include "ir/op.h"
+#include "ir/walk.h"
 
 namespace fragcheck::codegen {
 
@@ -49,14 +50,9 @@ bool calls_libm(Op op) {
   }
 }
 
-ir::SourceLoc loc_of(const ir::Stmt& s) {
-  ir::SourceLoc loc;
-  std::visit([&](const auto& n) { loc = n.loc; }, s.node);
-  return loc;
-}
-
 /// Splits block statements [begin, end) of instructions into fused regions: returns the end
-/// of the region starting at `begin`. Both passes below call it, so region numbers agree.
+/// of the region starting at `begin` (begin + 1 for any other statement). Both passes below
+/// call it, so region numbers agree.
 size_t region_end(const ir::Block& b, size_t begin) {
   const auto* first = std::get_if<ir::Inst>(&b[begin].node);
   if (!first || is_cross_lane(first->op) || calls_libm(first->op)) return begin + 1;
@@ -117,26 +113,16 @@ struct LocalAnalysis {
   }
   void block(const ir::Block& b) {
     for (size_t k = 0; k < b.size();) {
-      if (std::holds_alternative<ir::Inst>(b[k].node)) {
-        size_t e = region_end(b, k);
-        int64_t id = region++;
-        for (; k < e; ++k) inst(std::get<ir::Inst>(b[k].node), id);
-        continue;
-      }
-      const ir::Stmt& s = b[k++];
-      if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
-        read(f->cond, -1);
-        block(f->then_block);
-        block(f->else_block);
-      } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-        block(l->body);
-        block(l->continuing);
-      } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-        read(sw->selector, -1);
-        for (const ir::SwitchCase& sc : sw->cases) block(sc.body);
-      } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-        block(sc->body);
-      }
+      const size_t e = region_end(b, k);
+      ir::visit(b[k], ir::Overloaded{[&](const ir::Inst&) {
+                                       int64_t id = region++;
+                                       for (size_t j = k; j < e; ++j) inst(std::get<ir::Inst>(b[j].node), id);
+                                     },
+                                     [&](const ir::IfStmt& f) { read(f.cond, -1); },
+                                     [&](const ir::SwitchStmt& sw) { read(sw.selector, -1); },
+                                     ir::Ignore<ir::LoopStmt, ir::ScopeStmt, ir::JumpStmt>{}});
+      ir::for_each_child_block(b[k], [&](const ir::Block& child) { block(child); });
+      k = e;
     }
   }
 
@@ -207,11 +193,17 @@ class Emitter {
        << loc_args(loc) << ");\n";
   }
 
+  /// The module body's form of a stage body statement: the same tree with module registers.
+  template <class T>
+  static const T& twin(const T&, const ir::Stmt& module_form) {
+    return std::get<T>(module_form.node);
+  }
+
   // Executor::block: charge the statements, stop once no lane is active.
   void block(const ir::Block& mb, const ir::Block& cb, int d) {
     FC_CHECK(mb.size() == cb.size());
     if (cb.empty()) return;
-    charge(loc_of(cb.front()), cb.size(), d);
+    charge(ir::loc_of(cb.front()), cb.size(), d);
     int label = next_label_++;
     bool check = true;  // exec may be 0 on entry (the body, a loop's continuing block)
     for (size_t k = 0; k < cb.size();) {
@@ -219,16 +211,19 @@ class Emitter {
         indent(d);
         o_ << "if (!exec) goto end" << label << ";\n";
       }
-      if (std::holds_alternative<ir::Inst>(cb[k].node)) {
-        size_t e = region_end(cb, k);
-        region(mb, cb, k, e, d);
-        k = e;
-        check = false;  // instructions do not change the mask
-        continue;
-      }
-      stmt(mb[k], cb[k], d);
-      ++k;
+      const size_t e = region_end(cb, k);
+      const ir::Stmt& ms = mb[k];
       check = true;
+      ir::visit(cb[k], ir::Overloaded{[&](const ir::Inst&) {
+                                        region(mb, cb, k, e, d);
+                                        check = false;  // instructions do not change the mask
+                                      },
+                                      [&](const ir::IfStmt& f) { if_stmt(twin(f, ms), f, d); },
+                                      [&](const ir::LoopStmt& l) { loop_stmt(twin(l, ms), l, d); },
+                                      [&](const ir::SwitchStmt& sw) { switch_stmt(twin(sw, ms), sw, d); },
+                                      [&](const ir::ScopeStmt& sc) { scope_stmt(twin(sc, ms), sc, d); },
+                                      [&](const ir::JumpStmt& j) { jump(j, d); }});
+      k = e;
     }
     indent(d);
     o_ << "end" << label << ":;\n";
@@ -359,153 +354,155 @@ class Emitter {
     o_ << "}\n";
   }
 
-  void stmt(const ir::Stmt& ms, const ir::Stmt& cs, int d) {
-    if (const auto* f = std::get_if<ir::IfStmt>(&cs.node)) {
-      const auto& mf = std::get<ir::IfStmt>(ms.node);
-      FC_CHECK(f->cond < c_.slot_count);
-      int id = next_id_++;
-      indent(d);
-      o_ << "{  // if, " << where(f->loc) << "\n";
+  void if_stmt(const ir::IfStmt& mf, const ir::IfStmt& f, int d) {
+    FC_CHECK(f.cond < c_.slot_count);
+    int id = next_id_++;
+    indent(d);
+    o_ << "{  // if, " << where(f.loc) << "\n";
+    indent(d + 1);
+    o_ << "const uint64_t saved" << id << " = exec, c" << id << " = fc::mask_of" << slot_ptr(f.cond) << ";\n";
+    indent(d + 1);
+    o_ << "exec = saved" << id << " & c" << id << ";\n";
+    if (!f.then_block.empty()) {
       indent(d + 1);
-      o_ << "const uint64_t saved" << id << " = exec, c" << id << " = fc::mask_of" << slot_ptr(f->cond) << ";\n";
-      indent(d + 1);
-      o_ << "exec = saved" << id << " & c" << id << ";\n";
-      if (!f->then_block.empty()) {
-        indent(d + 1);
-        o_ << "if (exec) {\n";
-        block(mf.then_block, f->then_block, d + 2);
-        indent(d + 1);
-        o_ << "}\n";
-      }
-      indent(d + 1);
-      o_ << "const uint64_t then_exit" << id << " = exec;\n";
-      indent(d + 1);
-      o_ << "exec = saved" << id << " & ~c" << id << ";\n";
-      if (!f->else_block.empty()) {
-        indent(d + 1);
-        o_ << "if (exec) {\n";
-        block(mf.else_block, f->else_block, d + 2);
-        indent(d + 1);
-        o_ << "}\n";
-      }
-      indent(d + 1);
-      o_ << "exec |= then_exit" << id << ";\n";
-      indent(d);
-      o_ << "}\n";
-    } else if (const auto* l = std::get_if<ir::LoopStmt>(&cs.node)) {
-      const auto& ml = std::get<ir::LoopStmt>(ms.node);
-      int id = next_id_++;
-      indent(d);
-      o_ << "{  // loop, " << where(l->loc) << "\n";
-      indent(d + 1);
-      o_ << "uint64_t brk" << id << " = 0, cont" << id << " = 0, iterations" << id << " = 0;\n";
-      indent(d + 1);
-      o_ << "while (exec) {\n";
-      indent(d + 2);
-      o_ << "if (++iterations" << id << " > ctx->max_loop_iterations) return fc::fail(ctx, 1, " << loc_args(l->loc)
-         << ");\n";
-      charge(l->loc, 1, d + 2);
-      breakables_.push_back({true, id});
-      block(ml.body, l->body, d + 2);
-      indent(d + 2);
-      o_ << "exec |= cont" << id << "; cont" << id << " = 0;\n";
-      block(ml.continuing, l->continuing, d + 2);
-      indent(d + 2);
-      o_ << "exec |= cont" << id << "; cont" << id << " = 0;\n";
-      breakables_.pop_back();
+      o_ << "if (exec) {\n";
+      block(mf.then_block, f.then_block, d + 2);
       indent(d + 1);
       o_ << "}\n";
-      indent(d + 1);
-      o_ << "exec = brk" << id << ";\n";
-      indent(d);
-      o_ << "}\n";
-    } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&cs.node)) {
-      const auto& msw = std::get<ir::SwitchStmt>(ms.node);
-      FC_CHECK(sw->selector < c_.slot_count);
-      int id = next_id_++;
-      indent(d);
-      o_ << "{  // switch, " << where(sw->loc) << "\n";
-      indent(d + 1);
-      o_ << "const uint64_t saved" << id << " = exec;\n";
-      indent(d + 1);
-      o_ << "const uint32_t* sel" << id << " = " << slot_ptr(sw->selector) << ";\n";
-      indent(d + 1);
-      o_ << "uint64_t any" << id << " = 0, active" << id << " = 0, brk" << id << " = 0;\n";
-      for (size_t k = 0; k < sw->cases.size(); ++k) {
-        indent(d + 1);
-        o_ << "uint64_t m" << id << "_" << k << " = 0;\n";
-        for (int32_t v : sw->cases[k].values) {
-          indent(d + 1);
-          o_ << "for (int l = 0; l < 64; ++l) m" << id << "_" << k << " |= uint64_t(sel" << id << "[l] == "
-             << uint32_t(v) << "u) << l;\n";
-        }
-        indent(d + 1);
-        o_ << "any" << id << " |= m" << id << "_" << k << ";\n";
-      }
-      breakables_.push_back({false, id});
-      for (size_t k = 0; k < sw->cases.size(); ++k) {
-        indent(d + 1);
-        o_ << "active" << id << " |= saved" << id << " & (m" << id << "_" << k
-           << (sw->cases[k].is_default ? " | ~any" + std::to_string(id) : std::string()) << ");\n";
-        indent(d + 1);
-        o_ << "exec = active" << id << ";\n";
-        if (!sw->cases[k].body.empty()) {
-          indent(d + 1);
-          o_ << "if (exec) {\n";
-          block(msw.cases[k].body, sw->cases[k].body, d + 2);
-          indent(d + 1);
-          o_ << "}\n";
-        }
-        indent(d + 1);
-        o_ << "active" << id << " = exec;\n";
-      }
-      breakables_.pop_back();
-      indent(d + 1);
-      o_ << "exec = active" << id << " | brk" << id << ";\n";
-      indent(d);
-      o_ << "}\n";
-    } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&cs.node)) {
-      const auto& msc = std::get<ir::ScopeStmt>(ms.node);
-      int id = next_id_++;
-      indent(d);
-      o_ << "{  // " << sc->function << "(), " << where(sc->loc) << "\n";
-      indent(d + 1);
-      o_ << "uint64_t ret" << id << " = 0;\n";
-      returns_.push_back(id);
-      std::vector<Breakable> saved;
-      saved.swap(breakables_);  // break/continue never cross a function boundary
-      block(msc.body, sc->body, d + 1);
-      saved.swap(breakables_);
-      returns_.pop_back();
-      indent(d + 1);
-      o_ << "exec |= ret" << id << ";\n";
-      indent(d);
-      o_ << "}\n";
-    } else if (const auto* j = std::get_if<ir::JumpStmt>(&cs.node)) {
-      indent(d);
-      switch (j->kind) {
-        case ir::JumpKind::kBreak:
-          FC_CHECK(!breakables_.empty());
-          o_ << "brk" << breakables_.back().id << " |= exec;";
-          break;
-        case ir::JumpKind::kContinue: {
-          // A switch forwards continue to its loop when it ends; the loop reads it only after
-          // its body, so adding it to the loop's mask at once is the same.
-          FC_CHECK(!breakables_.empty());
-          const Breakable* loop = nullptr;
-          for (auto it = breakables_.rbegin(); it != breakables_.rend() && !loop; ++it)
-            if (it->is_loop) loop = &*it;
-          if (loop) o_ << "cont" << loop->id << " |= exec;";
-          break;
-        }
-        case ir::JumpKind::kReturn:
-          FC_CHECK(!returns_.empty());
-          o_ << "ret" << returns_.back() << " |= exec;";
-          break;
-        case ir::JumpKind::kDiscard: o_ << "killed |= exec;"; break;
-      }
-      o_ << " exec = 0;  // " << where(j->loc) << "\n";
     }
+    indent(d + 1);
+    o_ << "const uint64_t then_exit" << id << " = exec;\n";
+    indent(d + 1);
+    o_ << "exec = saved" << id << " & ~c" << id << ";\n";
+    if (!f.else_block.empty()) {
+      indent(d + 1);
+      o_ << "if (exec) {\n";
+      block(mf.else_block, f.else_block, d + 2);
+      indent(d + 1);
+      o_ << "}\n";
+    }
+    indent(d + 1);
+    o_ << "exec |= then_exit" << id << ";\n";
+    indent(d);
+    o_ << "}\n";
+  }
+
+  void loop_stmt(const ir::LoopStmt& ml, const ir::LoopStmt& l, int d) {
+    int id = next_id_++;
+    indent(d);
+    o_ << "{  // loop, " << where(l.loc) << "\n";
+    indent(d + 1);
+    o_ << "uint64_t brk" << id << " = 0, cont" << id << " = 0, iterations" << id << " = 0;\n";
+    indent(d + 1);
+    o_ << "while (exec) {\n";
+    indent(d + 2);
+    o_ << "if (++iterations" << id << " > ctx->max_loop_iterations) return fc::fail(ctx, 1, " << loc_args(l.loc)
+       << ");\n";
+    charge(l.loc, 1, d + 2);
+    breakables_.push_back({true, id});
+    block(ml.body, l.body, d + 2);
+    indent(d + 2);
+    o_ << "exec |= cont" << id << "; cont" << id << " = 0;\n";
+    block(ml.continuing, l.continuing, d + 2);
+    indent(d + 2);
+    o_ << "exec |= cont" << id << "; cont" << id << " = 0;\n";
+    breakables_.pop_back();
+    indent(d + 1);
+    o_ << "}\n";
+    indent(d + 1);
+    o_ << "exec = brk" << id << ";\n";
+    indent(d);
+    o_ << "}\n";
+  }
+
+  void switch_stmt(const ir::SwitchStmt& msw, const ir::SwitchStmt& sw, int d) {
+    FC_CHECK(sw.selector < c_.slot_count);
+    int id = next_id_++;
+    indent(d);
+    o_ << "{  // switch, " << where(sw.loc) << "\n";
+    indent(d + 1);
+    o_ << "const uint64_t saved" << id << " = exec;\n";
+    indent(d + 1);
+    o_ << "const uint32_t* sel" << id << " = " << slot_ptr(sw.selector) << ";\n";
+    indent(d + 1);
+    o_ << "uint64_t any" << id << " = 0, active" << id << " = 0, brk" << id << " = 0;\n";
+    for (size_t k = 0; k < sw.cases.size(); ++k) {
+      indent(d + 1);
+      o_ << "uint64_t m" << id << "_" << k << " = 0;\n";
+      for (int32_t v : sw.cases[k].values) {
+        indent(d + 1);
+        o_ << "for (int l = 0; l < 64; ++l) m" << id << "_" << k << " |= uint64_t(sel" << id << "[l] == "
+           << uint32_t(v) << "u) << l;\n";
+      }
+      indent(d + 1);
+      o_ << "any" << id << " |= m" << id << "_" << k << ";\n";
+    }
+    breakables_.push_back({false, id});
+    for (size_t k = 0; k < sw.cases.size(); ++k) {
+      indent(d + 1);
+      o_ << "active" << id << " |= saved" << id << " & (m" << id << "_" << k
+         << (sw.cases[k].is_default ? " | ~any" + std::to_string(id) : std::string()) << ");\n";
+      indent(d + 1);
+      o_ << "exec = active" << id << ";\n";
+      if (!sw.cases[k].body.empty()) {
+        indent(d + 1);
+        o_ << "if (exec) {\n";
+        block(msw.cases[k].body, sw.cases[k].body, d + 2);
+        indent(d + 1);
+        o_ << "}\n";
+      }
+      indent(d + 1);
+      o_ << "active" << id << " = exec;\n";
+    }
+    breakables_.pop_back();
+    indent(d + 1);
+    o_ << "exec = active" << id << " | brk" << id << ";\n";
+    indent(d);
+    o_ << "}\n";
+  }
+
+  void scope_stmt(const ir::ScopeStmt& msc, const ir::ScopeStmt& sc, int d) {
+    int id = next_id_++;
+    indent(d);
+    o_ << "{  // " << sc.function << "(), " << where(sc.loc) << "\n";
+    indent(d + 1);
+    o_ << "uint64_t ret" << id << " = 0;\n";
+    returns_.push_back(id);
+    std::vector<Breakable> saved;
+    saved.swap(breakables_);  // break/continue never cross a function boundary
+    block(msc.body, sc.body, d + 1);
+    saved.swap(breakables_);
+    returns_.pop_back();
+    indent(d + 1);
+    o_ << "exec |= ret" << id << ";\n";
+    indent(d);
+    o_ << "}\n";
+  }
+
+  void jump(const ir::JumpStmt& j, int d) {
+    indent(d);
+    switch (j.kind) {
+      case ir::JumpKind::kBreak:
+        FC_CHECK(!breakables_.empty());
+        o_ << "brk" << breakables_.back().id << " |= exec;";
+        break;
+      case ir::JumpKind::kContinue: {
+        // A switch forwards continue to its loop when it ends; the loop reads it only after
+        // its body, so adding it to the loop's mask at once is the same.
+        FC_CHECK(!breakables_.empty());
+        const Breakable* loop = nullptr;
+        for (auto it = breakables_.rbegin(); it != breakables_.rend() && !loop; ++it)
+          if (it->is_loop) loop = &*it;
+        if (loop) o_ << "cont" << loop->id << " |= exec;";
+        break;
+      }
+      case ir::JumpKind::kReturn:
+        FC_CHECK(!returns_.empty());
+        o_ << "ret" << returns_.back() << " |= exec;";
+        break;
+      case ir::JumpKind::kDiscard: o_ << "killed |= exec;"; break;
+    }
+    o_ << " exec = 0;  // " << where(j.loc) << "\n";
   }
 
   const interp::CompiledStage& c_;

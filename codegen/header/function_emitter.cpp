@@ -13,6 +13,7 @@
 
 #include "codegen/header/cpp_types.h"
 #include "ir/op.h"
+#include "ir/walk.h"
 
 namespace fragcheck::codegen::header {
 
@@ -34,31 +35,16 @@ void collect(const ir::Block& b, std::vector<bool>& referenced, std::vector<Rang
   auto ref = [&](Reg r) {
     if (r != ir::kNoReg && r < referenced.size()) referenced[r] = true;
   };
-  for (const ir::Stmt& s : b) {
-    std::visit(
-        [&](const auto& n) {
-          using T = std::decay_t<decltype(n)>;
-          if constexpr (std::is_same_v<T, ir::Inst>) {
-            ref(n.dst);
-            for (Reg r : n.src) ref(r);
-            if (n.op == Op::kLoadIdx || n.op == Op::kStoreIdx) ranges.push_back(Range{Reg(n.imm), uint32_t(n.imm2)});
-          } else if constexpr (std::is_same_v<T, ir::IfStmt>) {
-            ref(n.cond);
-            collect(n.then_block, referenced, ranges, loops);
-            collect(n.else_block, referenced, ranges, loops);
-          } else if constexpr (std::is_same_v<T, ir::LoopStmt>) {
-            loops = true;
-            collect(n.body, referenced, ranges, loops);
-            collect(n.continuing, referenced, ranges, loops);
-          } else if constexpr (std::is_same_v<T, ir::SwitchStmt>) {
-            ref(n.selector);
-            for (const ir::SwitchCase& c : n.cases) collect(c.body, referenced, ranges, loops);
-          } else if constexpr (std::is_same_v<T, ir::ScopeStmt>) {
-            collect(n.body, referenced, ranges, loops);
-          }
-        },
-        s.node);
-  }
+  ir::walk(b, ir::Overloaded{[&](const ir::Inst& n) {
+                               ref(n.dst);
+                               for (Reg r : n.src) ref(r);
+                               if (n.op == Op::kLoadIdx || n.op == Op::kStoreIdx)
+                                 ranges.push_back(Range{Reg(n.imm), uint32_t(n.imm2)});
+                             },
+                             [&](const ir::IfStmt& n) { ref(n.cond); },
+                             [&](const ir::LoopStmt&) { loops = true; },
+                             [&](const ir::SwitchStmt& n) { ref(n.selector); },
+                             ir::Ignore<ir::ScopeStmt, ir::JumpStmt>{}});
 }
 
 class FunctionEmitter {
@@ -267,8 +253,7 @@ class FunctionEmitter {
   /// interpreter does (the block's statement count on entry).
   void block(const ir::Block& b, std::string& out, bool charged, bool skip_last = false) {
     if (charged && !b.empty()) {
-      ir::SourceLoc loc;
-      std::visit([&](const auto& n) { loc = n.loc; }, b.front().node);
+      ir::SourceLoc loc = ir::loc_of(b.front());
       line(out, std::string(kRt) + "charge(" + executed_ + ", " + std::to_string(b.size()) + ", " + where(loc) + ", " +
                     std::to_string(loc.line) + ");");
     }
@@ -284,64 +269,78 @@ class FunctionEmitter {
 
   void stmt(const ir::Stmt& s, std::string& out) {
     bool charged = loop_depth_ > 0;
-    if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
-      source_comment(i->loc, out);
-      inst(*i, out);
-    } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
-      source_comment(f->loc, out);
-      line(out, "if (" + read(f->cond) + ") {");
+    ir::visit(s, ir::Overloaded{[&](const ir::Inst& i) {
+                                  source_comment(i.loc, out);
+                                  inst(i, out);
+                                },
+                                [&](const ir::IfStmt& f) {
+                                  source_comment(f.loc, out);
+                                  if_stmt(f, out, charged);
+                                },
+                                [&](const ir::LoopStmt& l) {
+                                  source_comment(l.loc, out);
+                                  loop_stmt(l, out);
+                                },
+                                [&](const ir::SwitchStmt& sw) {
+                                  source_comment(sw.loc, out);
+                                  switch_stmt(sw, out, charged);
+                                },
+                                [&](const ir::ScopeStmt& sc) { scope_stmt(sc, out, charged); },
+                                [&](const ir::JumpStmt& j) { jump(j, out); }});
+  }
+
+  void if_stmt(const ir::IfStmt& f, std::string& out, bool charged) {
+    line(out, "if (" + read(f.cond) + ") {");
+    ++indent_;
+    block(f.then_block, out, charged);
+    --indent_;
+    if (!f.else_block.empty()) {
+      line(out, "} else {");
       ++indent_;
-      block(f->then_block, out, charged);
+      block(f.else_block, out, charged);
       --indent_;
-      if (!f->else_block.empty()) {
-        line(out, "} else {");
-        ++indent_;
-        block(f->else_block, out, charged);
-        --indent_;
-      }
-      line(out, "}");
-    } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-      source_comment(l->loc, out);
-      int id = next_label_++;
-      std::string it = names_.unique("iterations");
-      line(out, "for (uint64_t " + it + " = 0;;) {");
-      ++indent_;
-      line(out, std::string(kRt) + "count_iteration(" + it + ", " + where(l->loc) + ", " + std::to_string(l->loc.line) + ");");
-      line(out, std::string(kRt) + "charge(" + executed_ + ", 1, " + where(l->loc) + ", " + std::to_string(l->loc.line) + ");");
-      breakables_.push_back(Breakable{true, id});
-      ++loop_depth_;
-      block(l->body, out, true);
-      if (breakables_.back().continue_used) line(out, "continue_" + std::to_string(id) + ":;");
-      breakables_.back().in_continuing = true;
-      block(l->continuing, out, true);
-      --loop_depth_;
-      breakables_.pop_back();
-      --indent_;
-      line(out, "}");
-    } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-      source_comment(sw->loc, out);
-      switch_stmt(*sw, out, charged);
-    } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-      int id = next_label_++;
-      line(out, "{  // " + sc->function);
-      ++indent_;
-      std::vector<Breakable> saved;
-      saved.swap(breakables_);  // break/continue never cross a function boundary
-      returns_.push_back(ReturnTarget{id, false});
-      // A `return` that ends the scope needs no jump (the usual last statement).
-      const ir::Block& body = sc->body;
-      bool trailing_return = !body.empty() && std::holds_alternative<ir::JumpStmt>(body.back().node) &&
-                             std::get<ir::JumpStmt>(body.back().node).kind == ir::JumpKind::kReturn;
-      block(body, out, charged, trailing_return);
-      bool used = returns_.back().used;
-      returns_.pop_back();
-      saved.swap(breakables_);
-      --indent_;
-      line(out, "}");
-      if (used) line(out, "return_" + std::to_string(id) + ":;");
-    } else if (const auto* j = std::get_if<ir::JumpStmt>(&s.node)) {
-      jump(*j, out);
     }
+    line(out, "}");
+  }
+
+  void loop_stmt(const ir::LoopStmt& l, std::string& out) {
+    int id = next_label_++;
+    std::string it = names_.unique("iterations");
+    line(out, "for (uint64_t " + it + " = 0;;) {");
+    ++indent_;
+    const std::string at = where(l.loc) + ", " + std::to_string(l.loc.line);
+    line(out, std::string(kRt) + "count_iteration(" + it + ", " + at + ");");
+    line(out, std::string(kRt) + "charge(" + executed_ + ", 1, " + at + ");");
+    breakables_.push_back(Breakable{true, id});
+    ++loop_depth_;
+    block(l.body, out, true);
+    if (breakables_.back().continue_used) line(out, "continue_" + std::to_string(id) + ":;");
+    breakables_.back().in_continuing = true;
+    block(l.continuing, out, true);
+    --loop_depth_;
+    breakables_.pop_back();
+    --indent_;
+    line(out, "}");
+  }
+
+  void scope_stmt(const ir::ScopeStmt& sc, std::string& out, bool charged) {
+    int id = next_label_++;
+    line(out, "{  // " + sc.function);
+    ++indent_;
+    std::vector<Breakable> saved;
+    saved.swap(breakables_);  // break/continue never cross a function boundary
+    returns_.push_back(ReturnTarget{id, false});
+    // A `return` that ends the scope needs no jump (the usual last statement).
+    const ir::Block& body = sc.body;
+    const auto* last = body.empty() ? nullptr : std::get_if<ir::JumpStmt>(&body.back().node);
+    bool trailing_return = last && last->kind == ir::JumpKind::kReturn;
+    block(body, out, charged, trailing_return);
+    bool used = returns_.back().used;
+    returns_.pop_back();
+    saved.swap(breakables_);
+    --indent_;
+    line(out, "}");
+    if (used) line(out, "return_" + std::to_string(id) + ":;");
   }
 
   void switch_stmt(const ir::SwitchStmt& sw, std::string& out, bool charged) {
