@@ -7,6 +7,7 @@
 
 #include "frontend/frontend.h"
 #include "frontend/lower.h"
+#include "ir/walk.h"
 #include "base/check.h"
 
 namespace fragcheck::frontend {
@@ -17,63 +18,29 @@ namespace {
 
 bool writes_range(const ir::Block& b, Reg first, uint32_t count) {
   auto inside = [&](Reg r) { return r != ir::kNoReg && r >= first && r < first + count; };
-  for (const ir::Stmt& s : b) {
-    bool hit = std::visit(
-        [&](const auto& n) -> bool {
-          using T = std::decay_t<decltype(n)>;
-          if constexpr (std::is_same_v<T, ir::Inst>) {
-            if (n.op == ir::Op::kStoreIdx)
-              return Reg(n.imm) < first + count && Reg(n.imm + n.imm2) > first;
-            if (n.op == ir::Op::kSample) return n.dst != ir::kNoReg && n.dst < first + count && n.dst + 4 > first;
-            return inside(n.dst);
-          } else if constexpr (std::is_same_v<T, ir::IfStmt>) {
-            return writes_range(n.then_block, first, count) || writes_range(n.else_block, first, count);
-          } else if constexpr (std::is_same_v<T, ir::LoopStmt>) {
-            return writes_range(n.body, first, count) || writes_range(n.continuing, first, count);
-          } else if constexpr (std::is_same_v<T, ir::SwitchStmt>) {
-            for (const ir::SwitchCase& c : n.cases)
-              if (writes_range(c.body, first, count)) return true;
-            return false;
-          } else if constexpr (std::is_same_v<T, ir::ScopeStmt>) {
-            return writes_range(n.body, first, count);
-          } else {
-            return false;
-          }
-        },
-        s.node);
-    if (hit) return true;
-  }
-  return false;
+  bool hit = false;
+  ir::for_each_inst(b, [&](const ir::Inst& n) {
+    if (n.op == ir::Op::kStoreIdx)
+      hit = hit || (Reg(n.imm) < first + count && Reg(n.imm + n.imm2) > first);
+    else if (n.op == ir::Op::kSample)
+      hit = hit || (n.dst != ir::kNoReg && n.dst < first + count && n.dst + 4 > first);
+    else
+      hit = hit || inside(n.dst);
+  });
+  return hit;
 }
 
 /// Derivatives have no quad to difference over when a function is called on its own: they
 /// become 0 (documented in docs/codegen-header.md). Also reports whether the body discards.
 void zero_derivatives(ir::Block& b, ir::Builder& builder, bool& discards) {
-  for (ir::Stmt& s : b) {
-    std::visit(
-        [&](auto& n) {
-          using T = std::decay_t<decltype(n)>;
-          if constexpr (std::is_same_v<T, ir::Inst>) {
-            if (n.op == ir::Op::kDFdx || n.op == ir::Op::kDFdy) {
-              n.op = ir::Op::kMov;
-              n.src[0] = builder.const_float(0.0f);
-            }
-          } else if constexpr (std::is_same_v<T, ir::IfStmt>) {
-            zero_derivatives(n.then_block, builder, discards);
-            zero_derivatives(n.else_block, builder, discards);
-          } else if constexpr (std::is_same_v<T, ir::LoopStmt>) {
-            zero_derivatives(n.body, builder, discards);
-            zero_derivatives(n.continuing, builder, discards);
-          } else if constexpr (std::is_same_v<T, ir::SwitchStmt>) {
-            for (ir::SwitchCase& c : n.cases) zero_derivatives(c.body, builder, discards);
-          } else if constexpr (std::is_same_v<T, ir::ScopeStmt>) {
-            zero_derivatives(n.body, builder, discards);
-          } else if constexpr (std::is_same_v<T, ir::JumpStmt>) {
-            if (n.kind == ir::JumpKind::kDiscard) discards = true;
-          }
-        },
-        s.node);
-  }
+  ir::walk(b, ir::Overloaded{[&](ir::Inst& n) {
+                               if (n.op == ir::Op::kDFdx || n.op == ir::Op::kDFdy) {
+                                 n.op = ir::Op::kMov;
+                                 n.src[0] = builder.const_float(0.0f);
+                               }
+                             },
+                             [&](const ir::JumpStmt& n) { discards = discards || n.kind == ir::JumpKind::kDiscard; },
+                             ir::Ignore<ir::IfStmt, ir::LoopStmt, ir::SwitchStmt, ir::ScopeStmt>{}});
 }
 
 }  // namespace
