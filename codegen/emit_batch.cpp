@@ -514,79 +514,22 @@ class Emitter {
   int next_label_ = 0, next_id_ = 0;
 };
 
-/// can_generate's walk: the structural rules the emitter relies on.
-struct Checker {
-  const ir::Module& m;
-  std::string why;
-  int breakables = 0, scopes = 0;
-
-  bool reg_ok(Reg r) const { return r < m.regs.size(); }
-  bool block(const ir::Block& b) {
-    for (const ir::Stmt& s : b)
-      if (!stmt(s)) return false;
-    return true;
-  }
-  bool fail(const std::string& w, const ir::SourceLoc& loc) {
-    why = w + " at line " + std::to_string(loc.line);
-    return false;
-  }
-  bool stmt(const ir::Stmt& s) {
-    if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
-      if (i->op == Op::kSample) {
-        if (i->imm < 0 || size_t(i->imm) >= m.tex_ops.size() || !reg_ok(i->dst) || !reg_ok(i->dst + 3))
-          return fail("texture lookup without its operands", i->loc);
-        return true;
-      }
-      if ((i->op == Op::kLoadIdx || i->op == Op::kStoreIdx) &&
-          (i->imm < 0 || i->imm2 < 0 || uint64_t(i->imm) + uint64_t(i->imm2) > m.regs.size()))
-        return fail("indexed range outside the registers", i->loc);
-      int n = ir::op_info(i->op).operand_count;
-      for (int k = 0; k < n; ++k)
-        if (!reg_ok(i->src[size_t(k)]) && !(i->op == Op::kStoreIdx && k == 2 && i->src[2] == ir::kNoReg))
-          return fail(std::string("operand missing in '") + ir::op_name(i->op) + "'", i->loc);
-      if (i->op != Op::kStoreIdx && !reg_ok(i->dst))
-        return fail(std::string("result missing in '") + ir::op_name(i->op) + "'", i->loc);
-      return true;
-    }
-    if (const auto* f = std::get_if<ir::IfStmt>(&s.node))
-      return reg_ok(f->cond) ? block(f->then_block) && block(f->else_block) : fail("if without condition", f->loc);
-    if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-      ++breakables;
-      bool ok = block(l->body) && block(l->continuing);
-      --breakables;
-      return ok;
-    }
-    if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-      if (!reg_ok(sw->selector)) return fail("switch without selector", sw->loc);
-      ++breakables;
-      for (const ir::SwitchCase& c : sw->cases)
-        if (!block(c.body)) return false;
-      --breakables;
-      return true;
-    }
-    if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-      int saved = breakables;
-      breakables = 0;
-      ++scopes;
-      bool ok = block(sc->body);
-      --scopes;
-      breakables = saved;
-      return ok;
-    }
-    const auto& j = std::get<ir::JumpStmt>(s.node);
-    if ((j.kind == ir::JumpKind::kBreak || j.kind == ir::JumpKind::kContinue) && breakables == 0)
-      return fail("break or continue outside a loop or switch", j.loc);
-    if (j.kind == ir::JumpKind::kReturn && scopes == 0) return fail("return outside a function scope", j.loc);
-    return true;
-  }
-};
-
 }  // namespace
 
+// The emitter relies on what ir::validate() enforces, and compile_stage() validates every
+// stage it prepares (interp/compiled_stage.cpp), so operands, results, texture lookups and
+// indexed ranges are in bounds and every break and continue has its loop or switch. The one
+// rule left to check: validate() accepts a return outside every function scope (the front end
+// wraps main in one, hand-built IR need not), and such a return has no mask to join.
 bool can_generate(const ir::Module& m, std::string* why) {
-  Checker c{m, {}};
-  if (c.block(m.body)) return true;
-  if (why) *why = c.why;
+  std::string found;
+  ir::walk(m.body, ir::Overloaded{[&](const ir::JumpStmt& j, const ir::Nesting& n) {
+                                    if (j.kind == ir::JumpKind::kReturn && n.scopes == 0 && found.empty())
+                                      found = "return outside a function scope at line " + std::to_string(j.loc.line);
+                                  },
+                                  ir::Ignore<ir::Inst, ir::IfStmt, ir::LoopStmt, ir::SwitchStmt, ir::ScopeStmt>{}});
+  if (found.empty()) return true;
+  if (why) *why = found;
   return false;
 }
 

@@ -11,9 +11,10 @@
 
 namespace fragcheck::codegen {
 
-/// Whether the module's body can be emitted: every break/continue has a loop or switch,
-/// every return a function scope, every lookup and indexed range is in bounds. False with
-/// the reason otherwise (such a body is an IR bug; the interpreter would stop on a check).
+/// Whether the body of a module that passed ir::validate() (every stage compile_stage()
+/// prepares has) can be emitted: every return is inside a function scope, the one rule the
+/// emitter needs that validate() does not make. False with the reason otherwise (such a body
+/// is an IR bug; the interpreter would stop on a check).
 bool can_generate(const ir::Module& m, std::string* why);
 
 /// One `extern "C" int32_t <symbol>(fragcheck::interp::KernelContext*)` function for the

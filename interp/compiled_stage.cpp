@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "ir/op.h"
+#include "ir/validate.h"
 #include "ir/walk.h"
 
 namespace fragcheck::interp {
@@ -170,38 +171,13 @@ void drop_zeroing_of_slots_written_first(CompiledStage& c) {
   std::erase_if(c.zeroed, [&](uint32_t s) { return s < w.written.size() && w.written[s] && !w.read_first[s]; });
 }
 
-}  // namespace
-
-CompiledStage compile_stage(const ir::Module& m) {
-  CompiledStage c;
-  c.module = &m;
-  size_t n = m.regs.size();
-  Marks marks{std::vector<bool>(n, false), std::vector<bool>(n, false), std::vector<bool>(n, false)};
-  mark(m, m.body, marks);
-  // Interface registers are read or written by the renderer even when the body does not.
-  for (const auto* list : {&m.inputs, &m.outputs, &m.uniforms})
-    for (const ir::InterfaceVar& v : *list)
-      for (uint32_t k = 0; v.first != ir::kNoReg && k < v.type.slot_count(); ++k) marks.referenced[v.first + k] = true;
-  std::vector<bool>& pinned = marks.pinned;
-  std::vector<bool>& sample_first = marks.sample_first;
-  // Registers nothing refers to any more (copies propagated away, dead code) get no slot.
-  for (size_t r = 0; r < n; ++r)
-    if (m.regs[r].cls != ir::RegClass::kTemp && marks.referenced[r]) pinned[r] = true;
-  // A sample block is pinned as a whole when any of its registers is.
-  for (size_t r = 0; r < n; ++r)
-    if (sample_first[r] && (pinned[r] || pinned[r + 1] || pinned[r + 2] || pinned[r + 3]))
-      for (size_t k = 0; k < 4; ++k) pinned[r + k] = true;
-
-  Liveness live(m);
-  live.run(m.body);
-  for (size_t id = 0; id < live.pending.size(); ++id)
-    for (Reg r : live.pending[id]) live.last[r] = std::max(live.last[r], live.loop_end[id]);
-
-  c.slot_of.assign(n, 0);
-  uint32_t next = 0;
-  for (size_t r = 0; r < n; ++r)
-    if (pinned[r]) c.slot_of[r] = next++;
-
+/// Linear scan over the temporaries the pinned registers leave (4-register sample results as
+/// one block of 4 slots): those whose lifetimes do not overlap share a slot. Slots are
+/// numbered from `next`; returns the number in use.
+uint32_t share_slots(const Marks& marks, const Liveness& live, uint32_t next, std::vector<uint32_t>& slot_of) {
+  const std::vector<bool>& pinned = marks.pinned;
+  const std::vector<bool>& sample_first = marks.sample_first;
+  const size_t n = pinned.size();
   struct Interval {
     uint32_t start, end;
     Reg reg;
@@ -251,12 +227,52 @@ CompiledStage compile_stage(const ir::Module& m) {
       next += iv.quad ? 4 : 1;
     }
     if (iv.quad)
-      for (Reg k = 0; k < 4; ++k) c.slot_of[iv.reg + k] = slot + k;
+      for (Reg k = 0; k < 4; ++k) slot_of[iv.reg + k] = slot + k;
     else
-      c.slot_of[iv.reg] = slot;
+      slot_of[iv.reg] = slot;
     busy.push_back({iv.end, &iv});
     busy_slot.push_back(slot);
   }
+  return next;
+}
+
+}  // namespace
+
+CompiledStage compile_stage(const ir::Module& m) {
+  // The executor and the batch emitter index slots by what validate() guarantees. run_passes
+  // validates after every pass, but a module built without them (CompileOptions::optimize
+  // off, or by hand) has not been checked.
+  ir::check_valid(m, "lowering and the passes, as compile_stage received it");
+  CompiledStage c;
+  c.module = &m;
+  size_t n = m.regs.size();
+  Marks marks{std::vector<bool>(n, false), std::vector<bool>(n, false), std::vector<bool>(n, false)};
+  mark(m, m.body, marks);
+  // Interface registers are read or written by the renderer even when the body does not.
+  for (const auto* list : {&m.inputs, &m.outputs, &m.uniforms})
+    for (const ir::InterfaceVar& v : *list)
+      for (uint32_t k = 0; v.first != ir::kNoReg && k < v.type.slot_count(); ++k) marks.referenced[v.first + k] = true;
+  std::vector<bool>& pinned = marks.pinned;
+  std::vector<bool>& sample_first = marks.sample_first;
+  // Registers nothing refers to any more (copies propagated away, dead code) get no slot.
+  for (size_t r = 0; r < n; ++r)
+    if (m.regs[r].cls != ir::RegClass::kTemp && marks.referenced[r]) pinned[r] = true;
+  // A sample block is pinned as a whole when any of its registers is.
+  for (size_t r = 0; r < n; ++r)
+    if (sample_first[r] && (pinned[r] || pinned[r + 1] || pinned[r + 2] || pinned[r + 3]))
+      for (size_t k = 0; k < 4; ++k) pinned[r + k] = true;
+
+  Liveness live(m);
+  live.run(m.body);
+  for (size_t id = 0; id < live.pending.size(); ++id)
+    for (Reg r : live.pending[id]) live.last[r] = std::max(live.last[r], live.loop_end[id]);
+
+  c.slot_of.assign(n, 0);
+  uint32_t next = 0;
+  for (size_t r = 0; r < n; ++r)
+    if (pinned[r]) c.slot_of[r] = next++;
+
+  next = share_slots(marks, live, next, c.slot_of);
   c.slot_count = std::max(next, 1u);
 
   c.masked.assign(c.slot_count, 0);

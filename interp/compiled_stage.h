@@ -24,6 +24,7 @@ struct CompiledStage {
   std::vector<uint8_t> masked;      // per slot: writes look at the execution mask
 };
 
+/// Prepares `m`, which must pass ir::validate() (checked: an internal error otherwise).
 CompiledStage compile_stage(const ir::Module& m);
 
 }  // namespace fragcheck::interp
