@@ -7,9 +7,10 @@
 #include "interp/compiled_stage.h"
 
 #include <algorithm>
-#include <variant>
 
 #include "ir/op.h"
+#include "ir/validate.h"
+#include "ir/walk.h"
 
 namespace fragcheck::interp {
 
@@ -43,38 +44,38 @@ struct Liveness {
     last[r] = std::max(last[r], pos);
   }
 
-  void block(const ir::Block& b) {
-    for (const ir::Stmt& s : b) {
-      ++pos;
-      if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
-        for (Reg r : i->src) use(r);
-        if (i->op == ir::Op::kSample) {
-          ir::for_each_tex_operand(m.tex_ops[i->imm], [&](Reg r) { use(r); });
-          for (Reg k = 0; k < 4; ++k) define(i->dst + k);
-        } else {
-          define(i->dst);
-        }
-      } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
-        use(f->cond);
-        block(f->then_block);
-        block(f->else_block);
-      } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-        uint32_t id = uint32_t(loop_end.size());
-        loop_end.push_back(0);
-        pending.emplace_back();
-        active.push_back({id, pos});
-        block(l->body);
-        block(l->continuing);
-        active.pop_back();
-        loop_end[id] = ++pos;
-      } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-        use(sw->selector);
-        for (const ir::SwitchCase& c : sw->cases) block(c.body);
-      } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-        block(sc->body);
-      }
+  void run(const ir::Block& body) {
+    ir::walk(
+        body,
+        [&](const auto& node) {
+          ++pos;  // statements are numbered in program order
+          enter(node);
+        },
+        ir::Overloaded{[&](const ir::LoopStmt&) {
+                         loop_end[active.back().first] = ++pos;
+                         active.pop_back();
+                       },
+                       ir::Ignore<ir::Inst, ir::IfStmt, ir::SwitchStmt, ir::ScopeStmt, ir::JumpStmt>{}});
+  }
+  void enter(const ir::Inst& i) {
+    for (Reg r : i.src) use(r);
+    if (i.op == ir::Op::kSample) {
+      ir::for_each_tex_operand(m.tex_ops[i.imm], [&](Reg r) { use(r); });
+      for (Reg k = 0; k < 4; ++k) define(i.dst + k);
+    } else {
+      define(i.dst);
     }
   }
+  void enter(const ir::IfStmt& f) { use(f.cond); }
+  void enter(const ir::LoopStmt&) {
+    uint32_t id = uint32_t(loop_end.size());
+    loop_end.push_back(0);
+    pending.emplace_back();
+    active.push_back({id, pos});
+  }
+  void enter(const ir::SwitchStmt& sw) { use(sw.selector); }
+  void enter(const ir::ScopeStmt&) {}
+  void enter(const ir::JumpStmt&) {}
 };
 
 struct Remapper {
@@ -83,25 +84,15 @@ struct Remapper {
     if (r != ir::kNoReg) r = slot[r];
   }
   void block(ir::Block& b) const {
-    for (ir::Stmt& s : b) {
-      if (auto* i = std::get_if<ir::Inst>(&s.node)) {
-        reg(i->dst);
-        for (Reg& r : i->src) reg(r);
-        if (i->op == ir::Op::kLoadIdx || i->op == ir::Op::kStoreIdx) i->imm = int32_t(slot[i->imm]);
-      } else if (auto* f = std::get_if<ir::IfStmt>(&s.node)) {
-        reg(f->cond);
-        block(f->then_block);
-        block(f->else_block);
-      } else if (auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-        block(l->body);
-        block(l->continuing);
-      } else if (auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-        reg(sw->selector);
-        for (ir::SwitchCase& c : sw->cases) block(c.body);
-      } else if (auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-        block(sc->body);
-      }
-    }
+    ir::walk(b, ir::Overloaded{[&](ir::Inst& i) {
+                                 reg(i.dst);
+                                 for (Reg& r : i.src) reg(r);
+                                 if (i.op == ir::Op::kLoadIdx || i.op == ir::Op::kStoreIdx)
+                                   i.imm = int32_t(slot[i.imm]);
+                               },
+                               [&](ir::IfStmt& f) { reg(f.cond); },
+                               [&](ir::SwitchStmt& sw) { reg(sw.selector); },
+                               ir::Ignore<ir::LoopStmt, ir::ScopeStmt, ir::JumpStmt>{}});
   }
 };
 
@@ -113,31 +104,21 @@ void mark(const ir::Module& m, const ir::Block& b, Marks& k) {
   auto ref = [&](Reg r) {
     if (r != ir::kNoReg) k.referenced[r] = true;
   };
-  for (const ir::Stmt& s : b) {
-    if (const auto* i = std::get_if<ir::Inst>(&s.node)) {
-      ref(i->dst);
-      for (Reg r : i->src) ref(r);
-      if (i->op == ir::Op::kLoadIdx || i->op == ir::Op::kStoreIdx)
-        for (int32_t n = 0; n < i->imm2; ++n) k.pinned[i->imm + n] = k.referenced[i->imm + n] = true;
-      if (i->op == ir::Op::kSample) {
-        k.sample_first[i->dst] = true;
-        for (Reg n = 0; n < 4; ++n) ref(i->dst + n);
-        ir::for_each_tex_operand(m.tex_ops[i->imm], ref);
-      }
-    } else if (const auto* f = std::get_if<ir::IfStmt>(&s.node)) {
-      ref(f->cond);
-      mark(m, f->then_block, k);
-      mark(m, f->else_block, k);
-    } else if (const auto* l = std::get_if<ir::LoopStmt>(&s.node)) {
-      mark(m, l->body, k);
-      mark(m, l->continuing, k);
-    } else if (const auto* sw = std::get_if<ir::SwitchStmt>(&s.node)) {
-      ref(sw->selector);
-      for (const ir::SwitchCase& c : sw->cases) mark(m, c.body, k);
-    } else if (const auto* sc = std::get_if<ir::ScopeStmt>(&s.node)) {
-      mark(m, sc->body, k);
-    }
-  }
+  ir::walk(b, ir::Overloaded{[&](const ir::Inst& i) {
+                               ref(i.dst);
+                               for (Reg r : i.src) ref(r);
+                               if (i.op == ir::Op::kLoadIdx || i.op == ir::Op::kStoreIdx)
+                                 for (int32_t n = 0; n < i.imm2; ++n)
+                                   k.pinned[i.imm + n] = k.referenced[i.imm + n] = true;
+                               if (i.op == ir::Op::kSample) {
+                                 k.sample_first[i.dst] = true;
+                                 for (Reg n = 0; n < 4; ++n) ref(i.dst + n);
+                                 ir::for_each_tex_operand(m.tex_ops[i.imm], ref);
+                               }
+                             },
+                             [&](const ir::IfStmt& f) { ref(f.cond); },
+                             [&](const ir::SwitchStmt& sw) { ref(sw.selector); },
+                             ir::Ignore<ir::LoopStmt, ir::ScopeStmt, ir::JumpStmt>{}});
 }
 
 /// Zeroing a variable slot per batch is wasted when the body's straight-line start writes
@@ -158,23 +139,29 @@ struct FirstWrites {
   // Returns false where the walk must stop.
   bool block(const ir::Block& b) {
     for (const ir::Stmt& st : b) {
-      if (const auto* scope = std::get_if<ir::ScopeStmt>(&st.node)) {
-        block(scope->body);
-        return false;  // a return inside the scope may have narrowed exec after it
-      }
-      const auto* i = std::get_if<ir::Inst>(&st.node);
-      if (!i || i->op == ir::Op::kSample) return false;
-      const int n = ir::op_info(i->op).operand_count;
-      for (int k = 0; k < n; ++k)
-        if (i->src[size_t(k)] != ir::kNoReg) read(i->src[size_t(k)]);
-      if (i->op == ir::Op::kLoadIdx || i->op == ir::Op::kStoreIdx) {
-        // an indexed store writes one element of some lanes: the range counts as read
-        read_range(i->imm, i->imm2);
-        continue;
-      }
-      if (i->dst != ir::kNoReg && i->dst < written.size()) written[i->dst] = 1;
+      bool go_on = false;
+      ir::visit(st, ir::Overloaded{[&](const ir::Inst& i) {
+                                     go_on = i.op != ir::Op::kSample;
+                                     if (go_on) inst(i);
+                                   },
+                                   [&](const ir::ScopeStmt& scope) {
+                                     block(scope.body);  // a return inside it may have narrowed exec after it
+                                   },
+                                   ir::Ignore<ir::IfStmt, ir::LoopStmt, ir::SwitchStmt, ir::JumpStmt>{}});
+      if (!go_on) return false;
     }
     return true;
+  }
+  void inst(const ir::Inst& i) {
+    const int n = ir::op_info(i.op).operand_count;
+    for (int k = 0; k < n; ++k)
+      if (i.src[size_t(k)] != ir::kNoReg) read(i.src[size_t(k)]);
+    if (i.op == ir::Op::kLoadIdx || i.op == ir::Op::kStoreIdx) {
+      // an indexed store writes one element of some lanes: the range counts as read
+      read_range(i.imm, i.imm2);
+      return;
+    }
+    if (i.dst != ir::kNoReg && i.dst < written.size()) written[i.dst] = 1;
   }
 };
 
@@ -184,38 +171,13 @@ void drop_zeroing_of_slots_written_first(CompiledStage& c) {
   std::erase_if(c.zeroed, [&](uint32_t s) { return s < w.written.size() && w.written[s] && !w.read_first[s]; });
 }
 
-}  // namespace
-
-CompiledStage compile_stage(const ir::Module& m) {
-  CompiledStage c;
-  c.module = &m;
-  size_t n = m.regs.size();
-  Marks marks{std::vector<bool>(n, false), std::vector<bool>(n, false), std::vector<bool>(n, false)};
-  mark(m, m.body, marks);
-  // Interface registers are read or written by the renderer even when the body does not.
-  for (const auto* list : {&m.inputs, &m.outputs, &m.uniforms})
-    for (const ir::InterfaceVar& v : *list)
-      for (uint32_t k = 0; v.first != ir::kNoReg && k < v.type.slot_count(); ++k) marks.referenced[v.first + k] = true;
-  std::vector<bool>& pinned = marks.pinned;
-  std::vector<bool>& sample_first = marks.sample_first;
-  // Registers nothing refers to any more (copies propagated away, dead code) get no slot.
-  for (size_t r = 0; r < n; ++r)
-    if (m.regs[r].cls != ir::RegClass::kTemp && marks.referenced[r]) pinned[r] = true;
-  // A sample block is pinned as a whole when any of its registers is.
-  for (size_t r = 0; r < n; ++r)
-    if (sample_first[r] && (pinned[r] || pinned[r + 1] || pinned[r + 2] || pinned[r + 3]))
-      for (size_t k = 0; k < 4; ++k) pinned[r + k] = true;
-
-  Liveness live(m);
-  live.block(m.body);
-  for (size_t id = 0; id < live.pending.size(); ++id)
-    for (Reg r : live.pending[id]) live.last[r] = std::max(live.last[r], live.loop_end[id]);
-
-  c.slot_of.assign(n, 0);
-  uint32_t next = 0;
-  for (size_t r = 0; r < n; ++r)
-    if (pinned[r]) c.slot_of[r] = next++;
-
+/// Linear scan over the temporaries the pinned registers leave (4-register sample results as
+/// one block of 4 slots): those whose lifetimes do not overlap share a slot. Slots are
+/// numbered from `next`; returns the number in use.
+uint32_t share_slots(const Marks& marks, const Liveness& live, uint32_t next, std::vector<uint32_t>& slot_of) {
+  const std::vector<bool>& pinned = marks.pinned;
+  const std::vector<bool>& sample_first = marks.sample_first;
+  const size_t n = pinned.size();
   struct Interval {
     uint32_t start, end;
     Reg reg;
@@ -265,12 +227,52 @@ CompiledStage compile_stage(const ir::Module& m) {
       next += iv.quad ? 4 : 1;
     }
     if (iv.quad)
-      for (Reg k = 0; k < 4; ++k) c.slot_of[iv.reg + k] = slot + k;
+      for (Reg k = 0; k < 4; ++k) slot_of[iv.reg + k] = slot + k;
     else
-      c.slot_of[iv.reg] = slot;
+      slot_of[iv.reg] = slot;
     busy.push_back({iv.end, &iv});
     busy_slot.push_back(slot);
   }
+  return next;
+}
+
+}  // namespace
+
+CompiledStage compile_stage(const ir::Module& m) {
+  // The executor and the batch emitter index slots by what validate() guarantees. run_passes
+  // validates after every pass, but a module built without them (CompileOptions::optimize
+  // off, or by hand) has not been checked.
+  ir::check_valid(m, "lowering and the passes, as compile_stage received it");
+  CompiledStage c;
+  c.module = &m;
+  size_t n = m.regs.size();
+  Marks marks{std::vector<bool>(n, false), std::vector<bool>(n, false), std::vector<bool>(n, false)};
+  mark(m, m.body, marks);
+  // Interface registers are read or written by the renderer even when the body does not.
+  for (const auto* list : {&m.inputs, &m.outputs, &m.uniforms})
+    for (const ir::InterfaceVar& v : *list)
+      for (uint32_t k = 0; v.first != ir::kNoReg && k < v.type.slot_count(); ++k) marks.referenced[v.first + k] = true;
+  std::vector<bool>& pinned = marks.pinned;
+  std::vector<bool>& sample_first = marks.sample_first;
+  // Registers nothing refers to any more (copies propagated away, dead code) get no slot.
+  for (size_t r = 0; r < n; ++r)
+    if (m.regs[r].cls != ir::RegClass::kTemp && marks.referenced[r]) pinned[r] = true;
+  // A sample block is pinned as a whole when any of its registers is.
+  for (size_t r = 0; r < n; ++r)
+    if (sample_first[r] && (pinned[r] || pinned[r + 1] || pinned[r + 2] || pinned[r + 3]))
+      for (size_t k = 0; k < 4; ++k) pinned[r + k] = true;
+
+  Liveness live(m);
+  live.run(m.body);
+  for (size_t id = 0; id < live.pending.size(); ++id)
+    for (Reg r : live.pending[id]) live.last[r] = std::max(live.last[r], live.loop_end[id]);
+
+  c.slot_of.assign(n, 0);
+  uint32_t next = 0;
+  for (size_t r = 0; r < n; ++r)
+    if (pinned[r]) c.slot_of[r] = next++;
+
+  next = share_slots(marks, live, next, c.slot_of);
   c.slot_count = std::max(next, 1u);
 
   c.masked.assign(c.slot_count, 0);
