@@ -16,6 +16,7 @@
 #include "base/text_file.h"
 #include "cli/commands.h"
 #include "cli/output.h"
+#include "cli/progress.h"
 #include "compare/heatmap.h"
 #include "compare/metrics.h"
 #include "compare/plot.h"
@@ -254,8 +255,13 @@ int run_sweep(const scene::Scene& base, const CompareOptions& opts, const std::v
               "RMSE", "steps", "over tol", "edge px");
   json rows = json::array();
   int status = 0;
-  for (int n : values)
+  Progress progress("tessellations", values.size());
+  for (int n : values) {
+    progress.clear();  // the rows of this tessellation go to the terminal too
     if (!sweep_step(base, n, opts, engines, ref, tol, &rows, plot, &status)) return 1;
+    std::fflush(stdout);
+    progress.step("tessellation " + std::to_string(n));
+  }
   (*report)["sweep"] = {{"parameter", "tessellation"}, {"reference", "phong-raycast"}, {"rows", rows}};
   return status;
 }

@@ -9,6 +9,7 @@
 
 #include "base/text_file.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "conformance/expected_failures.h"
 #include "conformance/formats.h"
 #include "conformance/junit.h"
@@ -79,7 +80,12 @@ int run_test_command(const TestOptions& opts) {
     return 2;
   }
   std::vector<std::unique_ptr<conformance::TestFormat>> formats = conformance::make_formats();
-  std::vector<CaseResult> results = conformance::run_test_files(opts.files, ro, formats);
+  std::vector<CaseResult> results;
+  {
+    Progress progress("files", opts.files.size(), 10);
+    ro.file_done = [&progress](const std::string& file) { progress.step(file); };
+    results = conformance::run_test_files(opts.files, ro, formats);
+  }
   Tally t = report_cases(results, expected, opts.verbose);
   if (!opts.junit.empty() && !write_text_file(opts.junit, conformance::junit_xml(results), &error)) {
     std::fprintf(stderr, "%s: error: cannot write JUnit report (%s)\n", opts.junit.c_str(), error.c_str());

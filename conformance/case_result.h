@@ -2,6 +2,7 @@
 // options every runner takes.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ struct RunOptions {
   /// engine, engines/registry.h evaluator_kernels).
   const interp::KernelProvider* kernels = nullptr;
   double mesa_timeout_s = 60;  // formats that also render on Mesa: seconds before a render is killed
+  /// Called after the cases of each file ran, with the file (progress reports); may be empty.
+  std::function<void(const std::string& file)> file_done;
 };
 
 }  // namespace fragcheck::conformance

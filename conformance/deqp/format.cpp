@@ -16,6 +16,7 @@ class DeqpFormat : public TestFormat {
     for (const std::string& f : files) {
       std::vector<CaseResult> r = run_deqp_file(f, options);
       all.insert(all.end(), r.begin(), r.end());
+      if (options.file_done) options.file_done(f);
     }
     return all;
   }

@@ -13,7 +13,10 @@ class PiglitFormat : public TestFormat {
   bool accepts(const std::string& path) const override { return path.ends_with(".shader_test"); }
   std::vector<CaseResult> run(const std::vector<std::string>& files, const RunOptions& options) override {
     std::vector<CaseResult> all;
-    for (const std::string& f : files) all.push_back(run_piglit_file(f, options));
+    for (const std::string& f : files) {
+      all.push_back(run_piglit_file(f, options));
+      if (options.file_done) options.file_done(f);
+    }
     return all;
   }
 };

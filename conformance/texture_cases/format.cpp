@@ -16,6 +16,7 @@ class TextureCaseFormat : public TestFormat {
     o.threads = options.threads;
     o.mesa_timeout_s = options.mesa_timeout_s;
     o.kernels = options.kernels;
+    o.file_done = options.file_done;
     return run_texture_case_files(files, o, &rows_);
   }
   bool has_details() const override { return true; }

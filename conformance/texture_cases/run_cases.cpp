@@ -175,6 +175,7 @@ std::vector<CaseResult> run_texture_case_files(const std::vector<std::string>& f
       r.outcome = Outcome::kFail;
       r.reason = error;
       results.push_back(r);
+      if (opts.file_done) opts.file_done(f);
       continue;
     }
     for (const TextureCase& c : cases) {
@@ -198,6 +199,7 @@ std::vector<CaseResult> run_texture_case_files(const std::vector<std::string>& f
       results.push_back(r);
       if (rows) rows->push_back(std::move(row));
     }
+    if (opts.file_done) opts.file_done(f);
   }
   for (const MesaEngine& m : mesa) {
     if (m.failed == 0) continue;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,7 @@ struct TextureRunOptions {
   double mesa_timeout_s = 60;
   bool mesa = true;  // false: interp and texture-reference only
   const interp::KernelProvider* kernels = nullptr;  // set: the cpp engine replaces interp
+  std::function<void(const std::string& file)> file_done;  // after each file (progress)
 };
 
 /// Runs every case of every file: one renderer per Mesa engine for the whole run.
