@@ -53,5 +53,7 @@ add_subdirectory(cli)
 add_subdirectory(bench)
 
 enable_testing()
+include(cmake/fragcheck_install.cmake)
+
 add_subdirectory(tests)
 add_subdirectory(examples/unit-test)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 PRESET ?= release
 
-.PHONY: all bootstrap configure build demo test sanitize bench texture-conformance differential clean
+.PHONY: all bootstrap configure build demo test sanitize bench texture-conformance differential package install architecture-graph clean
 
 all: build
 
@@ -47,5 +47,20 @@ differential: build
 	FRAGCHECK_CACHE_DIR=$(CURDIR)/$(BUILD)/codegen-cache tests/conformance/run_differential.sh \
 	  ./$(BUILD)/fragcheck ../shared all tests/conformance/expected full
 
+# The Debian package (cmake/fragcheck_install.cmake) in $(BUILD)/package.
+package: build
+	cd $(BUILD) && cpack -G DEB
+
+# Installs into PREFIX (default /usr/local): bin/fragcheck, libexec/fragcheck, share/fragcheck,
+# lib/cmake/fragcheck.
+PREFIX ?= /usr/local
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# docs/architecture-graph.svg: the libraries and what each links, from CMake's --graphviz
+# output (needs Graphviz's dot, which nothing else needs: apt-get install graphviz).
+architecture-graph: configure
+	scripts/architecture_graph $(BUILD) docs/architecture-graph.svg
+
 clean:
-	rm -rf build build-asan
+	rm -rf build build-asan build-debug

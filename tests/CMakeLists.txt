@@ -61,3 +61,9 @@ foreach(walk_case 0 1 2 3)
       PASS_REGULAR_EXPRESSION "needs a handler for every statement kind")
   endif()
 endforeach()
+
+# The Debian package (cmake/fragcheck_install.cmake), unpacked and used from outside the build
+# tree: --version, a cpp-engine render and a find_package consumer (tests/package).
+add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.sh ${CMAKE_BINARY_DIR}
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600 RESOURCE_LOCK build_tree)
