@@ -158,7 +158,7 @@ TEST(HeaderEmit, WritesTheHeaderFileOnlyWhenItChanges) {
 }
 
 // docs/architecture.md: frontend -> ir <- interp <- codegen. The emitter works on
-// ir::FunctionModule; the command layer (harness/) is what calls the frontend.
+// ir::FunctionModule; the command layer (cli/) is what calls the frontend.
 TEST(HeaderEmit, CodegenIncludesNothingOfTheFrontend) {
   namespace fs = std::filesystem;
   const std::regex include(R"re(#\s*include\s*"frontend/)re");

@@ -315,7 +315,7 @@ TEST(SceneWorld, BundledPhongExamplesMatchTheOracleInFloat) {
   }
 }
 
-/// The bar for the bundled examples: the interpreter's RGBA8 output within one step of
+/// The bar for the bundled examples: the interpreter's RGBA8 output within one step of
 /// softpipe's (an fp32 GL implementation) on at least 99.9 % of the pixels both cover.
 TEST(SceneWorld, BundledExamplesAgreeWithSoftpipe) {
   reference::OsmesaOptions o;
