@@ -20,8 +20,16 @@ bool stderr_is_terminal() {
 Progress::Progress(std::string what, size_t total, size_t min_total)
     : Progress(std::move(what), total, min_total, stderr, stderr_is_terminal()) {}
 
-Progress::Progress(std::string what, size_t total, size_t min_total, std::FILE* out, bool terminal)
-    : what_(std::move(what)), out_(out), total_(total), enabled_(total >= min_total), terminal_(terminal) {}
+Progress::Progress(std::string what, size_t total, size_t min_total, std::FILE* out, bool terminal,
+                   double interval_ms)
+    : what_(std::move(what)),
+      out_(out),
+      total_(total),
+      enabled_(total >= min_total),
+      terminal_(terminal),
+      interval_ms_(interval_ms >= 0 ? interval_ms : terminal ? 100 : 10000),
+      // A terminal line appears at once; a plain line only once a run has taken an interval.
+      last_ms_(terminal ? -1e9 : 0) {}
 
 Progress::~Progress() { clear(); }
 
@@ -33,7 +41,7 @@ void Progress::step(const std::string& name) {
     return;
   }
   const double now = clock_.ms();
-  if (now - last_ms_ < (terminal_ ? 100 : 10000)) return;
+  if (now - last_ms_ < interval_ms_) return;
   last_ms_ = now;
   draw(name);
 }

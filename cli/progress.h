@@ -18,8 +18,10 @@ class Progress {
   /// `what` names the unit counted ("files", "tessellations"); nothing is shown for runs of
   /// fewer than `min_total` units.
   Progress(std::string what, size_t total, size_t min_total = 2);
-  /// The same on `out`, treated as a terminal or not as `terminal` says (tests).
-  Progress(std::string what, size_t total, size_t min_total, std::FILE* out, bool terminal);
+  /// The same on `out`, treated as a terminal or not as `terminal` says, redrawn at most every
+  /// `interval_ms` (default: 100 ms on a terminal, 10 s elsewhere, the first plain line only
+  /// after 10 s so that short runs print none). For tests.
+  Progress(std::string what, size_t total, size_t min_total, std::FILE* out, bool terminal, double interval_ms = -1);
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
@@ -39,7 +41,8 @@ class Progress {
   size_t total_, done_ = 0;
   bool enabled_, terminal_, drawn_ = false;
   Stopwatch clock_;
-  double last_ms_ = -1e9;
+  double interval_ms_;
+  double last_ms_;
 };
 
 }  // namespace fragcheck::cli

@@ -37,18 +37,31 @@ TEST(Progress, RedrawsOneTerminalLineAndErasesItWhenDone) {
   std::fclose(f);
 }
 
-TEST(Progress, PrintsPlainRateLimitedLinesWhenNotATerminal) {
+TEST(Progress, PrintsPlainLinesWhenNotATerminal) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  {
+    Progress p("files", 4, 2, f, false, 0);  // every step past the interval
+    p.step("a");
+    p.step("b");
+  }
+  const std::string out = read_all(f);
+  EXPECT_EQ(out.rfind("progress: 1/4 files (25%), ", 0), 0u) << out;
+  EXPECT_NE(out.find("progress: 2/4 files (50%), "), std::string::npos) << out;
+  EXPECT_EQ(out.find('\r'), std::string::npos);
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 2);
+  std::fclose(f);
+}
+
+TEST(Progress, PrintsNothingElsewhereForARunShorterThanTenSeconds) {
   std::FILE* f = std::tmpfile();
   ASSERT_NE(f, nullptr);
   {
     Progress p("files", 4, 2, f, false);
     p.step("a");
-    p.step("b");  // within ten seconds: no second line
+    p.step("b");
   }
-  const std::string out = read_all(f);
-  EXPECT_EQ(out.rfind("progress: 1/4 files (25%), ", 0), 0u) << out;
-  EXPECT_EQ(out.find('\r'), std::string::npos);
-  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1);
+  EXPECT_EQ(read_all(f), "");
   std::fclose(f);
 }
 
