@@ -203,7 +203,8 @@ bool sweep_step(const scene::Scene& base, int n, const CompareOptions& opts,
   const uint64_t triangles = triangle_count(scene);
   engines::EngineInput in{scene, p, opts.threads};
   for (const auto& e : engines) {
-    if (e->name() == "phong-raycast" || e->name() == "phong") continue;  // no tessellation in them
+    // The oracles evaluate analytic models, not the tessellated mesh: nothing to sweep.
+    if (e->info().kind == engines::EngineKind::kOracle) continue;
     EngineRun r = engines::run_engines({e.get()}, in).front();
     if (!r.ok) {
       std::printf("%-6d %-20s FAILED: %s\n", n, e->name().c_str(), r.error.substr(0, r.error.find('\n')).c_str());

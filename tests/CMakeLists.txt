@@ -52,7 +52,8 @@ set_tests_properties(differential_cpp PROPERTIES SKIP_RETURN_CODE 77 LABELS "con
 # compile, so that the failing cases fail for that reason alone.
 foreach(walk_case 0 1 2 3)
   add_test(NAME walk_missing_kind_${walk_case}
-    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${CMAKE_SOURCE_DIR} -DFRAGCHECK_WALK_CASE=${walk_case}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${CMAKE_BINARY_DIR}/include/fragcheck_ir
+            -I${CMAKE_BINARY_DIR}/include/fragcheck_base -DFRAGCHECK_WALK_CASE=${walk_case}
             ${CMAKE_CURRENT_SOURCE_DIR}/ir/walk_missing_kind.cpp)
   if(walk_case EQUAL 0)
     set_tests_properties(walk_missing_kind_${walk_case} PROPERTIES LABELS unit)
