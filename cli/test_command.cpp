@@ -62,9 +62,31 @@ Tally report_cases(const std::vector<CaseResult>& results, const std::map<std::s
   return t;
 }
 
+/// `--list`: every case's name, one a line, in the order a run reports them; files that do not
+/// parse (or are of no known format) are reported on stderr and make the exit status 1.
+int list_cases(const std::vector<std::string>& files) {
+  std::vector<std::unique_ptr<conformance::TestFormat>> formats = conformance::make_formats();
+  int status = 0;
+  for (const std::string& f : files) {
+    conformance::TestFormat* format = conformance::format_for(f, formats);
+    std::vector<std::string> names;
+    std::string error;
+    if (!format) {
+      error = f + ": error: " + conformance::unknown_format_reason(formats);
+    } else if (format->list_cases(f, &names, &error)) {
+      for (const std::string& n : names) std::printf("%s\n", n.c_str());
+      continue;
+    }
+    std::fprintf(stderr, "%s\n", error.c_str());
+    status = 1;
+  }
+  return status;
+}
+
 }  // namespace
 
 int run_test_command(const TestOptions& opts) {
+  if (opts.list) return list_cases(opts.files);
   std::map<std::string, std::string> expected;
   Diagnostic bad_list;
   if (!opts.expected_fail.empty() && !conformance::read_expected_failures(opts.expected_fail, &expected, &bad_list)) {
@@ -112,6 +134,7 @@ Command add_test_command(CLI::App& app) {
   cmd->add_option("--junit", o->junit, "write a JUnit XML report");
   cmd->add_option("--expected-failures", o->expected_fail, "list of expected failures with reasons");
   cmd->add_flag("-v,--verbose", o->verbose, "print every case");
+  cmd->add_flag("--list", o->list, "print the names of the files' cases without running them");
   cmd->add_option("--threads", o->threads, "renderer threads per draw");
   cmd->add_option("--results", o->results, "texture cases: write the per-case engine table (.md or .json)");
   cmd->add_option("--mesa-timeout", o->mesa_timeout_s, "texture cases: seconds before a Mesa render is killed");

@@ -17,6 +17,7 @@ struct TestOptions {
   std::string results;         // texture cases: per-case agreement table (.md or .json), or empty
   double mesa_timeout_s = 60;  // texture cases: seconds before a Mesa render is killed
   std::string engine = "interp";  // the evaluator (engines/registry.h): interp or cpp
+  bool list = false;           // print the cases' names instead of running them
 };
 
 /// Returns the process exit code: 0 when nothing failed unexpectedly, 1 when something did,

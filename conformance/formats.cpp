@@ -18,6 +18,18 @@ std::vector<std::unique_ptr<TestFormat>> make_formats() {
   return f;
 }
 
+TestFormat* format_for(const std::string& path, const std::vector<std::unique_ptr<TestFormat>>& formats) {
+  for (const auto& f : formats)
+    if (f->accepts(path)) return f.get();
+  return nullptr;
+}
+
+std::string unknown_format_reason(const std::vector<std::unique_ptr<TestFormat>>& formats) {
+  std::string known;
+  for (const auto& fmt : formats) known += (known.empty() ? "" : ", ") + std::string(fmt->description());
+  return "unknown test file kind (expected " + known + ")";
+}
+
 std::vector<CaseResult> run_test_files(const std::vector<std::string>& files, const RunOptions& options,
                                        const std::vector<std::unique_ptr<TestFormat>>& formats) {
   // Each format runs all its files in one call, so that state a format keeps across files
@@ -30,13 +42,11 @@ std::vector<CaseResult> run_test_files(const std::vector<std::string>& files, co
       per_format[size_t(it - formats.begin())].push_back(f);
       continue;
     }
-    std::string known;
-    for (const auto& fmt : formats) known += (known.empty() ? "" : ", ") + std::string(fmt->description());
     CaseResult r;
     r.file = f;
     r.name = f;
     r.outcome = Outcome::kFail;
-    r.reason = "unknown test file kind (expected " + known + ")";
+    r.reason = unknown_format_reason(formats);
     unknown.push_back(r);
   }
   std::vector<CaseResult> all = std::move(unknown);

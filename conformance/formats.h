@@ -13,6 +13,11 @@ namespace fragcheck::conformance {
 /// A fresh instance of every format, in the order `fragcheck test --help` lists them.
 std::vector<std::unique_ptr<TestFormat>> make_formats();
 
+/// The first of `formats` that accepts `path`, or nullptr.
+TestFormat* format_for(const std::string& path, const std::vector<std::unique_ptr<TestFormat>>& formats);
+/// "(expected dEQP shader-library .test files, ...)": what a file of no known format is told.
+std::string unknown_format_reason(const std::vector<std::unique_ptr<TestFormat>>& formats);
+
 /// Runs `files` through `formats` (each file by the first format that accepts it; files no
 /// format accepts are failed cases naming the known formats). Results come in the order of the
 /// files given.

@@ -68,7 +68,8 @@ EngineRun run_interpreter(const scene::Scene& scene, const scene::PreparedScene&
                           interp::FragmentCapture* capture, const interp::KernelProvider* kernels) {
   EngineRun run;
   run.name = kernels ? "cpp" : "interp";
-  run.detail = std::string(kernels ? "compiled C++ kernels, " : "") + "fp32, " + std::to_string(threads) + " thread(s)" + (threads == 0 ? " (one per core)" : "");
+  run.detail = std::string(kernels ? "compiled C++ kernels, " : "") + "fp32, " + std::to_string(threads) +
+               " thread(s)" + (threads == 0 ? " (one per core)" : "");
   run.setup_ms = prepared.read_ms + prepared.textures_ms;
   run.compile_ms = prepared.compile_ms;
   if (kernels) {
@@ -102,11 +103,8 @@ EngineRun run_interpreter(const scene::Scene& scene, const scene::PreparedScene&
   run.image.covered = std::move(coverage.covered);
   run.readback_ms = t1.ms();
   run.total_ms = run.setup_ms + run.compile_ms + run.render_ms + run.readback_ms;
-  if (capture) {
-    interp::Framebuffer again;
-    interp::DrawResult c = draw_with_interpreter(scene, prepared, threads, capture, &again, kernels);
-    if (!c.ok) capture->covered.clear();  // the oracle reports it has no inputs
-  }
+  std::string capture_error;  // an empty capture is how the oracles learn there is none
+  if (capture) capture_fragment_inputs(scene, prepared, threads, capture->inputs, capture, &capture_error, kernels);
   run.ok = true;
   return run;
 }

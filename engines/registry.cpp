@@ -82,8 +82,9 @@ const std::vector<EngineInfo>& all_engines() {
 }
 
 const EngineInfo* find_engine(std::string_view name) {
-  const Row* r = find_row(name);
-  return r ? &r->info : nullptr;
+  for (const EngineInfo& e : all_engines())
+    if (e.name == name) return &e;
+  return nullptr;
 }
 
 std::vector<std::string> engine_names(const std::function<bool(const EngineInfo&)>& keep) {

@@ -11,6 +11,9 @@ class DeqpFormat : public TestFormat {
   std::string_view name() const override { return "deqp"; }
   std::string_view description() const override { return "dEQP shader-library .test files"; }
   bool accepts(const std::string& path) const override { return path.ends_with(".test"); }
+  bool list_cases(const std::string& file, std::vector<std::string>* names, std::string* error) const override {
+    return list_deqp_cases(file, names, error);
+  }
   std::vector<CaseResult> run(const std::vector<std::string>& files, const RunOptions& options) override {
     std::vector<CaseResult> all;
     for (const std::string& f : files) {

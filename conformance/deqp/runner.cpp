@@ -389,6 +389,16 @@ std::string file_stem(const std::string& path) {
 
 }  // namespace
 
+bool list_deqp_cases(const std::string& path, std::vector<std::string>* names, std::string* error) {
+  const ParseResult parsed = parse_file(path);
+  if (!parsed.ok()) {
+    *error = parsed.error->str();
+    return false;
+  }
+  for (const CaseInstance& inst : list_instances(parsed.nodes, file_stem(path))) names->push_back(inst.name);
+  return true;
+}
+
 std::vector<CaseResult> run_deqp_file(const std::string& path, const RunOptions& opts) {
   std::vector<CaseResult> results;
   const std::string stem = file_stem(path);
@@ -422,8 +432,7 @@ std::vector<CaseResult> run_deqp_file(const std::string& path, const RunOptions&
         r.outcome = Outcome::kFail;
         r.reason = "unknown exception";
       }
-      r.ms =
-          t0.ms();
+      r.ms = t0.ms();
       results.push_back(std::move(r));
     }
   } catch (const std::exception& e) {

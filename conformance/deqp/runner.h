@@ -11,4 +11,8 @@ namespace fragcheck::conformance {
 
 std::vector<CaseResult> run_deqp_file(const std::string& path, const RunOptions& opts);
 
+/// The names run_deqp_file would give the file's cases, without running them; false with the
+/// parse error ("file:line: message") for a file that does not parse.
+bool list_deqp_cases(const std::string& path, std::vector<std::string>* names, std::string* error);
+
 }  // namespace fragcheck::conformance

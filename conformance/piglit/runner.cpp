@@ -851,22 +851,21 @@ void Runner::run(CaseResult* out) {
   finish(Outcome::kFail, reason);
 }
 
-/// "spec/glsl-1.10/execution/foo.shader_test" for ".../piglit/tests/spec/...".
-std::string case_name(const std::string& path) {
+}  // namespace
+
+std::string piglit_case_name(const std::string& path) {
   const size_t k = path.rfind("/tests/");
   if (k != std::string::npos) return path.substr(k + 7);
   if (path.rfind("tests/", 0) == 0) return path.substr(6);
   return path;
 }
 
-}  // namespace
-
 CaseResult run_piglit_file(const std::string& path, const RunOptions& opts) {
   const Stopwatch start;
   CaseResult result;
   result.suite = "piglit";
   result.file = path;
-  result.name = case_name(path);
+  result.name = piglit_case_name(path);
   try {
     const ShaderTest test = load_shader_test(path);
     TestConfig config;

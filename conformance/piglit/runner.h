@@ -10,4 +10,8 @@ namespace fragcheck::conformance {
 
 CaseResult run_piglit_file(const std::string& path, const RunOptions& opts);
 
+/// The case's name: the path below piglit's tests/ ("spec/glsl-1.10/execution/foo.shader_test"
+/// for ".../piglit/tests/spec/..."), else the path as given.
+std::string piglit_case_name(const std::string& path);
+
 }  // namespace fragcheck::conformance

@@ -11,6 +11,12 @@ class TextureCaseFormat : public TestFormat {
   std::string_view name() const override { return "texture"; }
   std::string_view description() const override { return "texture case .json files"; }
   bool accepts(const std::string& path) const override { return path.ends_with(".json"); }
+  bool list_cases(const std::string& file, std::vector<std::string>* names, std::string* error) const override {
+    std::vector<TextureCase> cases;
+    if (!expand_texture_case_file(file, &cases, error)) return false;
+    for (const TextureCase& c : cases) names->push_back(c.name);
+    return true;
+  }
   std::vector<CaseResult> run(const std::vector<std::string>& files, const RunOptions& options) override {
     TextureRunOptions o;
     o.threads = options.threads;
