@@ -120,36 +120,44 @@ bool write_engine_images(const std::string& dir, const Row& row, const EngineRun
                                 tol, error);
 }
 
-/// The engines to run: the ones asked for (validated against the registry), else every engine
-/// of the default set that applies to the scene; the reference is added when it is not among
-/// them. Empty with `error` for an unknown name.
+/// The engines to run: the ones asked for (each made through the registry, which refuses an
+/// unknown name), else every engine of the default set that applies to the scene; the
+/// reference is added when it is not among them. Empty with `error` for an unknown name.
 std::vector<std::unique_ptr<Engine>> make_engines(const CompareOptions& opts, const engines::EngineInput& in,
                                                   std::string* against, std::string* error) {
-  std::vector<std::string> names = opts.engines;
-  if (names.empty())
-    for (const engines::EngineInfo& e : engines::all_engines()) {
-      if (!e.in_default_set) continue;
-      std::unique_ptr<Engine> probe = engines::make_engine(e.name, {}, error);
-      std::string why;
-      if (probe && probe->applies(in, &why)) names.push_back(e.name);
-    }
-  for (const std::string& n : names)
-    if (!engines::check_engine_name(n, {}, error)) return {};
-  *against = opts.against;
-  if (against->empty()) {
-    for (const char* pick : {"phong", "mesa-softpipe"})
-      if (std::find(names.begin(), names.end(), pick) != names.end()) {
-        *against = pick;
-        break;
-      }
-    if (against->empty()) *against = names.front();
-  }
-  if (!engines::check_engine_name(*against, {}, error)) return {};
-  if (std::find(names.begin(), names.end(), *against) == names.end()) names.push_back(*against);
   engines::EngineOptions eo;
   eo.mesa_timeout_s = opts.mesa_timeout_s;
   std::vector<std::unique_ptr<Engine>> made;
-  for (const std::string& n : names) made.push_back(engines::make_engine(n, eo, error));
+  auto has = [&made](const std::string& name) {
+    return std::any_of(made.begin(), made.end(), [&](const auto& e) { return e->name() == name; });
+  };
+  auto add = [&](const std::string& name) {
+    std::unique_ptr<Engine> e = engines::make_engine(name, eo, error);
+    if (!e) return false;
+    made.push_back(std::move(e));
+    return true;
+  };
+  if (opts.engines.empty()) {
+    for (const engines::EngineInfo& info : engines::all_engines()) {
+      if (!info.in_default_set) continue;
+      std::unique_ptr<Engine> e = engines::make_engine(info.name, eo, error);
+      std::string why;
+      if (e->applies(in, &why)) made.push_back(std::move(e));
+    }
+  } else {
+    for (const std::string& n : opts.engines)
+      if (!add(n)) return {};
+  }
+  *against = opts.against;
+  if (against->empty()) {
+    for (const char* pick : {"phong", "mesa-softpipe"})
+      if (has(pick)) {
+        *against = pick;
+        break;
+      }
+    if (against->empty() && !made.empty()) *against = made.front()->name();
+  }
+  if (!has(*against) && !add(*against)) return {};
   return made;
 }
 

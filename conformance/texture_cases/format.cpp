@@ -19,10 +19,7 @@ class TextureCaseFormat : public TestFormat {
   }
   std::vector<CaseResult> run(const std::vector<std::string>& files, const RunOptions& options) override {
     TextureRunOptions o;
-    o.threads = options.threads;
-    o.mesa_timeout_s = options.mesa_timeout_s;
-    o.kernels = options.kernels;
-    o.file_done = options.file_done;
+    static_cast<RunOptions&>(o) = options;
     return run_texture_case_files(files, o, &rows_);
   }
   bool has_details() const override { return true; }

@@ -8,7 +8,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,12 +37,10 @@ struct TextureCaseRow {
   double ms = 0;
 };
 
-struct TextureRunOptions {
-  int threads = 1;
-  double mesa_timeout_s = 60;
+/// Every runner's options (kernels set: the cpp engine replaces interp), and whether the Mesa
+/// engines run too.
+struct TextureRunOptions : RunOptions {
   bool mesa = true;  // false: interp and texture-reference only
-  const interp::KernelProvider* kernels = nullptr;  // set: the cpp engine replaces interp
-  std::function<void(const std::string& file)> file_done;  // after each file (progress)
 };
 
 /// Runs every case of every file: one renderer per Mesa engine for the whole run.
