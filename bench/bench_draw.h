@@ -18,9 +18,12 @@ namespace fragcheck::bench {
 
 /// quad.vert + `fs_name` built into a program; on failure the benchmark is skipped with the
 /// diagnostics.
-inline std::optional<interp::Program> bench_program(benchmark::State& state, const char* fs_name) {
+inline std::optional<interp::Program> bench_program(benchmark::State& state, const char* fs_name,
+                                                    ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32) {
+  frontend::CompileOptions options;
+  options.precision = precision;
   frontend::BuildResult b = frontend::build_program({read_bench_file("quad.vert"), "quad.vert"},
-                                                    {read_bench_file(fs_name), fs_name}, frontend::CompileOptions{});
+                                                    {read_bench_file(fs_name), fs_name}, options);
   if (!b.ok()) {
     state.SkipWithError(format_diagnostics(b.diagnostics).c_str());
     return std::nullopt;
@@ -45,8 +48,9 @@ inline texture::Texture bench_texture(const char* fs_name) {
 /// Times draws of the scene with `fs_name` on `threads` threads; `kernels` set runs the
 /// compiled stages, built (or found in the cache) by an untimed first draw.
 inline void time_draws(benchmark::State& state, const char* fs_name, int threads,
-                       const interp::KernelProvider* kernels) {
-  std::optional<interp::Program> prog = bench_program(state, fs_name);
+                       const interp::KernelProvider* kernels,
+                       ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32) {
+  std::optional<interp::Program> prog = bench_program(state, fs_name, precision);
   if (!prog) return;
   interp::UniformStore u(*prog);
   for (const BenchUniform& x : bench_uniforms()) u.set(x.name, x.values);

@@ -17,6 +17,10 @@ void run_cpp(benchmark::State& state, const char* fs_name) {
   bench::time_draws(state, fs_name, 1, &codegen::cpp_engine());
 }
 
+void run_cpp_at(benchmark::State& state, const char* fs_name, ir::PrecisionPolicy precision) {
+  bench::time_draws(state, fs_name, 1, &codegen::cpp_engine(), precision);
+}
+
 /// Cold compile latency of a program: emit, host compiler, load, each time into a fresh cache.
 void compile_cold(benchmark::State& state, const char* fs_name) {
   std::optional<interp::Program> prog = bench::bench_program(state, fs_name);
@@ -42,3 +46,7 @@ BENCHMARK_CAPTURE(run_cpp, cpp_flat_1thread, "flat.frag")->Unit(benchmark::kMill
 BENCHMARK_CAPTURE(run_cpp, cpp_phong_1thread, "phong.frag")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run_cpp, cpp_phong_tex_1thread, "phong_tex.frag")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run_cpp, cpp_phong_trilinear_1thread, "phong_trilinear.frag")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run_cpp_at, cpp_phong_mediump_fp32_1thread, "phong_mediump.frag", ir::PrecisionPolicy::kFp32)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run_cpp_at, cpp_phong_mediump_fp16_1thread, "phong_mediump.frag", ir::PrecisionPolicy::kFp16)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();

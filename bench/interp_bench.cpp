@@ -15,6 +15,10 @@ void run(benchmark::State& state, const char* fs_name, int threads) {
   bench::time_draws(state, fs_name, threads, nullptr);
 }
 
+void run_at(benchmark::State& state, const char* fs_name, ir::PrecisionPolicy precision) {
+  bench::time_draws(state, fs_name, 1, nullptr, precision);
+}
+
 int all_threads() { return int(std::max(1u, std::thread::hardware_concurrency())); }
 
 }  // namespace
@@ -30,3 +34,10 @@ BENCHMARK_CAPTURE(run, phong_trilinear_allthreads, "phong_trilinear.frag", all_t
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The precision policies on the mediump Phong shader: what rounding every value costs.
+BENCHMARK_CAPTURE(run_at, phong_mediump_fp32_1thread, "phong_mediump.frag", ir::PrecisionPolicy::kFp32)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run_at, phong_mediump_fp16_1thread, "phong_mediump.frag", ir::PrecisionPolicy::kFp16)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run_at, phong_mediump_esmin_1thread, "phong_mediump.frag", ir::PrecisionPolicy::kEsMin)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -16,6 +16,7 @@
 #include "base/text_file.h"
 #include "cli/commands.h"
 #include "cli/output.h"
+#include "cli/precision_option.h"
 #include "cli/progress.h"
 #include "compare/heatmap.h"
 #include "compare/metrics.h"
@@ -157,8 +158,49 @@ std::vector<std::unique_ptr<Engine>> make_engines(const CompareOptions& opts, co
       }
     if (against->empty() && !made.empty()) *against = made.front()->name();
   }
-  if (!has(*against) && !add(*against)) return {};
+  // "interp@fp64" is a --precisions row, made after these engines; its engine must be here.
+  std::string base = against->substr(0, against->find('@'));
+  if (base != *against) {
+    std::optional<ir::PrecisionPolicy> p = ir::parse_precision_policy(against->substr(base.size() + 1));
+    bool listed = p && std::find(opts.precisions.begin(), opts.precisions.end(), *p) != opts.precisions.end();
+    if (!listed) {
+      *error = "--against " + *against + ": the precision after '@' must be one of --precisions";
+      return {};
+    }
+  }
+  if (!has(base) && !add(base)) return {};
   return made;
+}
+
+/// The --precisions rows: every evaluator engine again on the scene compiled at each policy,
+/// named "<engine>@<policy>". False (diagnostics printed) when the scene does not prepare.
+bool run_precision_rows(const CompareOptions& opts, const scene::Scene& base,
+                        const std::vector<std::unique_ptr<Engine>>& engines, std::vector<Row>* rows) {
+  bool ok = true;
+  for (ir::PrecisionPolicy p : opts.precisions) {
+    scene::Scene scene = base;
+    scene.precision = p;
+    scene::PreparedScene prepared;
+    Diagnostics diags;
+    bool prepared_ok = scene::prepare_scene(scene, &prepared, &diags);
+    print_diagnostics(diags);
+    if (!prepared_ok) {
+      ok = false;
+      continue;
+    }
+    engines::EngineInput in{scene, prepared, opts.threads};
+    std::vector<Engine*> evaluators;
+    for (const auto& e : engines)
+      if (e->info().kind == engines::EngineKind::kEvaluator) evaluators.push_back(e.get());
+    for (EngineRun& r : engines::run_engines(evaluators, in)) {
+      if (!r.ok) ok = false;
+      r.name += std::string("@") + ir::precision_policy_name(p);
+      Row row;
+      row.run = std::move(r);
+      rows->push_back(std::move(row));
+    }
+  }
+  return ok;
 }
 
 std::vector<Engine*> pointers(const std::vector<std::unique_ptr<Engine>>& engines) {
@@ -331,6 +373,7 @@ int run_compare_command(const CompareOptions& opts) {
     print_diagnostics(diags);
     return 1;
   }
+  if (opts.precision) scene.precision = *opts.precision;
   scene::PreparedScene prepared;
   bool prepared_ok = scene::prepare_scene(scene, &prepared, &diags);
   print_diagnostics(diags);
@@ -356,6 +399,7 @@ int run_compare_command(const CompareOptions& opts) {
     row.run = std::move(r);
     rows.push_back(std::move(row));
   }
+  if (!run_precision_rows(opts, scene, engines, &rows)) status = 1;
   const Row* ref = nullptr;
   for (const Row& r : rows)
     if (r.run.name == against) ref = &r;
@@ -378,6 +422,7 @@ int run_compare_command(const CompareOptions& opts) {
                  {"width", scene.width},
                  {"height", scene.height},
                  {"against", against},
+                 {"precision", ir::precision_policy_name(scene.precision)},
                  {"tolerance", {{"rgba8_steps", tol.rgba8_steps}, {"abs", tol.abs}, {"channels", tol.channels}}},
                  {"engines", json::array()},
                  {"interp_against", cross}};
@@ -414,6 +459,8 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_option("--sweep", o->sweep, "tessellation=8,16,32,...: error against cost per tessellation");
   cmd->add_option("--mesa-timeout", o->mesa_timeout_s, "seconds before a Mesa render is killed");
   cmd->add_flag("--strict", o->strict, "exit 1 when an engine exceeds the tolerance");
+  add_precision_option(cmd, &o->precision);
+  add_precisions_option(cmd, &o->precisions);
   return {cmd, [o, engines_csv] {
             std::stringstream ss(*engines_csv);
             for (std::string e; std::getline(ss, e, ',');)

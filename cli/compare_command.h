@@ -4,8 +4,11 @@
 // tessellation against the ray-cast analytic surface.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "ir/precision_policy.h"
 
 namespace fragcheck::cli {
 
@@ -18,6 +21,8 @@ struct CompareOptions {
   std::string sweep;                 // "tessellation=8,16,32"
   double mesa_timeout_s = 120;
   bool strict = false;               // exit 1 when an engine exceeds the tolerance
+  std::optional<ir::PrecisionPolicy> precision;   // the evaluators' precision (else the scene's)
+  std::vector<ir::PrecisionPolicy> precisions;    // one more row per evaluator and policy: "interp@fp16"
 };
 
 /// Returns the exit code: 0 when every engine ran (and, with strict, stayed within tolerance),

@@ -1,4 +1,4 @@
-// `fragcheck ir SHADER [--stage vertex|fragment] [--no-opt]`: the shader's IR after passes, as
+// `fragcheck ir SHADER [--stage vertex|fragment] [--no-opt] [--precision P]`: the shader's IR after passes, as
 // the text dump the IR tests compare (ir/print.h).
 #include <CLI/CLI.hpp>
 
@@ -8,6 +8,7 @@
 #include "base/text_file.h"
 #include "cli/commands.h"
 #include "cli/output.h"
+#include "cli/precision_option.h"
 #include "frontend/frontend.h"
 #include "ir/print.h"
 
@@ -18,6 +19,7 @@ namespace {
 struct IrOptions {
   std::string file, stage;
   bool no_opt = false;
+  std::optional<ir::PrecisionPolicy> precision;
 };
 
 int run_ir(const IrOptions& o) {
@@ -30,6 +32,7 @@ int run_ir(const IrOptions& o) {
                                                                                           : ir::Stage::kFragment;
   frontend::CompileOptions opts;
   opts.optimize = !o.no_opt;
+  opts.precision = o.precision.value_or(ir::PrecisionPolicy::kFp32);
   frontend::StageResult r = frontend::compile_stage({text, o.file}, stage, opts);
   print_diagnostics(r.diagnostics);
   if (!r.ok) return 1;
@@ -45,6 +48,7 @@ Command add_ir_command(CLI::App& app) {
   cmd->add_option("file", o->file, "shader file (.vert = vertex, else fragment)")->required();
   cmd->add_option("--stage", o->stage, "vertex or fragment")->check(CLI::IsMember({"vertex", "fragment"}));
   cmd->add_flag("--no-opt", o->no_opt, "skip constant folding and DCE");
+  add_precision_option(cmd, &o->precision);
   return {cmd, [o] { return run_ir(*o); }};
 }
 

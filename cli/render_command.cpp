@@ -9,6 +9,7 @@
 #include "base/stopwatch.h"
 #include "cli/commands.h"
 #include "cli/output.h"
+#include "cli/precision_option.h"
 #include "codegen/cpp_engine.h"
 #include "engines/evaluator_engine.h"
 #include "engines/registry.h"
@@ -23,6 +24,7 @@ struct RenderOptions {
   std::string scene, output;
   int threads = 0;
   std::string engine = "interp";
+  std::optional<ir::PrecisionPolicy> precision;
 };
 
 int run_render(const RenderOptions& o) {
@@ -38,6 +40,7 @@ int run_render(const RenderOptions& o) {
     print_diagnostics(diags);
     return 1;
   }
+  if (o.precision) scene.precision = *o.precision;
   interp::Framebuffer fb;
   engines::StageTimes t;
   bool ok = engines::render_scene(scene, o.threads, &fb, &t, &diags, kernels);
@@ -73,6 +76,7 @@ Command add_render_command(CLI::App& app) {
   cmd->add_option("scene", o->scene, "scene JSON file")->required();
   cmd->add_option("-o,--output", o->output, "output image (.png RGBA8, .exr float)");
   cmd->add_option("--threads", o->threads, "threads (0 = one per core)");
+  add_precision_option(cmd, &o->precision);
   cmd->add_option("--engine", o->engine, "evaluator: " + engines::engine_list(engines::is_evaluator))
       ->check(CLI::IsMember(engines::engine_names(engines::is_evaluator)));
   return {cmd, [o] { return run_render(*o); }};

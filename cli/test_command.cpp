@@ -9,6 +9,7 @@
 
 #include "base/text_file.h"
 #include "cli/commands.h"
+#include "cli/precision_option.h"
 #include "cli/progress.h"
 #include "conformance/expected_failures.h"
 #include "conformance/formats.h"
@@ -96,6 +97,7 @@ int run_test_command(const TestOptions& opts) {
   conformance::RunOptions ro;
   ro.threads = opts.threads;
   ro.mesa_timeout_s = opts.mesa_timeout_s;
+  ro.precision = opts.precision.value_or(ir::PrecisionPolicy::kFp32);
   std::string error;
   if (!engines::evaluator_kernels(opts.engine, &ro.kernels, &error)) {
     std::fprintf(stderr, "fragcheck test: %s\n", error.c_str());
@@ -136,6 +138,7 @@ Command add_test_command(CLI::App& app) {
   cmd->add_flag("-v,--verbose", o->verbose, "print every case");
   cmd->add_flag("--list", o->list, "print the names of the files' cases without running them");
   cmd->add_option("--threads", o->threads, "renderer threads per draw");
+  add_precision_option(cmd, &o->precision);
   cmd->add_option("--results", o->results, "texture cases: write the per-case engine table (.md or .json)");
   cmd->add_option("--mesa-timeout", o->mesa_timeout_s, "texture cases: seconds before a Mesa render is killed");
   cmd->add_option("--engine", o->engine, "evaluator: " + engines::engine_list(engines::is_evaluator))

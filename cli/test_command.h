@@ -3,8 +3,11 @@
 // summary, writes JUnit XML and the formats' own detail tables on request.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "ir/precision_policy.h"
 
 namespace fragcheck::cli {
 
@@ -18,6 +21,7 @@ struct TestOptions {
   double mesa_timeout_s = 60;  // texture cases: seconds before a Mesa render is killed
   std::string engine = "interp";  // the evaluator (engines/registry.h): interp or cpp
   bool list = false;           // print the cases' names instead of running them
+  std::optional<ir::PrecisionPolicy> precision;  // the evaluator's precision (default fp32)
 };
 
 /// Returns the process exit code: 0 when nothing failed unexpectedly, 1 when something did,

@@ -13,7 +13,7 @@ include(CMakePackageConfigHelpers)
 install(TARGETS fragcheck RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS fragcheck-mesa-worker RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/fragcheck)
 # The same list as codegen/host_compiler.h kRuntimeHeaders.
-foreach(header codegen/runtime/fragcheck_lanes.h interp/stage_kernel.h ir/semantics.h)
+foreach(header codegen/runtime/fragcheck_lanes.h interp/stage_kernel.h ir/ops.def ir/semantics.h)
   get_filename_component(dir ${header} DIRECTORY)
   install(FILES ${CMAKE_SOURCE_DIR}/${header} DESTINATION ${CMAKE_INSTALL_DATADIR}/fragcheck/include/${dir})
 endforeach()

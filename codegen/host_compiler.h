@@ -33,7 +33,7 @@ struct LoadedObject {
 
 /// The headers emitted kernels include, relative to runtime_include_dir(); installed with the
 /// binary (share/fragcheck/include) and part of the cache key.
-inline constexpr const char* kRuntimeHeaders[] = {"codegen/runtime/fragcheck_lanes.h", "interp/stage_kernel.h",
+inline constexpr const char* kRuntimeHeaders[] = {"codegen/runtime/fragcheck_lanes.h", "interp/stage_kernel.h", "ir/ops.def",
                                                   "ir/semantics.h"};
 /// Where the emitted kernels' includes are found: $FRAGCHECK_RUNTIME_INCLUDE, else the installed
 /// copy (share/fragcheck/include beside the running binary's bin/), else the source tree

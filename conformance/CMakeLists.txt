@@ -4,7 +4,7 @@
 add_library(fragcheck_conformance_core STATIC case_result.cpp expected_failures.cpp junit.cpp)
 fragcheck_expose(fragcheck_conformance_core conformance/case_result.h conformance/test_format.h
                  conformance/expected_failures.h conformance/junit.h)
-target_link_libraries(fragcheck_conformance_core PUBLIC fragcheck_base PRIVATE fragcheck_warnings)
+target_link_libraries(fragcheck_conformance_core PUBLIC fragcheck_base fragcheck_ir PRIVATE fragcheck_warnings)
 
 file(GLOB FRAGCHECK_DEQP_SOURCES CONFIGURE_DEPENDS deqp/*.cpp)
 add_library(fragcheck_conformance_deqp STATIC ${FRAGCHECK_DEQP_SOURCES})

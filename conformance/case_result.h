@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "ir/precision_policy.h"
+
 namespace fragcheck::interp {
 class KernelProvider;  // interp/renderer.h
 }
@@ -29,6 +31,9 @@ struct RunOptions {
   /// The evaluator the cases run on: nullptr the interpreter, else compiled kernels (the cpp
   /// engine, engines/registry.h evaluator_kernels).
   const interp::KernelProvider* kernels = nullptr;
+  /// The precision fragcheck's evaluators run the cases at (docs/precision.md). Mesa renders
+  /// at its own.
+  ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
   double mesa_timeout_s = 60;  // formats that also render on Mesa: seconds before a render is killed
   /// Called after the cases of each file ran, with the file (progress reports); may be empty.
   std::function<void(const std::string& file)> file_done;

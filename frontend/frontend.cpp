@@ -302,6 +302,11 @@ bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSou
   m.stage = stage;
   m.version = inter.getVersion();
   m.es = inter.getProfile() == EEsProfile;
+  if (opts.precision == ir::PrecisionPolicy::kFp64) {
+    // Needs 64-bit registers in the evaluators (docs/precision.md); not built yet.
+    diags.push_back(Diagnostic{Severity::kError, src.name, 0, 0, "precision fp64 is not available yet"});
+    return false;
+  }
   glslang::TPoolAllocator scratch;
   glslang::SetThreadPoolAllocator(&scratch);
   bool ok = false;
@@ -309,7 +314,8 @@ bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSou
     Lowerer lowerer(m, inter, src.name, src.text, opts.max_registers, opts.max_statements);
     ok = lowerer.run(diags);
     if (!ok && link_error) *link_error = *link_error || lowerer.failed_at_link();
-    if (ok && opts.optimize) ir::run_passes(m);
+    if (ok && opts.optimize) ir::run_passes(m, opts.precision);
+    else if (ok) ir::lower_precision(m, opts.precision);
   } catch (const InternalError& e) {
     Diagnostic d;
     d.file = src.name;
@@ -579,7 +585,8 @@ FunctionsResult lower_functions_here(const ShaderSource& src, ir::Stage stage, c
     try {
       Lowerer lowerer(m, inter, src.name, src.text, opts.max_registers, opts.max_statements);
       if (lowerer.run_function(f.mangled, f, r.diagnostics)) {
-        if (opts.optimize) ir::run_passes(m);
+        if (opts.optimize) ir::run_passes(m, opts.precision);
+        else ir::lower_precision(m, opts.precision);
         // Inputs after the parameters' are the stage's: a function reading one (a varying,
         // gl_FragCoord) depends on more than its arguments and the uniforms.
         size_t params = 0;

@@ -9,6 +9,7 @@
 #include "base/diagnostic.h"
 #include "ir/function_module.h"
 #include "ir/module.h"
+#include "ir/precision_policy.h"
 
 namespace fragcheck::frontend {
 
@@ -24,6 +25,9 @@ struct CompileOptions {
   int max_draw_buffers = 4;
   /// Run DCE and constant folding after lowering (off only for IR debugging).
   bool optimize = true;
+  /// How mediump and lowp values round (ir/passes/lower_precision.cpp); applied with or
+  /// without `optimize`.
+  ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
   /// Hard limits against hostile input. Inlining every call can grow code exponentially
   /// (f1 calls f0 twice, f2 calls f1 twice, ...): lowering stops with a "too large" error when
   /// the stage needs more scalar registers, or more IR statements, than these. The interpreter

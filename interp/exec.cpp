@@ -235,24 +235,19 @@ void Executor<P>::jump(const ir::JumpStmt& j) {
 namespace {
 
 // Destinations never alias sources: slot allocation gives a result a slot no live operand
-// holds, and masked writes go through scratch. __restrict lets the loops vectorize.
-template <class F>
-[[gnu::always_inline]] inline void lanes1(float* __restrict d, const float* __restrict a, F f) {
-  for (int l = 0; l < kLanes; ++l) d[l] = f(a[l]);
-}
-template <class F>
-[[gnu::always_inline]] inline void lanes2(float* __restrict d, const float* __restrict a,
-                                          const float* __restrict b, F f) {
-  for (int l = 0; l < kLanes; ++l) d[l] = f(a[l], b[l]);
-}
-template <class T, class U, class F>
-[[gnu::always_inline]] inline void lanes1t(T* __restrict d, const U* __restrict a, F f) {
-  for (int l = 0; l < kLanes; ++l) d[l] = f(a[l]);
-}
-template <class T, class U, class F>
-[[gnu::always_inline]] inline void lanes2t(T* __restrict d, const U* __restrict a,
-                                           const U* __restrict b, F f) {
-  for (int l = 0; l < kLanes; ++l) d[l] = f(a[l], b[l]);
+// holds, and masked writes go through scratch. __restrict lets the loops vectorize; the word
+// conversions of sem::Words are bit casts, free in the vector loop.
+template <auto F>
+[[gnu::always_inline]] inline void lanes(uint32_t* __restrict d, const uint32_t* __restrict a,
+                                         const uint32_t* __restrict b, const uint32_t* __restrict c) {
+  using W = sem::Words<F>;
+  if constexpr (W::kArity == 1) {
+    for (int l = 0; l < kLanes; ++l) d[l] = W::call(a[l]);
+  } else if constexpr (W::kArity == 2) {
+    for (int l = 0; l < kLanes; ++l) d[l] = W::call(a[l], b[l]);
+  } else {
+    for (int l = 0; l < kLanes; ++l) d[l] = W::call(a[l], b[l], c[l]);
+  }
 }
 
 }  // namespace
@@ -278,122 +273,30 @@ FRAGCHECK_KERNEL_CLONES void Executor<P>::inst(const ir::Inst& i) {
   bool masked = stage_.masked[i.dst] && (exec_ | ~batch_) != ~0ull;
   uint32_t* du = masked ? scratch_.data() : slot(i.dst);
   float* df = reinterpret_cast<float*>(du);
-  int32_t* di = reinterpret_cast<int32_t*>(du);
   const uint32_t* au = i.src[0] != ir::kNoReg ? slot(i.src[0]) : nullptr;
   const uint32_t* bu = i.src[1] != ir::kNoReg ? slot(i.src[1]) : nullptr;
   const uint32_t* cu = i.src[2] != ir::kNoReg ? slot(i.src[2]) : nullptr;
   const float* af = reinterpret_cast<const float*>(au);
-  const float* bf = reinterpret_cast<const float*>(bu);
   const int32_t* ai = reinterpret_cast<const int32_t*>(au);
-  const int32_t* bi = reinterpret_cast<const int32_t*>(bu);
 
   switch (i.op) {
-    case Op::kMov:
-    case Op::kBitcast: std::memmove(du, au, kLanes * sizeof(uint32_t)); break;
-    case Op::kSelect:
-      for (int l = 0; l < kLanes; ++l) du[l] = au[l] ? bu[l] : cu[l];
-      break;
-    case Op::kFAdd: lanes2(df, af, bf, [](float x, float y) { return P::round(x + y); }); break;
-    case Op::kFSub: lanes2(df, af, bf, [](float x, float y) { return P::round(x - y); }); break;
-    case Op::kFMul: lanes2(df, af, bf, [](float x, float y) { return P::round(x * y); }); break;
-    case Op::kFDiv: lanes2(df, af, bf, [](float x, float y) { return P::round(x / y); }); break;
-    case Op::kFNeg: lanes1(df, af, [](float x) { return -x; }); break;
-    case Op::kFAbs: lanes1(df, af, [](float x) { return std::fabs(x); }); break;
-    case Op::kFSign: lanes1(df, af, [](float x) { return sem::f_sign(x); }); break;
-    case Op::kFFloor: lanes1(df, af, [](float x) { return std::floor(x); }); break;
-    case Op::kFCeil: lanes1(df, af, [](float x) { return std::ceil(x); }); break;
-    case Op::kFFract: lanes1(df, af, [](float x) { return sem::f_fract(x); }); break;
-    case Op::kFTrunc: lanes1(df, af, [](float x) { return std::trunc(x); }); break;
-    case Op::kFRound: lanes1(df, af, [](float x) { return sem::f_round(x); }); break;
-    case Op::kFRoundEven: lanes1(df, af, [](float x) { return sem::f_round_even(x); }); break;
-    case Op::kFMin: lanes2(df, af, bf, [](float x, float y) { return sem::f_min(x, y); }); break;
-    case Op::kFMax: lanes2(df, af, bf, [](float x, float y) { return sem::f_max(x, y); }); break;
-    case Op::kFSqrt: lanes1(df, af, [](float x) { return std::sqrt(x); }); break;
-    case Op::kFInvSqrt: lanes1(df, af, [](float x) { return sem::f_invsqrt(x); }); break;
-    case Op::kFExp: lanes1(df, af, [](float x) { return std::exp(x); }); break;
-    case Op::kFExp2: lanes1(df, af, [](float x) { return std::exp2(x); }); break;
-    case Op::kFLog: lanes1(df, af, [](float x) { return std::log(x); }); break;
-    case Op::kFLog2: lanes1(df, af, [](float x) { return std::log2(x); }); break;
-    case Op::kFPow: lanes2(df, af, bf, [](float x, float y) { return std::pow(x, y); }); break;
-    case Op::kFSin: lanes1(df, af, [](float x) { return std::sin(x); }); break;
-    case Op::kFCos: lanes1(df, af, [](float x) { return std::cos(x); }); break;
-    case Op::kFTan: lanes1(df, af, [](float x) { return std::tan(x); }); break;
-    case Op::kFAsin: lanes1(df, af, [](float x) { return std::asin(x); }); break;
-    case Op::kFAcos: lanes1(df, af, [](float x) { return std::acos(x); }); break;
-    case Op::kFAtan: lanes1(df, af, [](float x) { return std::atan(x); }); break;
-    case Op::kFAtan2: lanes2(df, af, bf, [](float y, float x) { return std::atan2(y, x); }); break;
-    case Op::kFSinh: lanes1(df, af, [](float x) { return std::sinh(x); }); break;
-    case Op::kFCosh: lanes1(df, af, [](float x) { return std::cosh(x); }); break;
-    case Op::kFTanh: lanes1(df, af, [](float x) { return std::tanh(x); }); break;
-    case Op::kFAsinh: lanes1(df, af, [](float x) { return std::asinh(x); }); break;
-    case Op::kFAcosh: lanes1(df, af, [](float x) { return std::acosh(x); }); break;
-    case Op::kFAtanh: lanes1(df, af, [](float x) { return std::atanh(x); }); break;
-    case Op::kFIsNan: lanes1t(du, af, [](float x) { return uint32_t(std::isnan(x)); }); break;
-    case Op::kFIsInf: lanes1t(du, af, [](float x) { return uint32_t(std::isinf(x)); }); break;
-    case Op::kFLt: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x < y); }); break;
-    case Op::kFLe: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x <= y); }); break;
-    case Op::kFGt: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x > y); }); break;
-    case Op::kFGe: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x >= y); }); break;
-    case Op::kFEq: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x == y); }); break;
-    case Op::kFNe: lanes2t(du, af, bf, [](float x, float y) { return uint32_t(x != y); }); break;
-    case Op::kIAdd: lanes2t(du, au, bu, sem::i_add); break;
-    case Op::kISub: lanes2t(du, au, bu, sem::i_sub); break;
-    case Op::kIMul: lanes2t(du, au, bu, sem::i_mul); break;
-    case Op::kINeg: lanes1t(du, au, [](uint32_t x) { return 0u - x; }); break;
-    case Op::kSDiv: lanes2t(di, ai, bi, sem::s_div); break;
-    case Op::kSMod: lanes2t(di, ai, bi, sem::s_mod); break;
-    case Op::kUDiv: lanes2t(du, au, bu, sem::u_div); break;
-    case Op::kUMod: lanes2t(du, au, bu, sem::u_mod); break;
-    case Op::kSMin: lanes2t(di, ai, bi, [](int32_t x, int32_t y) { return y < x ? y : x; }); break;
-    case Op::kSMax: lanes2t(di, ai, bi, [](int32_t x, int32_t y) { return x < y ? y : x; }); break;
-    case Op::kUMin: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return y < x ? y : x; }); break;
-    case Op::kUMax: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return x < y ? y : x; }); break;
-    case Op::kSAbs: lanes1t(di, ai, sem::s_abs); break;
-    case Op::kSSign: lanes1t(di, ai, sem::s_sign); break;
-    case Op::kShl: lanes2t(du, au, bu, sem::shl); break;
-    case Op::kSShr:
-      for (int l = 0; l < kLanes; ++l) di[l] = sem::s_shr(ai[l], bu[l]);
-      break;
-    case Op::kUShr: lanes2t(du, au, bu, sem::u_shr); break;
-    case Op::kBitAnd: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return x & y; }); break;
-    case Op::kBitOr: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return x | y; }); break;
-    case Op::kBitXor: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return x ^ y; }); break;
-    case Op::kBitNot: lanes1t(du, au, [](uint32_t x) { return ~x; }); break;
-    case Op::kSLt: lanes2t(du, ai, bi, [](int32_t x, int32_t y) { return uint32_t(x < y); }); break;
-    case Op::kSLe: lanes2t(du, ai, bi, [](int32_t x, int32_t y) { return uint32_t(x <= y); }); break;
-    case Op::kSGt: lanes2t(du, ai, bi, [](int32_t x, int32_t y) { return uint32_t(x > y); }); break;
-    case Op::kSGe: lanes2t(du, ai, bi, [](int32_t x, int32_t y) { return uint32_t(x >= y); }); break;
-    case Op::kULt: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x < y); }); break;
-    case Op::kULe: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x <= y); }); break;
-    case Op::kUGt: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x > y); }); break;
-    case Op::kUGe: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x >= y); }); break;
-    case Op::kIEq: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x == y); }); break;
-    case Op::kINe: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x != y); }); break;
-    case Op::kBAnd: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x && y); }); break;
-    case Op::kBOr: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t(x || y); }); break;
-    case Op::kBXor: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t((x != 0) != (y != 0)); }); break;
-    case Op::kBNot: lanes1t(du, au, [](uint32_t x) { return uint32_t(x == 0); }); break;
-    case Op::kBEq: lanes2t(du, au, bu, [](uint32_t x, uint32_t y) { return uint32_t((x != 0) == (y != 0)); }); break;
-    case Op::kF2S: lanes1t(di, af, sem::f2s); break;
-    case Op::kF2U: lanes1t(du, af, sem::f2u); break;
-    case Op::kS2F: lanes1t(df, ai, [](int32_t x) { return float(x); }); break;
-    case Op::kU2F: lanes1t(df, au, [](uint32_t x) { return float(x); }); break;
-    case Op::kB2F: lanes1t(df, au, [](uint32_t x) { return x ? 1.0f : 0.0f; }); break;
-    case Op::kB2N: lanes1t(du, au, [](uint32_t x) { return x ? 1u : 0u; }); break;
-    case Op::kF2B: lanes1t(du, af, [](float x) { return uint32_t(x != 0.0f); }); break;
-    case Op::kN2B: lanes1t(du, au, [](uint32_t x) { return uint32_t(x != 0); }); break;
-    case Op::kF2Half: lanes1t(du, af, sem::f2half); break;
-    case Op::kHalf2F: lanes1t(df, au, [](uint32_t x) { return sem::half2f(x & 0xffffu); }); break;
+    // Every scalar op: its ir/semantics.h function on each lane.
+#define OP(name, mnemonic, nsrc, sig) \
+  case Op::k##name: lanes<&sem::name>(du, au, bu, cu); break;
+#define OP_NONSCALAR(name, mnemonic, nsrc, sig)
+#include "ir/ops.def"
+#undef OP_NONSCALAR
+#undef OP
     case Op::kDFdx:
       for (int q = 0; q < kLanes; q += 4) {
-        float top = af[q + 1] - af[q], bottom = af[q + 3] - af[q + 2];
+        float top = sem::FSub(af[q + 1], af[q]), bottom = sem::FSub(af[q + 3], af[q + 2]);
         df[q] = df[q + 1] = top;
         df[q + 2] = df[q + 3] = bottom;
       }
       break;
     case Op::kDFdy:
       for (int q = 0; q < kLanes; q += 4) {
-        float left = af[q + 2] - af[q], right = af[q + 3] - af[q + 1];
+        float left = sem::FSub(af[q + 2], af[q]), right = sem::FSub(af[q + 3], af[q + 1]);
         df[q] = df[q + 2] = left;
         df[q + 1] = df[q + 3] = right;
       }

@@ -1,15 +1,13 @@
-// Precision policies: how float ops round. The executor is a template over the policy, so a
-// policy costs nothing per op. fp32 (all float ops in binary32, as desktop GPUs and Mesa's
-// softpipe do) is the one implemented; es-min (mediump rounded to binary16) and fp64 follow
-// the same shape (docs/interpreter.md).
+// The executor's word policy: how a register holds a value. fp32 keeps every register in a
+// 32-bit word, which is what the fp32, fp16 and es-min precisions all run on: the lower
+// precisions are rounding ops that ir/passes/lower_precision.cpp inserts into the IR, so the
+// executor needs nothing of its own for them (docs/precision.md).
 #pragma once
 
 namespace fragcheck::interp {
 
 struct Fp32Policy {
   static constexpr const char* kName = "fp32";
-  /// Rounds a result computed at `precision` into the storage precision. Identity for fp32.
-  static float round(float v) { return v; }
 };
 
 }  // namespace fragcheck::interp

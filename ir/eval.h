@@ -1,4 +1,4 @@
-// Evaluate one op on constant scalars, with the semantics the interpreter's fp32 policy uses.
+// Evaluate one op on constant scalars: ir/semantics.h's function for the op, on words.
 #pragma once
 
 #include <cstdint>
@@ -8,10 +8,11 @@
 
 namespace fragcheck::ir {
 
-/// Ops that depend only on their operands (no lanes, memory or textures).
+/// Ops that depend only on their operands (no lanes, memory or textures): every op ops.def
+/// does not mark OP_NONSCALAR.
 bool is_pure_scalar_op(Op op);
-/// Computes `op` on raw 32-bit operands; false for ops that cannot be evaluated this way.
-/// `operand_type` is the type of the first operand (the one that selects an overload).
-bool eval_scalar_op(Op op, ScalarType operand_type, const uint32_t* args, uint32_t* result);
+/// Computes `op` on raw 32-bit operands (as many as the op takes); false for ops that are not
+/// pure scalar ops.
+bool eval_scalar_op(Op op, const uint32_t* args, uint32_t* result);
 
 }  // namespace fragcheck::ir

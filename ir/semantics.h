@@ -1,64 +1,42 @@
-// Scalar meaning of each IR op, shared by the constant folder and the interpreter's fp32
-// policy so a folded constant is bit-identical to what the interpreter would have computed.
-// Integer ops are total: GLSL leaves x/0, INT_MIN/-1 and oversized shifts undefined, and an
-// evaluator of untrusted shaders must not trap on them (see docs/semantics.md).
+// The scalar meaning of every IR op (ir/ops.def): one function per op, named after it, on
+// the op's operand types. The constant folder (ir/eval.cpp), the interpreter (interp/exec.cpp),
+// the batch kernels (codegen/runtime/fragcheck_lanes.h) and the emitted C++/GLM headers
+// (codegen/header, which paste this file in) all call these functions, and tables generated
+// from ops.def make a missing one a compile error, so no two evaluators can give an op two
+// meanings. A precision policy is an IR pass (ir/passes/lower_precision.cpp) that inserts the
+// rounding ops defined here; it never edits these functions.
 //
-// The batch kernels' runtime (codegen/runtime/fragcheck_lanes.h) includes this file and the
-// emitted C++/GLM headers carry a copy of it (codegen/header/embed_runtime.cmake), so every
-// engine computes these rules from one text. Hence: nothing but <cstdint> (the host compiler
-// builds a kernel three times faster without <cmath>), GCC/Clang builtins for floor, round and
-// sqrt (the same correctly rounded operations std:: calls), and an include guard, since
+// Integer ops are total: GLSL leaves x/0, INT_MIN/-1 and oversized shifts undefined, and an
+// evaluator of untrusted shaders must not trap on them (docs/semantics.md).
+//
+// Emitted kernels and headers include this file, hence: nothing but <cstdint> (the host compiler
+// builds a kernel three times faster without <cmath>), GCC/Clang builtins for libm (the very
+// functions the std:: float overloads call: __builtin_sinf is sinf), and an include guard, since
 // several emitted headers may share one translation unit.
 #ifndef FRAGCHECK_IR_SEMANTICS_H
 #define FRAGCHECK_IR_SEMANTICS_H
 
 #include <cstdint>
 
+// Every op function is always inlined: the emitted kernels are one large function each, past
+// the size where GCC's -O2 inliner stops, and an out-of-line call per lane keeps the loop
+// around it from vectorizing.
+#ifndef FC_SEM_OP
+#define FC_SEM_OP [[gnu::always_inline]] inline
+#endif
+
 namespace fragcheck::ir::sem {
 
 inline constexpr int32_t kIntMin = -2147483647 - 1;
 inline constexpr int32_t kIntMax = 2147483647;
 
-inline float f_sign(float x) { return x > 0.0f ? 1.0f : (x < 0.0f ? -1.0f : 0.0f * x); }
-inline float f_fract(float x) { return x - __builtin_floorf(x); }
-// GLSL min/max are defined as y < x ? y : x and x < y ? y : x.
-inline float f_min(float x, float y) { return y < x ? y : x; }
-inline float f_max(float x, float y) { return x < y ? y : x; }
-inline float f_round(float x) { return __builtin_roundf(x); }  // halfway away from zero
-inline float f_round_even(float x) { return __builtin_nearbyintf(x); }
-inline float f_invsqrt(float x) { return 1.0f / __builtin_sqrtf(x); }
-
-inline int32_t s_div(int32_t a, int32_t b) {
-  if (b == 0) return a < 0 ? 1 : -1;  // what most GPUs return; undefined in GLSL
-  if (a == kIntMin && b == -1) return a;
-  return a / b;
-}
-inline int32_t s_mod(int32_t a, int32_t b) {
-  if (b == 0 || (a == kIntMin && b == -1)) return 0;
-  return a % b;
-}
-inline uint32_t u_div(uint32_t a, uint32_t b) { return b == 0 ? 0xffffffffu : a / b; }
-inline uint32_t u_mod(uint32_t a, uint32_t b) { return b == 0 ? a : a % b; }
-inline uint32_t i_add(uint32_t a, uint32_t b) { return a + b; }
-inline uint32_t i_sub(uint32_t a, uint32_t b) { return a - b; }
-inline uint32_t i_mul(uint32_t a, uint32_t b) { return a * b; }
-inline uint32_t shl(uint32_t a, uint32_t n) { return a << (n & 31u); }
-inline int32_t s_shr(int32_t a, uint32_t n) { return a >> (n & 31u); }
-inline uint32_t u_shr(uint32_t a, uint32_t n) { return a >> (n & 31u); }
-inline int32_t s_abs(int32_t a) { return a < 0 ? int32_t(0u - uint32_t(a)) : a; }
-inline int32_t s_sign(int32_t a) { return a > 0 ? 1 : (a < 0 ? -1 : 0); }
-
-// Float to integer: truncate toward zero, saturate at the type's range, NaN gives 0.
-inline int32_t f2s(float x) {
-  if (!(x == x)) return 0;
-  if (x >= 2147483648.0f) return kIntMax;
-  if (x <= -2147483648.0f) return kIntMin;
-  return static_cast<int32_t>(x);
-}
-inline uint32_t f2u(float x) {
-  if (!(x == x) || x <= 0.0f) return 0;
-  if (x >= 4294967296.0f) return 0xffffffffu;
-  return static_cast<uint32_t>(x);
+/// A value the optimizer must not see through: GCC folds sinf, powf, ... of constants with MPFR
+/// (correctly rounded), which can differ in the last bit from glibc's binary32 libm that runs
+/// when the operand is only known at run time. Every libm op goes through it, so an emitted
+/// header compiled with constant arguments computes the interpreter's bits.
+inline float opaque(float x) {
+  __asm__("" : "+m"(x));
+  return x;
 }
 
 /// binary32 -> binary16 bits, round to nearest even, overflow to infinity, NaN kept.
@@ -109,6 +87,199 @@ inline float half2f(uint32_t h) {
   }
   return __builtin_bit_cast(float, bits);
 }
+
+// ---- Data movement (words: any 32-bit value)
+FC_SEM_OP uint32_t Mov(uint32_t a) { return a; }
+FC_SEM_OP uint32_t Select(bool c, uint32_t a, uint32_t b) { return c ? a : b; }
+FC_SEM_OP uint32_t Bitcast(uint32_t a) { return a; }
+
+// ---- Float arithmetic, binary32, round to nearest even (the IEEE operation itself)
+FC_SEM_OP float FAdd(float a, float b) { return a + b; }
+FC_SEM_OP float FSub(float a, float b) { return a - b; }
+FC_SEM_OP float FMul(float a, float b) { return a * b; }
+FC_SEM_OP float FDiv(float a, float b) { return a / b; }
+FC_SEM_OP float FNeg(float a) { return -a; }
+FC_SEM_OP float FAbs(float a) { return __builtin_fabsf(a); }
+FC_SEM_OP float FSign(float x) { return x > 0.0f ? 1.0f : (x < 0.0f ? -1.0f : 0.0f * x); }  // sign(±0) = ±0
+FC_SEM_OP float FFloor(float a) { return __builtin_floorf(a); }
+FC_SEM_OP float FCeil(float a) { return __builtin_ceilf(a); }
+FC_SEM_OP float FFract(float x) { return x - __builtin_floorf(x); }  // GLSL: x - floor(x)
+FC_SEM_OP float FTrunc(float a) { return __builtin_truncf(a); }
+FC_SEM_OP float FRound(float x) { return __builtin_roundf(x); }  // halfway away from zero
+FC_SEM_OP float FRoundEven(float x) { return __builtin_nearbyintf(x); }
+// GLSL min/max are defined as y < x ? y : x and x < y ? y : x.
+FC_SEM_OP float FMin(float x, float y) { return y < x ? y : x; }
+FC_SEM_OP float FMax(float x, float y) { return x < y ? y : x; }
+FC_SEM_OP float FSqrt(float a) { return __builtin_sqrtf(a); }
+FC_SEM_OP float FInvSqrt(float x) { return 1.0f / __builtin_sqrtf(x); }
+FC_SEM_OP float FExp(float a) { return __builtin_expf(opaque(a)); }
+FC_SEM_OP float FExp2(float a) { return __builtin_exp2f(opaque(a)); }
+FC_SEM_OP float FLog(float a) { return __builtin_logf(opaque(a)); }
+FC_SEM_OP float FLog2(float a) { return __builtin_log2f(opaque(a)); }
+FC_SEM_OP float FPow(float a, float b) { return __builtin_powf(opaque(a), opaque(b)); }
+FC_SEM_OP float FSin(float a) { return __builtin_sinf(opaque(a)); }
+FC_SEM_OP float FCos(float a) { return __builtin_cosf(opaque(a)); }
+FC_SEM_OP float FTan(float a) { return __builtin_tanf(opaque(a)); }
+FC_SEM_OP float FAsin(float a) { return __builtin_asinf(opaque(a)); }
+FC_SEM_OP float FAcos(float a) { return __builtin_acosf(opaque(a)); }
+FC_SEM_OP float FAtan(float a) { return __builtin_atanf(opaque(a)); }
+FC_SEM_OP float FAtan2(float y, float x) { return __builtin_atan2f(opaque(y), opaque(x)); }
+FC_SEM_OP float FSinh(float a) { return __builtin_sinhf(opaque(a)); }
+FC_SEM_OP float FCosh(float a) { return __builtin_coshf(opaque(a)); }
+FC_SEM_OP float FTanh(float a) { return __builtin_tanhf(opaque(a)); }
+FC_SEM_OP float FAsinh(float a) { return __builtin_asinhf(opaque(a)); }
+FC_SEM_OP float FAcosh(float a) { return __builtin_acoshf(opaque(a)); }
+FC_SEM_OP float FAtanh(float a) { return __builtin_atanhf(opaque(a)); }
+FC_SEM_OP bool FIsNan(float a) { return __builtin_isnan(a); }
+FC_SEM_OP bool FIsInf(float a) { return __builtin_isinf(a); }
+FC_SEM_OP bool FLt(float a, float b) { return a < b; }
+FC_SEM_OP bool FLe(float a, float b) { return a <= b; }
+FC_SEM_OP bool FGt(float a, float b) { return a > b; }
+FC_SEM_OP bool FGe(float a, float b) { return a >= b; }
+FC_SEM_OP bool FEq(float a, float b) { return a == b; }
+FC_SEM_OP bool FNe(float a, float b) { return a != b; }
+
+// ---- Integers: two's complement words, wrapping ("n" ops serve int and uint alike)
+FC_SEM_OP uint32_t IAdd(uint32_t a, uint32_t b) { return a + b; }
+FC_SEM_OP uint32_t ISub(uint32_t a, uint32_t b) { return a - b; }
+FC_SEM_OP uint32_t IMul(uint32_t a, uint32_t b) { return a * b; }
+FC_SEM_OP uint32_t INeg(uint32_t a) { return 0u - a; }
+FC_SEM_OP int32_t SDiv(int32_t a, int32_t b) {
+  if (b == 0) return a < 0 ? 1 : -1;  // what most GPUs return; undefined in GLSL
+  if (a == kIntMin && b == -1) return a;
+  return a / b;
+}
+FC_SEM_OP int32_t SMod(int32_t a, int32_t b) {
+  if (b == 0 || (a == kIntMin && b == -1)) return 0;
+  return a % b;
+}
+FC_SEM_OP uint32_t UDiv(uint32_t a, uint32_t b) { return b == 0 ? 0xffffffffu : a / b; }
+FC_SEM_OP uint32_t UMod(uint32_t a, uint32_t b) { return b == 0 ? a : a % b; }
+FC_SEM_OP int32_t SMin(int32_t x, int32_t y) { return y < x ? y : x; }
+FC_SEM_OP int32_t SMax(int32_t x, int32_t y) { return x < y ? y : x; }
+FC_SEM_OP uint32_t UMin(uint32_t x, uint32_t y) { return y < x ? y : x; }
+FC_SEM_OP uint32_t UMax(uint32_t x, uint32_t y) { return x < y ? y : x; }
+FC_SEM_OP int32_t SAbs(int32_t a) { return a < 0 ? int32_t(0u - uint32_t(a)) : a; }
+FC_SEM_OP int32_t SSign(int32_t a) { return a > 0 ? 1 : (a < 0 ? -1 : 0); }
+FC_SEM_OP uint32_t Shl(uint32_t a, uint32_t n) { return a << (n & 31u); }  // shift count mod 32
+FC_SEM_OP int32_t SShr(int32_t a, uint32_t n) { return a >> (n & 31u); }
+FC_SEM_OP uint32_t UShr(uint32_t a, uint32_t n) { return a >> (n & 31u); }
+FC_SEM_OP uint32_t BitAnd(uint32_t a, uint32_t b) { return a & b; }
+FC_SEM_OP uint32_t BitOr(uint32_t a, uint32_t b) { return a | b; }
+FC_SEM_OP uint32_t BitXor(uint32_t a, uint32_t b) { return a ^ b; }
+FC_SEM_OP uint32_t BitNot(uint32_t a) { return ~a; }
+FC_SEM_OP bool SLt(int32_t a, int32_t b) { return a < b; }
+FC_SEM_OP bool SLe(int32_t a, int32_t b) { return a <= b; }
+FC_SEM_OP bool SGt(int32_t a, int32_t b) { return a > b; }
+FC_SEM_OP bool SGe(int32_t a, int32_t b) { return a >= b; }
+FC_SEM_OP bool ULt(uint32_t a, uint32_t b) { return a < b; }
+FC_SEM_OP bool ULe(uint32_t a, uint32_t b) { return a <= b; }
+FC_SEM_OP bool UGt(uint32_t a, uint32_t b) { return a > b; }
+FC_SEM_OP bool UGe(uint32_t a, uint32_t b) { return a >= b; }
+FC_SEM_OP bool IEq(uint32_t a, uint32_t b) { return a == b; }
+FC_SEM_OP bool INe(uint32_t a, uint32_t b) { return a != b; }
+
+// ---- Booleans
+FC_SEM_OP bool BAnd(bool a, bool b) { return a && b; }
+FC_SEM_OP bool BOr(bool a, bool b) { return a || b; }
+FC_SEM_OP bool BXor(bool a, bool b) { return a != b; }
+FC_SEM_OP bool BNot(bool a) { return !a; }
+FC_SEM_OP bool BEq(bool a, bool b) { return a == b; }
+
+// ---- Conversions
+// Float to integer: truncate toward zero, saturate at the type's range, NaN gives 0.
+FC_SEM_OP int32_t F2S(float x) {
+  if (!(x == x)) return 0;
+  if (x >= 2147483648.0f) return kIntMax;
+  if (x <= -2147483648.0f) return kIntMin;
+  return static_cast<int32_t>(x);
+}
+FC_SEM_OP uint32_t F2U(float x) {
+  if (!(x == x) || x <= 0.0f) return 0;
+  if (x >= 4294967296.0f) return 0xffffffffu;
+  return static_cast<uint32_t>(x);
+}
+FC_SEM_OP float S2F(int32_t a) { return float(a); }
+FC_SEM_OP float U2F(uint32_t a) { return float(a); }
+FC_SEM_OP float B2F(bool a) { return a ? 1.0f : 0.0f; }
+FC_SEM_OP uint32_t B2N(bool a) { return a ? 1u : 0u; }
+FC_SEM_OP bool F2B(float a) { return a != 0.0f; }
+FC_SEM_OP bool N2B(uint32_t a) { return a != 0; }
+FC_SEM_OP uint32_t F2Half(float a) { return f2half(a); }
+FC_SEM_OP float Half2F(uint32_t a) { return half2f(a & 0xffffu); }  // the low 16 bits
+
+// ---- Precision rounding, inserted by ir/passes/lower_precision.cpp (docs/precision.md)
+/// binary32 to the nearest binary16 value (round to nearest even, overflow to ±inf, subnormals
+/// kept), as binary32: the value half2f(f2half(a)) has, NaN excepted (a NaN stays the same
+/// NaN). Written without branches, so that the loops over lanes vectorize: it runs after
+/// every mediump op under the fp16 policy.
+FC_SEM_OP float FQuantHalf(float a) {
+  // Integer masks rather than float ?: so that GCC vectorizes the lane loop (it if-converts
+  // these; float compares feeding selects it left as branches).
+  const uint32_t bits = __builtin_bit_cast(uint32_t, a);
+  const uint32_t sign = bits & 0x80000000u, mag = bits & 0x7fffffffu;
+  // Normal binary16 range: keep 10 fraction bits, ties to even (a carry moves the exponent).
+  const uint32_t normal = (mag + 0xfffu + ((mag >> 13) & 1u)) & ~0x1fffu;
+  // Below 2^-14, binary16 steps by 2^-24, the ulp of 0.5: adding 0.5 rounds to that step.
+  const uint32_t subnormal = __builtin_bit_cast(uint32_t, (__builtin_bit_cast(float, mag) + 0.5f) - 0.5f);
+  const uint32_t is_subnormal = 0u - uint32_t(mag < 0x38800000u);  // below 2^-14
+  const uint32_t is_overflow = 0u - uint32_t(mag >= 0x477ff000u);  // from 65520, the tie with 2^16
+  const uint32_t is_nan = 0u - uint32_t(mag > 0x7f800000u);
+  uint32_t r = (subnormal & is_subnormal) | (normal & ~is_subnormal);
+  r = (0x7f800000u & is_overflow) | (r & ~is_overflow);
+  r = (mag & is_nan) | (r & ~is_nan);
+  return __builtin_bit_cast(float, r | sign);
+}
+
+/// GLSL ES lowp at its minimum (ES 1.00 §4.5.2, ES 3.00 §4.5.1): fixed point, step 2^-8, range
+/// (-2, 2). Rounds to the nearest step (ties to even) and saturates at ±2; NaN stays NaN.
+/// Branch-free like FQuantHalf: 1.5 * 2^15 has an ulp of 2^-8 across ±2 around it, so adding
+/// and subtracting it rounds to the step.
+FC_SEM_OP float FQuantLowp(float x) {
+  float c = x < 2.0f ? x : 2.0f;   // min and max in GLSL's form, which vectorizes; a NaN
+  c = -2.0f < c ? c : -2.0f;       // operand comes out as the bound and is put back below
+  const uint32_t r = __builtin_bit_cast(uint32_t, (c + 49152.0f) - 49152.0f);
+  const uint32_t bits = __builtin_bit_cast(uint32_t, x);
+  const uint32_t is_nan = 0u - uint32_t((bits & 0x7fffffffu) > 0x7f800000u);
+  return __builtin_bit_cast(float, (bits & is_nan) | (r & ~is_nan));
+}
+
+/// Signed integer of `width` bits (1..32), two's complement: the low bits, sign-extended.
+FC_SEM_OP int32_t SWrap(int32_t a, uint32_t width) {
+  if (width - 1u >= 31u) return a;
+  uint32_t s = 32u - width;
+  return int32_t(uint32_t(a) << s) >> s;
+}
+/// Unsigned integer of `width` bits (1..32): the low bits.
+FC_SEM_OP uint32_t UWrap(uint32_t a, uint32_t width) {
+  if (width - 1u >= 31u) return a;
+  return a & ((1u << width) - 1u);
+}
+
+// ---- Words: how the register file holds each operand type. Evaluators that store every
+// register as a 32-bit word call an op through Words<&Op>: it reads each operand's word as the
+// op's parameter type and writes the result back as a word.
+template <class T>
+FC_SEM_OP T from_word(uint32_t w) {
+  if constexpr (sizeof(T) == 1) return w != 0;  // bool: any non-zero word is true
+  else return __builtin_bit_cast(T, w);
+}
+FC_SEM_OP uint32_t to_word(float v) { return __builtin_bit_cast(uint32_t, v); }
+FC_SEM_OP uint32_t to_word(int32_t v) { return uint32_t(v); }
+FC_SEM_OP uint32_t to_word(uint32_t v) { return v; }
+FC_SEM_OP uint32_t to_word(bool v) { return v ? 1u : 0u; }
+
+template <auto F>
+struct Words;
+template <class R, class... A, R (*F)(A...)>
+struct Words<F> {
+  static constexpr int kArity = sizeof...(A);
+  template <class... W>
+  [[gnu::always_inline]] static uint32_t call(W... w) {
+    static_assert(sizeof...(W) == sizeof...(A), "wrong operand count for this op");
+    return to_word(F(from_word<A>(w)...));
+  }
+};
 
 }  // namespace fragcheck::ir::sem
 

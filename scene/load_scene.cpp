@@ -105,6 +105,17 @@ bool load_scene_json(const std::string& path, const std::string& text, const jso
       err.error("api", "api must be gles2, gles3 or gl");
       return false;
     }
+    field = {"precision"};
+    if (j.contains("precision")) {
+      const json& p = j["precision"];
+      std::optional<ir::PrecisionPolicy> policy =
+          p.is_string() ? ir::parse_precision_policy(p.get<std::string>()) : std::nullopt;
+      if (!policy) {
+        err.error("precision", "precision must be one of " + ir::precision_policy_names());
+        return false;
+      }
+      scene->precision = *policy;
+    }
     field = {"cull"};
     std::string cull = j.value("cull", "none");
     if (cull == "back") scene->cull = interp::RenderState::Cull::kBack;

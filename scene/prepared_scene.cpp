@@ -104,9 +104,10 @@ bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
   }
   out->read_ms = t0.ms();
   Stopwatch t1;
+  frontend::CompileOptions options;
+  options.precision = scene.precision;
   frontend::BuildResult built = frontend::build_program({out->vertex_text, scene.vertex_shader},
-                                                        {out->fragment_text, scene.fragment_shader},
-                                                        frontend::CompileOptions{});
+                                                        {out->fragment_text, scene.fragment_shader}, options);
   diags->insert(diags->end(), built.diagnostics.begin(), built.diagnostics.end());
   if (!built.ok()) return false;
   out->program = std::make_unique<interp::Program>(std::move(built.vertex), std::move(built.fragment));

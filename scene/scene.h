@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "ir/precision_policy.h"
 #include "interp/renderer.h"
 #include "texture/texel_format.h"
 #include "base/diagnostic.h"
@@ -108,6 +109,9 @@ struct Scene {
   std::map<std::string, SamplerBinding> samplers;
   bool depth_test = false;
   std::string api;  // "gles2", "gles3", "gl"; empty = from the fragment shader's version
+  /// The precision fragcheck's evaluators run the shaders at (docs/precision.md); a command's
+  /// --precision replaces it.
+  ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
   interp::RenderState::Cull cull = interp::RenderState::Cull::kNone;
 
   Camera camera;

@@ -407,18 +407,51 @@ class FunctionEmitter {
   }
 
   // ---------------------------------------------------------------- ops
-  std::string call(const char* fn, std::initializer_list<std::string> args) {
-    std::string s = std::string(kRt) + fn + "(";
-    bool first = true;
-    for (const std::string& a : args) {
-      s += (first ? "" : ", ") + a;
-      first = false;
+  // C++'s own operators where ir/semantics.h defines the op as exactly that operator, so the
+  // header reads as the shader did ("" for the other ops); tests/codegen/header_runtime_test.cpp
+  // holds each to its semantics.h function.
+  static std::string operator_expression(Op op, const std::string& a, const std::string& b, const std::string& c,
+                                         const std::string& dtype) {
+    std::string e;
+    switch (op) {
+      case Op::kMov: e = a; break;
+      case Op::kSelect: e = "(" + a + " ? " + b + " : " + c + ")"; break;
+      case Op::kBitcast: e = std::string(kRt) + "bitcast<" + dtype + ">(" + a + ")"; break;
+      case Op::kFAdd: e = a + " + " + b; break;
+      case Op::kFSub: e = a + " - " + b; break;
+      case Op::kFMul: e = a + " * " + b; break;
+      case Op::kFDiv: e = a + " / " + b; break;
+      case Op::kFNeg: e = "-" + a; break;
+      case Op::kFLt:
+      case Op::kSLt:
+      case Op::kULt: e = "(" + a + " < " + b + ")"; break;
+      case Op::kFLe:
+      case Op::kSLe:
+      case Op::kULe: e = "(" + a + " <= " + b + ")"; break;
+      case Op::kFGt:
+      case Op::kSGt:
+      case Op::kUGt: e = "(" + a + " > " + b + ")"; break;
+      case Op::kFGe:
+      case Op::kSGe:
+      case Op::kUGe: e = "(" + a + " >= " + b + ")"; break;
+      case Op::kFEq: e = "(" + a + " == " + b + ")"; break;
+      case Op::kFNe: e = "(" + a + " != " + b + ")"; break;
+      case Op::kBAnd: e = "(" + a + " && " + b + ")"; break;
+      case Op::kBOr: e = "(" + a + " || " + b + ")"; break;
+      case Op::kBNot: e = "!" + a; break;
+      default: break;
+    }
+    return e;
+  }
+
+  static std::string sem_call(const char* op, std::initializer_list<std::string> args, int count) {
+    std::string s = std::string(kRt) + "sem::" + op + "(";
+    int k = 0;
+    for (const std::string& x : args) {
+      if (k == count) break;
+      s += (k++ ? ", " : "") + x;
     }
     return s + ")";
-  }
-  std::string tcall(const char* fn, const std::string& type, std::initializer_list<std::string> args) {
-    std::string s = call(fn, args);
-    return s.insert(std::string(kRt).size() + std::string(fn).size(), "<" + type + ">");
   }
 
   void inst(const ir::Inst& i, std::string& out) {
@@ -440,101 +473,19 @@ class FunctionEmitter {
     std::string a = i.src[0] != ir::kNoReg ? read(i.src[0]) : "";
     std::string b = i.src[1] != ir::kNoReg ? read(i.src[1]) : "";
     std::string c = i.src[2] != ir::kNoReg ? read(i.src[2]) : "";
-    std::string e;
-    switch (i.op) {
-      case Op::kMov: e = a; break;
-      case Op::kSelect: e = "(" + a + " ? " + b + " : " + c + ")"; break;
-      case Op::kBitcast: e = std::string(kRt) + "bitcast<" + dtype + ">(" + a + ")"; break;
-      case Op::kFAdd: e = a + " + " + b; break;
-      case Op::kFSub: e = a + " - " + b; break;
-      case Op::kFMul: e = a + " * " + b; break;
-      case Op::kFDiv: e = a + " / " + b; break;
-      case Op::kFNeg: e = "-" + a; break;
-      case Op::kFAbs: e = "std::fabs(" + a + ")"; break;
-      case Op::kFSign: e = call("f_sign", {a}); break;
-      case Op::kFFloor: e = "std::floor(" + a + ")"; break;
-      case Op::kFCeil: e = "std::ceil(" + a + ")"; break;
-      case Op::kFFract: e = call("f_fract", {a}); break;
-      case Op::kFTrunc: e = "std::trunc(" + a + ")"; break;
-      case Op::kFRound: e = call("f_round", {a}); break;
-      case Op::kFRoundEven: e = call("f_round_even", {a}); break;
-      case Op::kFMin: e = call("f_min", {a, b}); break;
-      case Op::kFMax: e = call("f_max", {a, b}); break;
-      case Op::kFSqrt: e = "std::sqrt(" + a + ")"; break;
-      case Op::kFInvSqrt: e = call("f_invsqrt", {a}); break;
-      case Op::kFExp: e = call("f_exp", {a}); break;
-      case Op::kFExp2: e = call("f_exp2", {a}); break;
-      case Op::kFLog: e = call("f_log", {a}); break;
-      case Op::kFLog2: e = call("f_log2", {a}); break;
-      case Op::kFPow: e = call("f_pow", {a, b}); break;
-      case Op::kFSin: e = call("f_sin", {a}); break;
-      case Op::kFCos: e = call("f_cos", {a}); break;
-      case Op::kFTan: e = call("f_tan", {a}); break;
-      case Op::kFAsin: e = call("f_asin", {a}); break;
-      case Op::kFAcos: e = call("f_acos", {a}); break;
-      case Op::kFAtan: e = call("f_atan", {a}); break;
-      case Op::kFAtan2: e = call("f_atan2", {a, b}); break;
-      case Op::kFSinh: e = call("f_sinh", {a}); break;
-      case Op::kFCosh: e = call("f_cosh", {a}); break;
-      case Op::kFTanh: e = call("f_tanh", {a}); break;
-      case Op::kFAsinh: e = call("f_asinh", {a}); break;
-      case Op::kFAcosh: e = call("f_acosh", {a}); break;
-      case Op::kFAtanh: e = call("f_atanh", {a}); break;
-      case Op::kFIsNan: e = "std::isnan(" + a + ")"; break;
-      case Op::kFIsInf: e = "std::isinf(" + a + ")"; break;
-      case Op::kFLt: e = "(" + a + " < " + b + ")"; break;
-      case Op::kFLe: e = "(" + a + " <= " + b + ")"; break;
-      case Op::kFGt: e = "(" + a + " > " + b + ")"; break;
-      case Op::kFGe: e = "(" + a + " >= " + b + ")"; break;
-      case Op::kFEq: e = "(" + a + " == " + b + ")"; break;
-      case Op::kFNe: e = "(" + a + " != " + b + ")"; break;
-      case Op::kIAdd: e = tcall("i_add", dtype, {a, b}); break;
-      case Op::kISub: e = tcall("i_sub", dtype, {a, b}); break;
-      case Op::kIMul: e = tcall("i_mul", dtype, {a, b}); break;
-      case Op::kINeg: e = tcall("i_neg", dtype, {a}); break;
-      case Op::kSDiv: e = call("s_div", {a, b}); break;
-      case Op::kSMod: e = call("s_mod", {a, b}); break;
-      case Op::kUDiv: e = call("u_div", {a, b}); break;
-      case Op::kUMod: e = call("u_mod", {a, b}); break;
-      case Op::kSMin: e = call("s_min", {a, b}); break;
-      case Op::kSMax: e = call("s_max", {a, b}); break;
-      case Op::kUMin: e = call("u_min", {a, b}); break;
-      case Op::kUMax: e = call("u_max", {a, b}); break;
-      case Op::kSAbs: e = call("s_abs", {a}); break;
-      case Op::kSSign: e = call("s_sign", {a}); break;
-      case Op::kShl: e = tcall("shl", dtype, {a, b}); break;
-      case Op::kSShr: e = call("s_shr", {a, b}); break;
-      case Op::kUShr: e = call("u_shr", {a, b}); break;
-      case Op::kBitAnd: e = tcall("bit_and", dtype, {a, b}); break;
-      case Op::kBitOr: e = tcall("bit_or", dtype, {a, b}); break;
-      case Op::kBitXor: e = tcall("bit_xor", dtype, {a, b}); break;
-      case Op::kBitNot: e = tcall("bit_not", dtype, {a}); break;
-      case Op::kSLt:
-      case Op::kULt: e = "(" + a + " < " + b + ")"; break;
-      case Op::kSLe:
-      case Op::kULe: e = "(" + a + " <= " + b + ")"; break;
-      case Op::kSGt:
-      case Op::kUGt: e = "(" + a + " > " + b + ")"; break;
-      case Op::kSGe:
-      case Op::kUGe: e = "(" + a + " >= " + b + ")"; break;
-      // Operands may differ in signedness ("n"): compare the 32-bit patterns.
-      case Op::kIEq: e = "(uint32_t(" + a + ") == uint32_t(" + b + "))"; break;
-      case Op::kINe: e = "(uint32_t(" + a + ") != uint32_t(" + b + "))"; break;
-      case Op::kBAnd: e = "(" + a + " && " + b + ")"; break;
-      case Op::kBOr: e = "(" + a + " || " + b + ")"; break;
-      case Op::kBXor:
-      case Op::kBEq: e = "(" + a + (i.op == Op::kBXor ? " != " : " == ") + b + ")"; break;
-      case Op::kBNot: e = "!" + a; break;
-      case Op::kF2S: e = call("f2s", {a}); break;
-      case Op::kF2U: e = call("f2u", {a}); break;
-      case Op::kS2F:
-      case Op::kU2F: e = "float(" + a + ")"; break;
-      case Op::kB2F: e = "(" + a + " ? 1.0f : 0.0f)"; break;
-      case Op::kB2N: e = dtype + "(" + a + " ? 1 : 0)"; break;
-      case Op::kF2B: e = "(" + a + " != 0.0f)"; break;
-      case Op::kN2B: e = "(uint32_t(" + a + ") != 0u)"; break;
-      case Op::kF2Half: e = call("f2half", {a}); break;
-      case Op::kHalf2F: e = call("half2f", {a}); break;
+    std::string e = operator_expression(i.op, a, b, c, dtype);
+    if (e.empty()) switch (i.op) {
+      // Every other scalar op: its ir/semantics.h function, by the op's name. Integer ops of
+      // either signedness ("n") return the word; the cast gives it the register's type.
+#define OP(name, mnemonic, nsrc, sig)                                         \
+  case Op::k##name:                                                           \
+    e = sem_call(#name, {a, b, c}, nsrc);                                     \
+    if (sig[0] == 'n') e = dtype + "(" + e + ")";                             \
+    break;
+#define OP_NONSCALAR(name, mnemonic, nsrc, sig)
+#include "ir/ops.def"
+#undef OP_NONSCALAR
+#undef OP
       // A function called on its own has no quad to difference over (docs/codegen-header.md).
       case Op::kDFdx:
       case Op::kDFdy: e = "0.0f"; break;

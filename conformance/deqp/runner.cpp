@@ -371,6 +371,7 @@ Verdict run_instance(const CaseInstance& inst, const RunOptions& opts) {
   frontend::CompileOptions co;
   co.default_version = 100;  // version-less case text is GLSL ES 1.00; nothing is prepended
   co.max_draw_buffers = kMaxDrawBuffers;
+  co.precision = opts.precision;
   frontend::BuildResult build =
       frontend::build_program({ex.vertex, leaf + ".vert"}, {ex.fragment, leaf + ".frag"}, co);
   if (auto v = check_build(spec, build)) return *v;

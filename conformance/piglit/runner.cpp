@@ -194,6 +194,7 @@ LineResult Runner::build() {
   // Only used when a "#version " substring sits in a comment while the directive is absent.
   options.default_version = cfg_.es ? 100 : 110;
   options.max_draw_buffers = kEmulatedDrawBuffers;
+  options.precision = opts_.precision;
 
   struct Src {
     frontend::ShaderSource source;

@@ -80,6 +80,7 @@ TextureCaseRow run_case(const TextureCase& c, const TextureRunOptions& opts, eng
   std::string text;
   read_text_file(c.file, &text);
   if (!scene::load_scene_json(c.file, text, c.scene, &scene, &diags)) return fail(diag_text(diags));
+  scene.precision = opts.precision;
   scene::PreparedScene prepared;
   if (!scene::prepare_scene(scene, &prepared, &diags)) return fail(diag_text(diags));
 

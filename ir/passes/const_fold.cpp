@@ -56,8 +56,7 @@ class Folder {
       return;
     }
     uint32_t out = 0;
-    ScalarType operand_type = n > 0 ? m_.regs[i.src[0]].type : ScalarType::kFloat;
-    if (!eval_scalar_op(i.op, operand_type, args, &out)) return;
+    if (!eval_scalar_op(i.op, args, &out)) return;
     replace_[i.dst] = b_.const_bits(m_.regs[i.dst].type, out);
   }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "ir/module.h"
+#include "ir/precision_policy.h"
 
 namespace fragcheck::ir {
 
@@ -16,7 +17,10 @@ void eliminate_dead_code(Module& m);
 void promote_single_assignments(Module& m);
 /// Removes writes to variables that the same block overwrites before any read (dead_stores.cpp).
 void eliminate_dead_stores(Module& m);
-/// The standard pipeline: validate, fold, DCE, validate.
-void run_passes(Module& m);
+/// Rounds every mediump and lowp value as the policy says (fp16, es-min), by inserting the
+/// rounding ops of ir/semantics.h; nothing for fp32 and fp64 (lower_precision.cpp).
+void lower_precision(Module& m, PrecisionPolicy policy);
+/// The standard pipeline: validate, lower the precision policy, promote, fold, DCE, validate.
+void run_passes(Module& m, PrecisionPolicy policy = PrecisionPolicy::kFp32);
 
 }  // namespace fragcheck::ir

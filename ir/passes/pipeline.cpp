@@ -4,8 +4,10 @@
 
 namespace fragcheck::ir {
 
-void run_passes(Module& m) {
+void run_passes(Module& m, PrecisionPolicy policy) {
   check_valid(m, "lowering");
+  lower_precision(m, policy);
+  check_valid(m, "precision lowering");
   promote_single_assignments(m);
   check_valid(m, "promotion");
   fold_constants(m);

@@ -319,13 +319,44 @@ void main() {
               spec);
 }
 
+TEST(CppEngine, PrecisionPoliciesGiveTheSameWords) {
+  // The policies are IR rewrites, so both engines must round every value alike: mediump and
+  // lowp floats (with overflow past 65504 and values in lowp's fixed range), and 16-bit ints.
+  const std::string fs = R"(#version 300 es
+precision mediump float;
+precision mediump int;
+in vec2 v_uv;
+uniform sampler2D unused_sampler;
+out vec4 o;
+void main() {
+  float x = v_uv.x * 400.0;
+  lowp float l = v_uv.y * 1.7 - 0.3;
+  int k = int(gl_FragCoord.x) * 4099 + int(gl_FragCoord.y);
+  float s = 0.0;
+  for (int i = 0; i < int(gl_FragCoord.x) % 5; ++i) s += sqrt(x + float(i)) * 0.1;
+  highp float h = x * x;
+  o = vec4(h * 1e-5, l + s, float(k % 3000) * 0.001, pow(v_uv.y + 0.01, 2.2) + 1.0 / 3.0);
+}
+)";
+  for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin}) {
+    SCOPED_TRACE(ir::precision_policy_name(p));
+    testing::DrawSpec spec;
+    spec.width = 40;
+    spec.height = 24;
+    spec.precision = p;
+    expect_same(fs, spec);
+  }
+}
+
 TEST(CppEngine, BundledScenesRenderTheSameWords) {
-  for (const char* name : {"phong", "gouraud", "textured-sphere"}) {
-    SCOPED_TRACE(name);
+  for (const char* name : {"phong", "gouraud", "textured-sphere"})
+  for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin}) {
+    SCOPED_TRACE(std::string(name) + " at " + ir::precision_policy_name(p));
     std::string path = std::string(FRAGCHECK_SOURCE_DIR) + "/examples/" + name + "/scene.json";
     scene::Scene scene;
     Diagnostics diags;
     ASSERT_TRUE(scene::load_scene(path, &scene, &diags)) << format_diagnostics(diags);
+    scene.precision = p;
     interp::Framebuffer a, b;
     engines::StageTimes t;
     ASSERT_TRUE(engines::render_scene(scene, 1, &a, &t, &diags)) << format_diagnostics(diags);

@@ -24,7 +24,7 @@ done
 root=$work/root
 dpkg-deb -x "$deb" "$root"
 for f in usr/bin/fragcheck usr/libexec/fragcheck/fragcheck-mesa-worker \
-         usr/share/fragcheck/include/codegen/runtime/fragcheck_lanes.h usr/share/fragcheck/include/ir/semantics.h \
+         usr/share/fragcheck/include/codegen/runtime/fragcheck_lanes.h usr/share/fragcheck/include/ir/semantics.h usr/share/fragcheck/include/ir/ops.def \
          usr/share/fragcheck/include/interp/stage_kernel.h usr/lib/cmake/fragcheck/fragcheckConfig.cmake \
          usr/share/doc/fragcheck/README.md; do
   [ -e "$root/$f" ] || fail "the package has no $f"

@@ -121,6 +121,30 @@ TEST(SceneRender, SmallQuadRenders) {
   EXPECT_EQ(o.fb.pixel(3, 3)[1], 0.5f);
 }
 
+TEST(SceneRender, PrecisionFieldChoosesThePolicy) {
+  // tint is a mediump uniform: 0.1 reaches the framebuffer as binary16's 0.1 under fp16.
+  SceneDir d;
+  d.write("shader.vert", kVS);
+  d.write("shader.frag", kFS);
+  const std::string tint = "\"tint\": [0.1, 0.5, 0.75, 1.0]";
+  Outcome fp32 = run(d.write("fp32.json", quad_scene("", "shader.frag", tint)));
+  ASSERT_TRUE(fp32.rendered) << fp32.log();
+  EXPECT_EQ(fp32.fb.pixel(3, 3)[0], 0.1f);
+  Outcome fp16 = run(d.write("fp16.json", quad_scene(",\n  \"precision\": \"fp16\"", "shader.frag", tint)));
+  ASSERT_TRUE(fp16.rendered) << fp16.log();
+  EXPECT_EQ(fp16.fb.pixel(3, 3)[0], 0.0999755859375f);
+}
+
+TEST(SceneLoad, UnknownPrecisionIsAnErrorAtItsLine) {
+  SceneDir d;
+  d.write("shader.vert", kVS);
+  d.write("shader.frag", kFS);
+  std::string path = d.write("scene.json", quad_scene(",\n  \"precision\": \"half\""));
+  Outcome o = run(path, false);
+  EXPECT_FALSE(o.loaded);
+  expect_error(o, path, 8, "precision must be one of fp32, fp16, es-min, fp64");
+}
+
 TEST(SceneRender, SeedSceneRenders) {
   Outcome o = run(std::string(FRAGCHECK_SOURCE_DIR) + "/examples/seed/scene.json");
   ASSERT_TRUE(o.rendered) << o.log();

@@ -20,7 +20,11 @@ void main() { v_uv = texcoord; gl_Position = position; }
 
 RenderOutput render(const std::string& fs, const DrawSpec& spec, const std::string& vs) {
   RenderOutput out;
-  frontend::BuildResult b = frontend::build_program({vs, "test.vert"}, {fs, "test.frag"}, frontend::CompileOptions{});
+  frontend::BuildResult b = frontend::build_program({vs, "test.vert"}, {fs, "test.frag"}, [&] {
+    frontend::CompileOptions o;
+    o.precision = spec.precision;
+    return o;
+  }());
   if (!b.ok()) {
     out.log = format_diagnostics(b.diagnostics);
     return out;

@@ -34,6 +34,7 @@ struct DrawSpec {
   int threads = 1;
   interp::RenderState state;
   std::array<float, 4> clear{0, 0, 0, 0};
+  ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
 };
 
 /// Build and draw. `fs` is a fragment shader; `vs` defaults to kPassthroughVS.

@@ -1,8 +1,7 @@
-// Runtime of the headers `fragcheck emit-cpp` writes: the scalar meaning of each IR op that
-// plain C++ does not already give bit for bit. The scalar rules are ir/semantics.h itself
-// (its text is pasted in), the rest mirrors the interpreter's kernels (interp/exec.cpp), so
-// an emitted function returns the interpreter's bits;
-// tests/codegen/header_runtime_test.cpp checks every function here against them. The emitter
+// Runtime of the headers `fragcheck emit-cpp` writes: the scalar meaning of each IR op is
+// ir/semantics.h itself (its text is pasted in, and the emitted code calls sem::<Op>), and
+// the rest (register words, indexed loads, budgets) mirrors the interpreter (interp/exec.cpp),
+// so an emitted function returns the interpreter's bits. The emitter
 // pastes this file into each header (the guard lets several headers share one translation
 // unit), so an emitted header needs nothing but GLM and the standard library.
 #ifndef FRAGCHECK_GLSL_SCALAR_RUNTIME
@@ -69,81 +68,9 @@ inline T load_index(const std::array<T, N>& a, uint32_t offset, uint32_t length,
   return index < length ? a[offset + index] : T{};
 }
 
-// Values the optimizer must not see through: GCC folds sinf, powf, ... of constants with
-// MPFR (correctly rounded), which can differ in the last bit from glibc's binary32 libm that
-// the interpreter calls at run time.
-inline float opaque(float x) {
-#if defined(__GNUC__)
-  __asm__("" : "+m"(x));
-#endif
-  return x;
-}
-
-// ---- the scalar rules of ir/semantics.h (pasted above this namespace in emitted headers)
-using fragcheck::ir::sem::f2half;
-using fragcheck::ir::sem::f2s;
-using fragcheck::ir::sem::f2u;
-using fragcheck::ir::sem::f_fract;
-using fragcheck::ir::sem::f_invsqrt;
-using fragcheck::ir::sem::f_max;
-using fragcheck::ir::sem::f_min;
-using fragcheck::ir::sem::f_round;
-using fragcheck::ir::sem::f_round_even;
-using fragcheck::ir::sem::f_sign;
-using fragcheck::ir::sem::half2f;
-using fragcheck::ir::sem::s_abs;
-using fragcheck::ir::sem::s_div;
-using fragcheck::ir::sem::s_mod;
-using fragcheck::ir::sem::s_shr;
-using fragcheck::ir::sem::s_sign;
-using fragcheck::ir::sem::u_div;
-using fragcheck::ir::sem::u_mod;
-using fragcheck::ir::sem::u_shr;
-
-// ---- float functions the interpreter takes from binary32 libm
-inline float f_exp(float x) { return std::exp(opaque(x)); }
-inline float f_exp2(float x) { return std::exp2(opaque(x)); }
-inline float f_log(float x) { return std::log(opaque(x)); }
-inline float f_log2(float x) { return std::log2(opaque(x)); }
-inline float f_pow(float x, float y) { return std::pow(opaque(x), opaque(y)); }
-inline float f_sin(float x) { return std::sin(opaque(x)); }
-inline float f_cos(float x) { return std::cos(opaque(x)); }
-inline float f_tan(float x) { return std::tan(opaque(x)); }
-inline float f_asin(float x) { return std::asin(opaque(x)); }
-inline float f_acos(float x) { return std::acos(opaque(x)); }
-inline float f_atan(float x) { return std::atan(opaque(x)); }
-inline float f_atan2(float y, float x) { return std::atan2(opaque(y), opaque(x)); }
-inline float f_sinh(float x) { return std::sinh(opaque(x)); }
-inline float f_cosh(float x) { return std::cosh(opaque(x)); }
-inline float f_tanh(float x) { return std::tanh(opaque(x)); }
-inline float f_asinh(float x) { return std::asinh(opaque(x)); }
-inline float f_acosh(float x) { return std::acosh(opaque(x)); }
-inline float f_atanh(float x) { return std::atanh(opaque(x)); }
-
-// ---- integers: two's complement, wrapping, never trapping (docs/semantics.md)
-template <class T>
-inline T i_add(uint32_t a, uint32_t b) { return T(a + b); }
-template <class T>
-inline T i_sub(uint32_t a, uint32_t b) { return T(a - b); }
-template <class T>
-inline T i_mul(uint32_t a, uint32_t b) { return T(a * b); }
-template <class T>
-inline T i_neg(uint32_t a) { return T(0u - a); }
-template <class T>
-inline T bit_and(uint32_t a, uint32_t b) { return T(a & b); }
-template <class T>
-inline T bit_or(uint32_t a, uint32_t b) { return T(a | b); }
-template <class T>
-inline T bit_xor(uint32_t a, uint32_t b) { return T(a ^ b); }
-template <class T>
-inline T bit_not(uint32_t a) { return T(~a); }
-template <class T>
-inline T shl(uint32_t a, uint32_t n) { return T(a << (n & 31u)); }  // shift count mod 32
-
-inline int32_t s_min(int32_t x, int32_t y) { return y < x ? y : x; }
-inline int32_t s_max(int32_t x, int32_t y) { return x < y ? y : x; }
-inline uint32_t u_min(uint32_t x, uint32_t y) { return y < x ? y : x; }
-inline uint32_t u_max(uint32_t x, uint32_t y) { return x < y ? y : x; }
+/// The scalar meaning of every op: ir/semantics.h (pasted above this namespace in emitted
+/// headers), called by the op's name: fragcheck_glsl::sem::FSign(x).
+namespace sem = fragcheck::ir::sem;
 
 }  // namespace fragcheck_glsl
 

@@ -1,0 +1,32 @@
+#include "ir/precision_policy.h"
+
+namespace fragcheck::ir {
+
+namespace {
+constexpr PrecisionPolicy kAll[] = {PrecisionPolicy::kFp32, PrecisionPolicy::kFp16, PrecisionPolicy::kEsMin,
+                                    PrecisionPolicy::kFp64};
+}
+
+const char* precision_policy_name(PrecisionPolicy p) {
+  switch (p) {
+    case PrecisionPolicy::kFp32: return "fp32";
+    case PrecisionPolicy::kFp16: return "fp16";
+    case PrecisionPolicy::kEsMin: return "es-min";
+    case PrecisionPolicy::kFp64: return "fp64";
+  }
+  return "?";
+}
+
+std::optional<PrecisionPolicy> parse_precision_policy(std::string_view name) {
+  for (PrecisionPolicy p : kAll)
+    if (name == precision_policy_name(p)) return p;
+  return std::nullopt;
+}
+
+std::string precision_policy_names() {
+  std::string s;
+  for (PrecisionPolicy p : kAll) s += std::string(s.empty() ? "" : ", ") + precision_policy_name(p);
+  return s;
+}
+
+}  // namespace fragcheck::ir
