@@ -19,9 +19,11 @@ namespace fragcheck::bench {
 /// quad.vert + `fs_name` built into a program; on failure the benchmark is skipped with the
 /// diagnostics.
 inline std::optional<interp::Program> bench_program(benchmark::State& state, const char* fs_name,
-                                                    ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32) {
+                                                    ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32,
+                                                    ir::UbPolicy ub = ir::UbPolicy::kOff) {
   frontend::CompileOptions options;
   options.precision = precision;
+  options.ub = ub;
   frontend::BuildResult b = frontend::build_program({read_bench_file("quad.vert"), "quad.vert"},
                                                     {read_bench_file(fs_name), fs_name}, options);
   if (!b.ok()) {
@@ -49,8 +51,9 @@ inline texture::Texture bench_texture(const char* fs_name) {
 /// compiled stages, built (or found in the cache) by an untimed first draw.
 inline void time_draws(benchmark::State& state, const char* fs_name, int threads,
                        const interp::KernelProvider* kernels,
-                       ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32) {
-  std::optional<interp::Program> prog = bench_program(state, fs_name, precision);
+                       ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32,
+                       ir::UbPolicy ub = ir::UbPolicy::kOff) {
+  std::optional<interp::Program> prog = bench_program(state, fs_name, precision, ub);
   if (!prog) return;
   interp::UniformStore u(*prog);
   for (const BenchUniform& x : bench_uniforms()) u.set(x.name, x.values);

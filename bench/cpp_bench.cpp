@@ -21,6 +21,10 @@ void run_cpp_at(benchmark::State& state, const char* fs_name, ir::PrecisionPolic
   bench::time_draws(state, fs_name, 1, &codegen::cpp_engine(), precision);
 }
 
+void run_cpp_checked(benchmark::State& state, const char* fs_name) {
+  bench::time_draws(state, fs_name, 1, &codegen::cpp_engine(), ir::PrecisionPolicy::kFp32, ir::UbPolicy::kWarn);
+}
+
 /// Cold compile latency of a program: emit, host compiler, load, each time into a fresh cache.
 void compile_cold(benchmark::State& state, const char* fs_name) {
   std::optional<interp::Program> prog = bench::bench_program(state, fs_name);
@@ -50,3 +54,4 @@ BENCHMARK_CAPTURE(run_cpp_at, cpp_phong_mediump_fp32_1thread, "phong_mediump.fra
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run_cpp_at, cpp_phong_mediump_fp16_1thread, "phong_mediump.frag", ir::PrecisionPolicy::kFp16)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run_cpp_checked, cpp_phong_ub_warn_1thread, "phong.frag")->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -19,6 +19,12 @@ void run_at(benchmark::State& state, const char* fs_name, ir::PrecisionPolicy pr
   bench::time_draws(state, fs_name, 1, nullptr, precision);
 }
 
+/// With the undefined-operation checks of --ub warn compiled in (the benchmarks above run
+/// without them, as --ub off does).
+void run_checked(benchmark::State& state, const char* fs_name) {
+  bench::time_draws(state, fs_name, 1, nullptr, ir::PrecisionPolicy::kFp32, ir::UbPolicy::kWarn);
+}
+
 int all_threads() { return int(std::max(1u, std::thread::hardware_concurrency())); }
 
 }  // namespace
@@ -41,3 +47,6 @@ BENCHMARK_CAPTURE(run_at, phong_mediump_fp16_1thread, "phong_mediump.frag", ir::
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run_at, phong_mediump_esmin_1thread, "phong_mediump.frag", ir::PrecisionPolicy::kEsMin)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
+// What --ub warn costs: the same shaders with every check compiled in.
+BENCHMARK_CAPTURE(run_checked, phong_ub_warn_1thread, "phong.frag")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run_checked, phong_tex_ub_warn_1thread, "phong_tex.frag")->Unit(benchmark::kMillisecond)->UseRealTime();

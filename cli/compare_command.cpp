@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -99,6 +100,10 @@ json run_json(const Row& row) {
   j["times_ms"] = {{"setup", r.setup_ms}, {"compile", r.compile_ms}, {"render", r.render_ms},
                    {"readback", r.readback_ms}, {"total", r.total_ms}};
   j["mpixels_per_s"] = mpixels(r);
+  if (!r.findings.empty()) {
+    j["findings"] = json::array();
+    for (const Diagnostic& d : r.findings) j["findings"].push_back(d.str());
+  }
   if (row.compared) j["against_reference"] = compare::to_json(row.report);
   return j;
 }
@@ -374,6 +379,7 @@ int run_compare_command(const CompareOptions& opts) {
     return 1;
   }
   if (opts.precision) scene.precision = *opts.precision;
+  scene.ub = opts.ub;
   scene::PreparedScene prepared;
   bool prepared_ok = scene::prepare_scene(scene, &prepared, &diags);
   print_diagnostics(diags);
@@ -417,6 +423,13 @@ int run_compare_command(const CompareOptions& opts) {
   json cross = print_interp_against_each(rows, against, tol);
   for (const Row& r : rows)
     if (!r.run.ok) std::fprintf(stderr, "%s: %s\n", r.run.name.c_str(), r.run.error.c_str());
+  {
+    // Findings are the shader's, not the engine's: each place once (interp and cpp agree).
+    std::set<std::string> seen;
+    for (const Row& r : rows)
+      for (const Diagnostic& d : r.run.findings)
+        if (seen.insert(d.str()).second) std::fprintf(stderr, "%s\n", d.str().c_str());
+  }
 
   json report = {{"scene", scene.path},
                  {"width", scene.width},
@@ -461,6 +474,7 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_flag("--strict", o->strict, "exit 1 when an engine exceeds the tolerance");
   add_precision_option(cmd, &o->precision);
   add_precisions_option(cmd, &o->precisions);
+  add_ub_option(cmd, &o->ub);
   return {cmd, [o, engines_csv] {
             std::stringstream ss(*engines_csv);
             for (std::string e; std::getline(ss, e, ',');)

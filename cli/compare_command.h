@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ir/precision_policy.h"
+#include "ir/ub_policy.h"
 
 namespace fragcheck::cli {
 
@@ -23,6 +24,7 @@ struct CompareOptions {
   bool strict = false;               // exit 1 when an engine exceeds the tolerance
   std::optional<ir::PrecisionPolicy> precision;   // the evaluators' precision (else the scene's)
   std::vector<ir::PrecisionPolicy> precisions;    // one more row per evaluator and policy: "interp@fp16"
+  ir::UbPolicy ub = ir::UbPolicy::kWarn;          // undefined operations in the shaders
 };
 
 /// Returns the exit code: 0 when every engine ran (and, with strict, stayed within tolerance),

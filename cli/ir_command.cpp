@@ -20,6 +20,7 @@ struct IrOptions {
   std::string file, stage;
   bool no_opt = false;
   std::optional<ir::PrecisionPolicy> precision;
+  ir::UbPolicy ub = ir::UbPolicy::kOff;
 };
 
 int run_ir(const IrOptions& o) {
@@ -33,6 +34,7 @@ int run_ir(const IrOptions& o) {
   frontend::CompileOptions opts;
   opts.optimize = !o.no_opt;
   opts.precision = o.precision.value_or(ir::PrecisionPolicy::kFp32);
+  opts.ub = o.ub;
   frontend::StageResult r = frontend::compile_stage({text, o.file}, stage, opts);
   print_diagnostics(r.diagnostics);
   if (!r.ok) return 1;
@@ -49,6 +51,10 @@ Command add_ir_command(CLI::App& app) {
   cmd->add_option("--stage", o->stage, "vertex or fragment")->check(CLI::IsMember({"vertex", "fragment"}));
   cmd->add_flag("--no-opt", o->no_opt, "skip constant folding and DCE");
   add_precision_option(cmd, &o->precision);
+  cmd->add_option_function<std::string>(
+         "--ub", [o](const std::string& n) { o->ub = *ir::parse_ub_policy(n); },
+         "warn or error: show the undefined-operation checks in the IR (default off)")
+      ->check(CLI::IsMember({"off", "warn", "error"}));
   return {cmd, [o] { return run_ir(*o); }};
 }
 

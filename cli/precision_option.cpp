@@ -35,4 +35,13 @@ CLI::Option* add_precisions_option(CLI::App* cmd, std::vector<ir::PrecisionPolic
       ->check(CLI::Validator(check_policy, "PRECISION"));
 }
 
+CLI::Option* add_ub_option(CLI::App* cmd, ir::UbPolicy* policy) {
+  return cmd
+      ->add_option_function<std::string>(
+          "--ub", [policy](const std::string& name) { *policy = *ir::parse_ub_policy(name); },
+          "operations GLSL ES leaves undefined (pow of a negative base, division by zero, an index out of "
+          "range, ...): off, warn (default: one warning per source place) or error (the run fails)")
+      ->check(CLI::IsMember({"off", "warn", "error"}));
+}
+
 }  // namespace fragcheck::cli

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ir/precision_policy.h"
+#include "ir/ub_policy.h"
 
 namespace CLI {
 class App;
@@ -21,5 +22,8 @@ CLI::Option* add_precision_option(CLI::App* cmd, std::optional<ir::PrecisionPoli
 
 /// --precisions P1,P2,...: several policies, in the order given.
 CLI::Option* add_precisions_option(CLI::App* cmd, std::vector<ir::PrecisionPolicy>* policies);
+
+/// --ub off|warn|error into *policy (warn when not given).
+CLI::Option* add_ub_option(CLI::App* cmd, ir::UbPolicy* policy);
 
 }  // namespace fragcheck::cli

@@ -25,6 +25,7 @@ struct RenderOptions {
   int threads = 0;
   std::string engine = "interp";
   std::optional<ir::PrecisionPolicy> precision;
+  ir::UbPolicy ub = ir::UbPolicy::kWarn;
 };
 
 int run_render(const RenderOptions& o) {
@@ -41,6 +42,7 @@ int run_render(const RenderOptions& o) {
     return 1;
   }
   if (o.precision) scene.precision = *o.precision;
+  scene.ub = o.ub;
   interp::Framebuffer fb;
   engines::StageTimes t;
   bool ok = engines::render_scene(scene, o.threads, &fb, &t, &diags, kernels);
@@ -77,6 +79,7 @@ Command add_render_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "output image (.png RGBA8, .exr float)");
   cmd->add_option("--threads", o->threads, "threads (0 = one per core)");
   add_precision_option(cmd, &o->precision);
+  add_ub_option(cmd, &o->ub);
   cmd->add_option("--engine", o->engine, "evaluator: " + engines::engine_list(engines::is_evaluator))
       ->check(CLI::IsMember(engines::engine_names(engines::is_evaluator)));
   return {cmd, [o] { return run_render(*o); }};

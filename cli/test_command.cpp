@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <map>
+#include <set>
 #include <memory>
 
 #include "base/text_file.h"
@@ -27,13 +28,18 @@ std::string first_line(const std::string& s) { return s.substr(0, s.find('\n'));
 
 struct Tally {
   int passed = 0, failed = 0, skipped = 0, expected_failed = 0, unexpected_pass = 0;
+  uint64_t warnings = 0;  // undefined operations found, over all cases
 };
 
 /// One line per unexpected outcome (every case with -v), counted against the expected list.
 Tally report_cases(const std::vector<CaseResult>& results, const std::map<std::string, std::string>& expected,
                    bool verbose) {
   Tally t;
+  std::set<std::string> warned;  // each place once, however many cases share the shader text
   for (const CaseResult& r : results) {
+    for (const std::string& w : r.warnings)
+      if (warned.insert(w).second) std::fprintf(stderr, "%s (in %s)\n", w.c_str(), r.name.c_str());
+    t.warnings += r.warnings.size();
     bool listed = expected.count(r.name) > 0;
     switch (r.outcome) {
       case Outcome::kPass:
@@ -98,6 +104,7 @@ int run_test_command(const TestOptions& opts) {
   ro.threads = opts.threads;
   ro.mesa_timeout_s = opts.mesa_timeout_s;
   ro.precision = opts.precision.value_or(ir::PrecisionPolicy::kFp32);
+  ro.ub = opts.ub;
   std::string error;
   if (!engines::evaluator_kernels(opts.engine, &ro.kernels, &error)) {
     std::fprintf(stderr, "fragcheck test: %s\n", error.c_str());
@@ -124,6 +131,9 @@ int run_test_command(const TestOptions& opts) {
   if (t.expected_failed || t.unexpected_pass)
     std::printf("(%d failures were expected, %d expected failures passed)\n", t.expected_failed, t.unexpected_pass);
   std::printf("%d passed, %d failed, %d skipped\n", t.passed, t.failed, t.skipped);
+  if (t.warnings)
+    std::printf("%llu undefined operation(s) found in the cases' shaders (--ub warn; --ub error fails them)\n",
+                static_cast<unsigned long long>(t.warnings));
   int unexpected = t.failed - t.expected_failed;
   if (!expected.empty()) return unexpected > 0 || t.unexpected_pass > 0 ? 1 : 0;
   return t.failed > 0 ? 1 : 0;
@@ -139,6 +149,7 @@ Command add_test_command(CLI::App& app) {
   cmd->add_flag("--list", o->list, "print the names of the files' cases without running them");
   cmd->add_option("--threads", o->threads, "renderer threads per draw");
   add_precision_option(cmd, &o->precision);
+  add_ub_option(cmd, &o->ub);
   cmd->add_option("--results", o->results, "texture cases: write the per-case engine table (.md or .json)");
   cmd->add_option("--mesa-timeout", o->mesa_timeout_s, "texture cases: seconds before a Mesa render is killed");
   cmd->add_option("--engine", o->engine, "evaluator: " + engines::engine_list(engines::is_evaluator))

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ir/precision_policy.h"
+#include "ir/ub_policy.h"
 
 namespace fragcheck::cli {
 
@@ -22,6 +23,7 @@ struct TestOptions {
   std::string engine = "interp";  // the evaluator (engines/registry.h): interp or cpp
   bool list = false;           // print the cases' names instead of running them
   std::optional<ir::PrecisionPolicy> precision;  // the evaluator's precision (default fp32)
+  ir::UbPolicy ub = ir::UbPolicy::kWarn;          // undefined operations in the cases' shaders
 };
 
 /// Returns the process exit code: 0 when nothing failed unexpectedly, 1 when something did,

@@ -231,18 +231,30 @@ class Emitter {
 
   void region(const ir::Block& mb, const ir::Block& cb, size_t begin, size_t end, int d) {
     const auto& first = std::get<ir::Inst>(cb[begin].node);
-    if (first.op == Op::kSample || first.op == Op::kDFdx || first.op == Op::kDFdy) {
+    if (is_cross_lane(first.op)) {
       cross_lane(std::get<ir::Inst>(mb[begin].node), first, d);
       return;
     }
     bool any_masked = false;
+    std::vector<size_t> checks;  // Check ops of the region: reported after its loop
     for (size_t k = begin; k < end; ++k) {
       const auto& mi = std::get<ir::Inst>(mb[k].node);
       const auto& ci = std::get<ir::Inst>(cb[k].node);
+      if (ci.op == Op::kCheck || ci.op == Op::kCheckNewInf) {
+        checks.push_back(k);
+        continue;
+      }
       if (ci.op != Op::kStoreIdx && !local_[mi.dst] && c_.masked[ci.dst]) any_masked = true;
     }
     indent(d);
     o_ << "{  // " << where(first.loc) << "\n";
+    // A Check stays in the fused loop (a loop of its own per check would stop the fusion that
+    // makes the kernels fast): each lane's condition goes to a word array and an OR, and only
+    // when the OR is set are the lanes collected for the Executor (Executor::inst's Check).
+    for (size_t k : checks) {
+      indent(d + 1);
+      o_ << "uint32_t ck_any" << k << " = 0; alignas(64) uint32_t ck_w" << k << "[64];\n";
+    }
     if (!any_masked) {
       lane_loop(mb, cb, begin, end, false, d + 1);
     } else {
@@ -264,6 +276,12 @@ class Emitter {
       indent(d + 1);
       o_ << "}\n";
     }
+    for (size_t k : checks) {
+      const auto& ci = std::get<ir::Inst>(cb[k].node);
+      indent(d + 1);
+      o_ << "if (ck_any" << k << ") { const uint64_t hit = exec & fc::mask_of(ck_w" << k << "); if (hit) ctx->check(ctx, "
+         << ci.imm << ", hit); }\n";
+    }
     indent(d);
     o_ << "}\n";
   }
@@ -281,6 +299,7 @@ class Emitter {
         o_ << "// " << where(ci.loc) << "\n";
         last_line = ci.loc.line;
       }
+      check_index_ = k;
       lane_inst(mi, ci, blend, d + 1);
     }
     indent(d);
@@ -298,6 +317,14 @@ class Emitter {
       if (ci.op != Op::kStoreIdx || k < 2 || ci.src[2] != ir::kNoReg)
         FC_CHECK(ci.src[size_t(k)] < c_.slot_count && mi.src[size_t(k)] < local_.size());
     indent(d);
+    if (ci.op == Op::kCheck || ci.op == Op::kCheckNewInf) {
+      const std::string cond = ci.op == Op::kCheck ? operand(mi, ci, 0)
+                                                   : "fc::FNewInf(" + operand(mi, ci, 0) + ", " + operand(mi, ci, 1) +
+                                                         ", " + operand(mi, ci, 2) + ")";
+      o_ << "{ const uint32_t c = " << cond << "; ck_any" << check_index_ << " |= c; ck_w" << check_index_
+         << "[l] = c; }\n";
+      return;
+    }
     if (ci.op == Op::kStoreIdx) {
       check_range(ci);
       // Executor::inst: the execution mask itself (never the whole-batch shortcut), out of
@@ -509,6 +536,7 @@ class Emitter {
   const ir::Module& m_;
   std::vector<bool> local_;
   std::ostringstream o_;
+  size_t check_index_ = 0;  // the Check being emitted: its statement index in the region's block
   std::vector<Breakable> breakables_;
   std::vector<int> returns_;
   int next_label_ = 0, next_id_ = 0;

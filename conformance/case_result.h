@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ir/precision_policy.h"
+#include "ir/ub_policy.h"
 
 namespace fragcheck::interp {
 class KernelProvider;  // interp/renderer.h
@@ -24,6 +25,7 @@ struct CaseResult {
   Outcome outcome = Outcome::kPass;
   std::string reason;  // why it failed or was skipped (first line is the summary)
   double ms = 0;
+  std::vector<std::string> warnings;  // undefined operations found (--ub warn), one a line
 };
 
 struct RunOptions {
@@ -34,6 +36,8 @@ struct RunOptions {
   /// The precision fragcheck's evaluators run the cases at (docs/precision.md). Mesa renders
   /// at its own.
   ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
+  /// Undefined operations in the cases' shaders: warnings on the case (warn) or its failure.
+  ir::UbPolicy ub = ir::UbPolicy::kOff;
   double mesa_timeout_s = 60;  // formats that also render on Mesa: seconds before a render is killed
   /// Called after the cases of each file ran, with the file (progress reports); may be empty.
   std::function<void(const std::string& file)> file_done;

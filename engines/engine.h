@@ -29,6 +29,8 @@ struct EngineRun {
   // Wall times, milliseconds. setup: what precedes compiling (context, scene preparation);
   // render: the draw (or the oracle's evaluation); readback: getting the pixels out.
   double setup_ms = 0, compile_ms = 0, render_ms = 0, readback_ms = 0, total_ms = 0;
+  /// Evaluators: the undefined operations the run found (--ub warn), as warnings.
+  Diagnostics findings;
 };
 
 /// Everything an engine is given. The scene is prepared once for all engines (the same shader

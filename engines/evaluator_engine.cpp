@@ -95,6 +95,7 @@ EngineRun run_interpreter(const scene::Scene& scene, const scene::PreparedScene&
     if (!run.error.empty() && run.error.back() == '\n') run.error.pop_back();
     return run;
   }
+  run.findings = std::move(d.diagnostics);
   Stopwatch t1;
   run.image.width = fb.width;
   run.image.height = fb.height;
@@ -115,6 +116,7 @@ interp::RenderState render_state(const scene::Scene& scene, const scene::Prepare
   state.threads = threads;
   state.depth_test = scene.depth_test;
   state.cull = scene.cull;
+  state.findings_fail = scene.ub == ir::UbPolicy::kError;
   return state;
 }
 

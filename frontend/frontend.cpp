@@ -2,6 +2,7 @@
 // diagnostics, check the stage interface, lower both trees to IR and run the IR passes.
 #include "frontend/frontend.h"
 
+#include <cmath>
 #include <glslang/Include/PoolAlloc.h>
 #include <glslang/build_info.h>
 #include <glslang/MachineIndependent/localintermediate.h>
@@ -295,6 +296,45 @@ ParsedStage parse_stage(const ShaderSource& src, ir::Stage stage, const CompileO
   return p;
 }
 
+/// Calls of checked built-ins with literal arguments only: glslang folds them while parsing,
+/// so the run-time checks never see them; their undefined cases are reported from the text.
+/// False when one is an error (--ub error).
+bool report_literal_calls(const ShaderSource& src, ir::UbPolicy ub, Diagnostics& diags) {
+  static const std::vector<std::string> kNames = {"pow", "log", "log2", "sqrt", "inversesqrt", "asin",
+                                                  "acos", "atan", "mod", "smoothstep", "clamp"};
+  bool ok = true;
+  for (const LiteralCall& c : find_literal_calls(src.text, kNames)) {
+    const std::vector<double>& a = c.args;
+    std::string what;
+    if (c.name == "pow" && a.size() == 2) {
+      if (a[0] < 0) what = "pow(x, y) with x < 0";
+      else if (a[0] == 0 && a[1] <= 0) what = "pow(x, y) with x == 0 and y <= 0";
+    } else if ((c.name == "log" || c.name == "log2") && a.size() == 1 && a[0] <= 0) {
+      what = c.name + "(x) with x <= 0";
+    } else if (c.name == "sqrt" && a.size() == 1 && a[0] < 0) {
+      what = "sqrt(x) with x < 0";
+    } else if (c.name == "inversesqrt" && a.size() == 1 && a[0] <= 0) {
+      what = "inversesqrt(x) with x <= 0";
+    } else if ((c.name == "asin" || c.name == "acos") && a.size() == 1 && std::fabs(a[0]) > 1) {
+      what = c.name + "(x) with |x| > 1";
+    } else if (c.name == "atan" && a.size() == 2 && a[0] == 0 && a[1] == 0) {
+      what = "atan(y, x) with x == 0 and y == 0";
+    } else if (c.name == "mod" && a.size() == 2 && a[1] == 0) {
+      what = "mod(x, y) with y == 0";
+    } else if (c.name == "smoothstep" && a.size() == 3 && a[0] >= a[1]) {
+      what = "smoothstep(edge0, edge1, x) with edge0 >= edge1";
+    } else if (c.name == "clamp" && a.size() == 3 && a[1] > a[2]) {
+      what = "clamp(x, minVal, maxVal) with minVal > maxVal";
+    }
+    if (what.empty()) continue;
+    bool error = ub == ir::UbPolicy::kError;
+    diags.push_back(Diagnostic{error ? Severity::kError : Severity::kWarning, src.name, c.at.line, c.at.column,
+                               "undefined: " + what + " (literal arguments, folded at compile time)"});
+    ok = ok && !error;
+  }
+  return ok;
+}
+
 bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSource& src,
                  const CompileOptions& opts, ir::Module& m, Diagnostics& diags,
                  bool* link_error = nullptr) {
@@ -302,6 +342,7 @@ bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSou
   m.stage = stage;
   m.version = inter.getVersion();
   m.es = inter.getProfile() == EEsProfile;
+  if (opts.ub != ir::UbPolicy::kOff && !report_literal_calls(src, opts.ub, diags)) return false;
   if (opts.precision == ir::PrecisionPolicy::kFp64) {
     // Needs 64-bit registers in the evaluators (docs/precision.md); not built yet.
     diags.push_back(Diagnostic{Severity::kError, src.name, 0, 0, "precision fp64 is not available yet"});
@@ -314,8 +355,9 @@ bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSou
     Lowerer lowerer(m, inter, src.name, src.text, opts.max_registers, opts.max_statements);
     ok = lowerer.run(diags);
     if (!ok && link_error) *link_error = *link_error || lowerer.failed_at_link();
-    if (ok && opts.optimize) ir::run_passes(m, opts.precision);
-    else if (ok) ir::lower_precision(m, opts.precision);
+    ir::PassOptions po{opts.precision, opts.ub != ir::UbPolicy::kOff};
+    if (ok && opts.optimize) ir::run_passes(m, po);
+    else if (ok) ir::run_lowering(m, po);
   } catch (const InternalError& e) {
     Diagnostic d;
     d.file = src.name;
@@ -585,8 +627,9 @@ FunctionsResult lower_functions_here(const ShaderSource& src, ir::Stage stage, c
     try {
       Lowerer lowerer(m, inter, src.name, src.text, opts.max_registers, opts.max_statements);
       if (lowerer.run_function(f.mangled, f, r.diagnostics)) {
-        if (opts.optimize) ir::run_passes(m, opts.precision);
-        else ir::lower_precision(m, opts.precision);
+        ir::PassOptions po{opts.precision, opts.ub != ir::UbPolicy::kOff};
+        if (opts.optimize) ir::run_passes(m, po);
+        else ir::run_lowering(m, po);
         // Inputs after the parameters' are the stage's: a function reading one (a varying,
         // gl_FragCoord) depends on more than its arguments and the uniforms.
         size_t params = 0;

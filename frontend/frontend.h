@@ -10,6 +10,7 @@
 #include "ir/function_module.h"
 #include "ir/module.h"
 #include "ir/precision_policy.h"
+#include "ir/ub_policy.h"
 
 namespace fragcheck::frontend {
 
@@ -28,6 +29,10 @@ struct CompileOptions {
   /// How mediump and lowp values round (ir/passes/lower_precision.cpp); applied with or
   /// without `optimize`.
   ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
+  /// Operations GLSL ES leaves undefined: checked at run time (ir/passes/ub_checks.cpp) unless
+  /// off, and calls glslang folds from literal arguments reported now, as warnings, or as
+  /// errors that fail the compile under kError. Off by default, which costs nothing.
+  ir::UbPolicy ub = ir::UbPolicy::kOff;
   /// Hard limits against hostile input. Inlining every call can grow code exponentially
   /// (f1 calls f0 twice, f2 calls f1 twice, ...): lowering stops with a "too large" error when
   /// the stage needs more scalar registers, or more IR statements, than these. The interpreter

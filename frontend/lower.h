@@ -60,6 +60,8 @@ struct LValue {
 /// of built-ins reads, and the value it builds.
 struct BuiltinCall {
   glslang::TOperator op = glslang::EOpNull;
+  glslang::TSourceLoc loc;  // glslang's place for the call
+  int32_t origin = -1;      // Module::origins entry of the call, -1 when not recorded
   std::vector<Value> args;
   /// The call's precision widened to its arguments'; the float ops of the expansion use it.
   ir::Precision precision = ir::Precision::kNone;
@@ -171,6 +173,20 @@ class Lowerer {
   ir::Builder& b() { return builder_; }
   ir::Module& module() { return m_; }
   void set_loc(const glslang::TSourceLoc& loc);
+  /// Records what the user wrote at `loc` in Module::origins, so findings on the instructions
+  /// lowered from it name it (ir/passes/ub_checks.cpp): for a call, `known_name` found at or
+  /// before `loc` (glslang places a call at or inside its closing parenthesis), else the name
+  /// before the parenthesis matching the one at `loc`; for an operator, the operator there.
+  /// Returns its index (-1 when nothing is found there), for set_loc's second argument.
+  int32_t record_origin(const glslang::TSourceLoc& loc, bool is_call, const char* known_name = nullptr);
+  /// set_loc, and the instructions emitted next come from origin `origin` (record_origin).
+  void set_loc(const glslang::TSourceLoc& loc, int32_t origin) {
+    set_loc(loc);
+    builder_.set_origin(origin);
+  }
+  /// A Check op for the lanes where `violated` holds, reported as `what` at origin `origin`'s
+  /// place (lower_builtins.cpp's argument checks: smoothstep, clamp).
+  void check_call(ir::Reg violated, const std::string& what, int32_t origin, const glslang::TSourceLoc& loc);
   [[noreturn]] void unsupported(const std::string& what, const glslang::TSourceLoc& loc);
   [[noreturn]] void fail(const std::string& what, const glslang::TSourceLoc& loc);
   /// A diagnostic in this shader at `loc`, or at the statement being lowered when glslang
@@ -227,6 +243,7 @@ class Lowerer {
   ir::Builder builder_;
   std::string file_name_;
   const std::string& source_;
+  std::vector<size_t> line_starts_;  // of source_, made on first use (record_origin)
   uint32_t max_registers_;
   uint32_t max_statements_;
   std::unordered_map<long long, VarInfo> globals_;

@@ -20,6 +20,30 @@ using ir::ScalarType;
 
 namespace {
 
+/// The GLSL name of the built-ins whose arguments or ops are checked for undefined results
+/// (ir/passes/ub_checks.cpp names the finding after it); nullptr for the others.
+const char* checked_builtin_name(TOperator op) {
+  switch (op) {
+    case glslang::EOpPow: return "pow";
+    case glslang::EOpLog: return "log";
+    case glslang::EOpLog2: return "log2";
+    case glslang::EOpSqrt: return "sqrt";
+    case glslang::EOpInverseSqrt: return "inversesqrt";
+    case glslang::EOpNormalize: return "normalize";
+    case glslang::EOpAsin: return "asin";
+    case glslang::EOpAcos: return "acos";
+    case glslang::EOpAtan: return "atan";
+    case glslang::EOpMod: return "mod";
+    case glslang::EOpSmoothStep: return "smoothstep";
+    case glslang::EOpClamp: return "clamp";
+    case glslang::EOpExp: return "exp";  // these four for overflow
+    case glslang::EOpExp2: return "exp2";
+    case glslang::EOpSinh: return "sinh";
+    case glslang::EOpCosh: return "cosh";
+    default: return nullptr;
+  }
+}
+
 Reg comp(const Value& v, size_t k) { return v.regs.size() == 1 ? v.regs[0] : v.regs.at(k); }
 
 // What the families emit with: float ops at the call's precision, constants, and the
@@ -109,8 +133,13 @@ bool Lowerer::builtin(TOperator op, TIntermTyped* node, const std::vector<TInter
   // the frontend cannot handle is the error reported, not the op it feeds.
   BuiltinCall call;
   call.op = op;
+  call.loc = loc;
   for (TIntermTyped* t : args) call.args.push_back(rvalue(t));
   set_loc(loc);
+  if (const char* name = checked_builtin_name(op)) {
+    call.origin = record_origin(loc, true, name);
+    builder_.set_origin(call.origin);
+  }
   call.precision = precision_of(node);
   for (const Value& v : call.args) call.precision = std::max(call.precision, v.precision);
   call.result = make_value(rt, call.precision);
@@ -211,8 +240,13 @@ bool Lowerer::builtin_common(BuiltinCall& call) {
     case glslang::EOpClamp: {
       Op mx = is_float ? Op::kFMax : is_int ? Op::kSMax : Op::kUMax;
       Op mn = is_float ? Op::kFMin : is_int ? Op::kSMin : Op::kUMin;
-      for (uint32_t k = 0; k < n; ++k)
+      Op lt = is_float ? Op::kFLt : is_int ? Op::kSLt : Op::kULt;
+      for (uint32_t k = 0; k < n; ++k) {
+        // GLSL: undefined when minVal > maxVal
+        check_call(emit(lt, ScalarType::kBool, ir::Precision::kNone, comp(a[2], k), comp(a[1], k)),
+                   "clamp(x, minVal, maxVal) with minVal > maxVal", call.origin, call.loc);
         r.push_back(emit(mn, st, p, emit(mx, st, p, comp(a[0], k), comp(a[1], k)), comp(a[2], k)));
+      }
       break;
     }
     case glslang::EOpMix: {
@@ -236,6 +270,9 @@ bool Lowerer::builtin_common(BuiltinCall& call) {
     case glslang::EOpSmoothStep:
       for (uint32_t k = 0; k < n; ++k) {
         Reg e0 = comp(a[0], k), e1 = comp(a[1], k), x = comp(a[2], k);
+        // GLSL: undefined when edge0 >= edge1
+        check_call(emit(Op::kFGe, ScalarType::kBool, ir::Precision::kNone, e0, e1),
+                   "smoothstep(edge0, edge1, x) with edge0 >= edge1", call.origin, call.loc);
         Reg t = c.e(Op::kFDiv, c.e(Op::kFSub, x, e0), c.e(Op::kFSub, e1, e0));
         t = c.e(Op::kFMin, c.e(Op::kFMax, t, c.f(0.0f)), c.f(1.0f));
         r.push_back(c.e(Op::kFMul, c.e(Op::kFMul, t, t), c.e(Op::kFSub, c.f(3.0f), c.e(Op::kFMul, c.f(2.0f), t))));

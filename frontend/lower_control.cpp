@@ -28,6 +28,41 @@ void Lowerer::set_loc(const glslang::TSourceLoc& loc) {
   builder_.set_loc(l);
 }
 
+int32_t Lowerer::record_origin(const glslang::TSourceLoc& loc, bool is_call, const char* known_name) {
+  if (loc.line <= 0) return -1;
+  if (line_starts_.empty()) line_starts_ = line_starts(source_);
+  ir::SourceLoc l;
+  l.line = uint32_t(loc.line);
+  l.column = uint32_t(std::max(0, loc.column));
+  ir::Origin o;
+  o.at = l;
+  if (is_call && known_name) {
+    TextPos at = find_name_before(source_, known_name, loc.line, loc.column);
+    if (!at.found()) return -1;
+    o.name = known_name;
+    o.at.line = uint32_t(at.line);
+    o.at.column = uint32_t(at.column);
+  } else if (is_call) {
+    TextPos at;
+    if (!call_name_at(source_, line_starts_, loc.line, loc.column, &o.name, &at)) return -1;
+    o.at.line = uint32_t(at.line);
+    o.at.column = uint32_t(at.column);
+  } else {
+    o.name = operator_at(source_, line_starts_, loc.line, loc.column);
+    if (o.name.empty()) return -1;
+  }
+  m_.origins.push_back(std::move(o));
+  return int32_t(m_.origins.size() - 1);
+}
+
+void Lowerer::check_call(ir::Reg violated, const std::string& what, int32_t origin, const glslang::TSourceLoc& loc) {
+  ir::SourceLoc at;
+  at.line = uint32_t(std::max(0, loc.line));
+  at.column = uint32_t(std::max(0, loc.column));
+  if (origin >= 0 && size_t(origin) < m_.origins.size()) at = m_.origins[size_t(origin)].at;
+  builder_.check(violated, what, at);
+}
+
 void Lowerer::unsupported(const std::string& what, const glslang::TSourceLoc& loc) {
   throw LowerError("unsupported: " + what, loc);
 }

@@ -477,10 +477,11 @@ Op relational_op(TOperator op, ScalarType t) {
 Value Lowerer::binary(TIntermBinary* n) {
   TOperator op = n->getOp();
   const glslang::TSourceLoc& loc = n->getLoc();
+  const int32_t origin = record_origin(loc, false);
   if (op == glslang::EOpAssign) {
     LValue lv = lvalue(n->getLeft());
     Value v = rvalue(n->getRight());
-    set_loc(loc);
+    set_loc(loc, origin);
     if (v.type != lv.type && v.type.is_numeric()) v = convert(v, lv.type);
     store(lv, v);
     return v;
@@ -490,7 +491,7 @@ Value Lowerer::binary(TIntermBinary* n) {
     Value cur = load(lv);
     if (has_side_effects(n->getRight())) snapshot(cur);
     Value rhs = rvalue(n->getRight());
-    set_loc(loc);
+    set_loc(loc, origin);
     Value res = arith(base, lv.type, cur, rhs, loc);
     store(lv, res);
     return res;
@@ -498,7 +499,7 @@ Value Lowerer::binary(TIntermBinary* n) {
   if (is_index_op(op)) {
     if (is_access_chain(n)) return load(lvalue(n));
     Value base = rvalue(n->getLeft());
-    set_loc(loc);
+    set_loc(loc, origin);
     ir::Type rt = convert_type(n->getType(), loc);
     Value out = make_value(rt, base.precision);
     switch (op) {
@@ -522,7 +523,7 @@ Value Lowerer::binary(TIntermBinary* n) {
         return out;
       case glslang::EOpIndexIndirect: {
         Value iv = rvalue(n->getRight());
-        set_loc(loc);
+        set_loc(loc, origin);
         Reg index = convert_scalar(iv.regs[0], ScalarType::kInt, ir::Precision::kHigh);
         return index_value(base, index, loc);
       }
@@ -531,10 +532,10 @@ Value Lowerer::binary(TIntermBinary* n) {
   }
   if (op == glslang::EOpLogicalAnd || op == glslang::EOpLogicalOr) {
     Value a = rvalue(n->getLeft());
-    set_loc(loc);
+    set_loc(loc, origin);
     if (!has_side_effects(n->getRight())) {
       Value bv = rvalue(n->getRight());
-      set_loc(loc);
+      set_loc(loc, origin);
       Value out = make_value(ir::Type::scalar_of(ScalarType::kBool), ir::Precision::kNone);
       out.regs.push_back(emit(op == glslang::EOpLogicalAnd ? Op::kBAnd : Op::kBOr, ScalarType::kBool,
                               ir::Precision::kNone, a.regs[0], bv.regs[0]));
@@ -559,7 +560,7 @@ Value Lowerer::binary(TIntermBinary* n) {
   Value a = rvalue(n->getLeft());
   if (has_side_effects(n->getRight())) snapshot(a);
   Value bv = rvalue(n->getRight());
-  set_loc(loc);
+  set_loc(loc, origin);
   switch (op) {
     case glslang::EOpEqual: return compare_all(true, a, bv);
     case glslang::EOpNotEqual: return compare_all(false, a, bv);
@@ -681,6 +682,7 @@ Value Lowerer::aggregate(glslang::TIntermAggregate* n) {
 
 Value Lowerer::construct(glslang::TIntermAggregate* n) {
   const glslang::TSourceLoc& loc = n->getLoc();
+  const int32_t origin = record_origin(loc, true);
   ir::Type rt = convert_type(n->getType(), loc);
   std::vector<Value> args;
   const auto& seq = n->getSequence();
@@ -690,7 +692,7 @@ Value Lowerer::construct(glslang::TIntermAggregate* n) {
     for (size_t j = i + 1; j < seq.size(); ++j) later_effects = later_effects || has_side_effects(seq[j]);
     if (later_effects) snapshot(args.back());
   }
-  set_loc(loc);
+  set_loc(loc, origin);
   ir::Precision p = precision_of(n);
   for (const Value& a : args) p = max_precision(p, a.precision);
   Value out = make_value(rt, p);

@@ -97,7 +97,7 @@ Value Lowerer::texture(TOperator op, TIntermTyped* node, const std::vector<TInte
       t.lod_or_bias = rvalue(args[next++]).regs[0];
     }
   }
-  set_loc(loc);
+  set_loc(loc, record_origin(loc, true));
   uint32_t index = uint32_t(m_.tex_ops.size());
   m_.tex_ops.push_back(t);
   ScalarType rt = size ? ScalarType::kInt : t.result;

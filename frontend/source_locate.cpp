@@ -1,6 +1,8 @@
 #include "frontend/source_locate.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cstdlib>
 
 namespace fragcheck::frontend {
 
@@ -116,6 +118,152 @@ TextPos find_name_before(const std::string& source, const std::string& name, int
     }
     return true;
   });
+  return out;
+}
+
+std::vector<size_t> line_starts(const std::string& source) {
+  std::vector<size_t> s{0};
+  for (size_t i = 0; i < source.size(); ++i)
+    if (source[i] == '\n') s.push_back(i + 1);
+  return s;
+}
+
+namespace {
+
+/// The offset of 1-based (line, column), or npos when it is not in the text.
+size_t offset_of(const std::string& source, const std::vector<size_t>& starts, int line, int column) {
+  if (line <= 0 || column <= 0 || size_t(line) > starts.size()) return std::string::npos;
+  size_t o = starts[size_t(line) - 1] + size_t(column) - 1;
+  size_t end = size_t(line) < starts.size() ? starts[size_t(line)] : source.size();
+  return o < end ? o : std::string::npos;
+}
+
+TextPos position_of(const std::vector<size_t>& starts, size_t offset) {
+  size_t l = 0;
+  size_t lo = 0, hi = starts.size();
+  while (lo < hi) {  // the last line starting at or before offset
+    size_t mid = (lo + hi) / 2;
+    if (starts[mid] <= offset) {
+      l = mid;
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return TextPos{int(l + 1), int(offset - starts[l] + 1)};
+}
+
+}  // namespace
+
+bool call_name_at(const std::string& source, const std::vector<size_t>& starts, int line, int column,
+                  std::string* name, TextPos* at) {
+  size_t o = offset_of(source, starts, line, column);
+  if (o == std::string::npos || source[o] != ')') return false;
+  // Back to the matching '(' (a call spans at most a few thousand characters of text).
+  int depth = 0;
+  size_t i = o + 1, budget = 1u << 16;
+  while (i-- > 0 && budget-- > 0) {
+    if (source[i] == ')') ++depth;
+    else if (source[i] == '(' && --depth == 0) break;
+  }
+  if (depth != 0 || i == std::string::npos || budget == 0) return false;
+  size_t end = i;
+  while (end > 0 && std::isspace(static_cast<unsigned char>(source[end - 1]))) --end;
+  size_t begin = end;
+  while (begin > 0 && is_ident_char(source[begin - 1])) --begin;
+  if (begin == end || !is_identifier(source.substr(begin, end - begin))) return false;
+  *name = source.substr(begin, end - begin);
+  *at = position_of(starts, begin);
+  return true;
+}
+
+std::string operator_at(const std::string& source, const std::vector<size_t>& starts, int line, int column) {
+  size_t o = offset_of(source, starts, line, column);
+  if (o == std::string::npos) return "";
+  // GLSL's operators, longest first, so "<<=" is not read as "<".
+  static const char* const kOperators[] = {"<<=", ">>=", "<<", ">>", "<=", ">=", "==", "!=", "&&", "||", "^^",
+                                           "+=",  "-=",  "*=", "/=", "%=", "&=", "|=", "^=", "++", "--",
+                                           "+",   "-",   "*",  "/",  "%",  "<",  ">",  "=",  "!",  "&",
+                                           "|",   "^",   "~",  "["};
+  for (const char* op : kOperators)
+    if (source.compare(o, std::char_traits<char>::length(op), op) == 0) return op;
+  return "";
+}
+
+std::vector<LiteralCall> find_literal_calls(const std::string& source, const std::vector<std::string>& names) {
+  // The code characters with their places, comments and directives left out, so a call can be
+  // read as a sequence of tokens.
+  std::string code;
+  std::vector<TextPos> where;
+  walk_code(source, true, [&](size_t i, int line, int col, bool) {
+    if (!code.empty() && where.back().line != line) {  // keep tokens on different lines apart
+      code.push_back(' ');
+      where.push_back(where.back());
+    }
+    if (i > 0 && std::isspace(static_cast<unsigned char>(source[i - 1])) && !code.empty() && code.back() != ' ') {
+      code.push_back(' ');
+      where.push_back(where.back());
+    }
+    code.push_back(source[i]);
+    where.push_back(TextPos{line, col});
+    return true;
+  });
+  std::vector<LiteralCall> out;
+  auto skip_space = [&](size_t k) {
+    while (k < code.size() && code[k] == ' ') ++k;
+    return k;
+  };
+  for (size_t k = 0; k < code.size(); ++k) {
+    if (!is_ident_char(code[k]) || (k > 0 && (is_ident_char(code[k - 1]) || code[k - 1] == '.'))) continue;
+    size_t e = k;
+    while (e < code.size() && is_ident_char(code[e])) ++e;
+    std::string word = code.substr(k, e - k);
+    if (std::find(names.begin(), names.end(), word) == names.end()) {
+      k = e - 1;
+      continue;
+    }
+    size_t p = skip_space(e);
+    if (p >= code.size() || code[p] != '(') continue;
+    LiteralCall call{word, {}, where[k]};
+    bool literal = true;
+    for (size_t q = skip_space(p + 1); literal;) {
+      // [+-]? digits [. digits] [e[+-]digits] [f|F]
+      size_t s = q;
+      if (q < code.size() && (code[q] == '-' || code[q] == '+')) q = skip_space(q + 1);
+      size_t num = q;
+      while (q < code.size() && (std::isdigit(static_cast<unsigned char>(code[q])) || code[q] == '.')) ++q;
+      if (q == num) {
+        literal = false;
+        break;
+      }
+      if (q < code.size() && (code[q] == 'e' || code[q] == 'E')) {
+        ++q;
+        if (q < code.size() && (code[q] == '-' || code[q] == '+')) ++q;
+        while (q < code.size() && std::isdigit(static_cast<unsigned char>(code[q]))) ++q;
+      }
+      std::string text = code.substr(num, q - num);
+      if (q < code.size() && (code[q] == 'f' || code[q] == 'F')) ++q;
+      if (q < code.size() && is_ident_char(code[q])) {  // 0x10, 1u, an identifier: not this form
+        literal = false;
+        break;
+      }
+      char* end = nullptr;
+      double v = std::strtod(text.c_str(), &end);
+      if (end != text.c_str() + text.size()) {
+        literal = false;
+        break;
+      }
+      call.args.push_back(code[s] == '-' ? -v : v);
+      q = skip_space(q);
+      if (q < code.size() && code[q] == ',') {
+        q = skip_space(q + 1);
+        continue;
+      }
+      if (q < code.size() && code[q] == ')') break;
+      literal = false;
+    }
+    if (literal && !call.args.empty()) out.push_back(std::move(call));
+  }
   return out;
 }
 

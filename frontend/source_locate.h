@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace fragcheck::frontend {
 
@@ -29,6 +30,32 @@ TextPos find_declaration(const std::string& source, const std::string& name);
 /// is when glslang places the call at its closing parenthesis, or a local's declaration when
 /// given the place of its first use.
 TextPos find_name_before(const std::string& source, const std::string& name, int line, int column);
+
+/// Offsets of each line's first character in `source` (line 1 at index 0), for the lookups
+/// below, which run once per call and must not rescan the text.
+std::vector<size_t> line_starts(const std::string& source);
+
+/// The name of the call whose closing parenthesis is at (line, column), where glslang places
+/// a built-in call: the identifier before the matching '(' (on this or an earlier line), and
+/// where it starts. False when the text there is not a call.
+bool call_name_at(const std::string& source, const std::vector<size_t>& starts, int line, int column,
+                  std::string* name, TextPos* at);
+
+/// The operator token at (line, column), where glslang places a binary operator: "/", "%=",
+/// "<<", "[" ...; empty when there is none.
+std::string operator_at(const std::string& source, const std::vector<size_t>& starts, int line, int column);
+
+/// A call written with numeric literals only, `pow(-0.5, 2.0)`: glslang folds it before the
+/// tree exists, so the text is the only place it can be seen.
+struct LiteralCall {
+  std::string name;
+  std::vector<double> args;
+  TextPos at;  // the name
+};
+
+/// Every call of one of `names` whose arguments are all numeric literals (an optional sign,
+/// decimal or float syntax, an optional f suffix), outside comments and preprocessor lines.
+std::vector<LiteralCall> find_literal_calls(const std::string& source, const std::vector<std::string>& names);
 
 /// The `#version` directive's position (even after comments, where ES 3.00 forbids it).
 TextPos find_version_directive(const std::string& source);

@@ -25,6 +25,27 @@ Executor<P>::Executor(const CompiledStage& stage, const Budget& budget)
   scratch_.assign(kLanes * 4, 0u);
   for (const auto& [s, bits] : stage.constants) std::fill_n(slot(s), kLanes, bits);
   vertex_stage_ = stage.module && stage.module->stage == ir::Stage::kVertex;
+  if (stage.module) checks_.resize(stage.module->checks.size());
+}
+
+template <class P>
+void Executor<P>::record_check(int32_t site, uint64_t hit) {
+  hit &= real_lanes_;
+  if (!hit || site < 0 || size_t(site) >= checks_.size()) return;
+  CheckCount& c = checks_[size_t(site)];
+  c.lanes += uint64_t(std::popcount(hit));
+  int lane = std::countr_zero(hit);
+  if (batch_key_ < c.first_key) {
+    c.first_key = batch_key_;
+    c.first_x = lane_x_ ? lane_x_[lane] : lane;
+    c.first_y = lane_y_ ? lane_y_[lane] : -1;
+  }
+}
+
+template <class P>
+int32_t Executor<P>::kernel_check(KernelContext* ctx, int32_t site, uint64_t lanes) {
+  static_cast<Executor<P>*>(ctx->executor)->record_check(site, lanes);
+  return 0;
 }
 
 template <class P>
@@ -74,6 +95,7 @@ uint64_t Executor<P>::run_kernel(uint64_t active) {
   ctx.max_instructions = budget_.max_instructions;
   ctx.executor = this;
   ctx.sample = &Executor<P>::kernel_sample;
+  ctx.check = &Executor<P>::kernel_check;
   kernel_failure_ = nullptr;
   int32_t status = kernel_(&ctx);
   ir::SourceLoc loc;
@@ -270,6 +292,22 @@ FRAGCHECK_KERNEL_CLONES void Executor<P>::inst(const ir::Inst& i) {
     sample(i);
     return;
   }
+  if (i.op == Op::kCheck) {
+    if (uint64_t hit = exec_ & mask_of(i.src[0])) record_check(i.imm, hit);
+    return;
+  }
+  if (i.op == Op::kCheckNewInf) {
+    const float* r = fslot(i.src[0]);
+    const float* a = fslot(i.src[1]);
+    const float* b = fslot(i.src[2]);
+    uint32_t any = 0;
+    for (int l = 0; l < kLanes; ++l) any |= uint32_t(sem::FNewInf(r[l], a[l], b[l]));
+    if (!any) return;  // the common case: one vectorized pass and nothing found
+    uint64_t hit = 0;
+    for (int l = 0; l < kLanes; ++l) hit |= uint64_t(sem::FNewInf(r[l], a[l], b[l])) << l;
+    if (hit &= exec_) record_check(i.imm, hit);
+    return;
+  }
   bool masked = stage_.masked[i.dst] && (exec_ | ~batch_) != ~0ull;
   uint32_t* du = masked ? scratch_.data() : slot(i.dst);
   float* df = reinterpret_cast<float*>(du);
@@ -308,7 +346,9 @@ FRAGCHECK_KERNEL_CLONES void Executor<P>::inst(const ir::Inst& i) {
       break;
     }
     case Op::kStoreIdx:
-    case Op::kSample: break;  // handled above
+    case Op::kSample:
+    case Op::kCheck:
+    case Op::kCheckNewInf: break;  // handled above
   }
   if (masked) {
     uint32_t* d = slot(i.dst);

@@ -24,6 +24,14 @@ struct RuntimeError : std::runtime_error {
   ir::SourceLoc loc;
 };
 
+/// What one Check site (Module::checks) found: how many lanes held, and the first of them in
+/// draw order (the smallest batch key, then lane).
+struct CheckCount {
+  uint64_t lanes = 0;
+  uint64_t first_key = UINT64_MAX;
+  int first_x = -1, first_y = -1;  // the pixel, or (vertex index, -1) in a vertex stage
+};
+
 /// Per-thread state for one stage: the register file (reg x lane, SoA) and masks.
 template <class Policy>
 class Executor {
@@ -48,6 +56,18 @@ class Executor {
   /// Zero the variables and run the stage for the lanes in `active`. Returns the lanes that
   /// were not discarded.
   uint64_t run(uint64_t active);
+
+  /// Whom the next runs' Check findings are about: the lanes in `real` (others are helper
+  /// lanes, which never count), lane l being pixel (xs[l], ys[l]), or vertex xs[l] when ys is
+  /// null. `key` orders batches in draw order for the first finding.
+  void set_lane_context(uint64_t real, const int* xs, const int* ys, uint64_t key) {
+    real_lanes_ = real;
+    lane_x_ = xs;
+    lane_y_ = ys;
+    batch_key_ = key;
+  }
+  /// The findings of every run so far, by Module::checks index.
+  const std::vector<CheckCount>& check_counts() const { return checks_; }
 
  private:
   struct Breakable {
@@ -74,6 +94,9 @@ class Executor {
   void count(const ir::SourceLoc& loc, uint64_t n);
   uint64_t run_kernel(uint64_t active);
   static int32_t kernel_sample(KernelContext* ctx, int32_t tex_op, uint32_t dst);
+  static int32_t kernel_check(KernelContext* ctx, int32_t site, uint64_t lanes);
+  /// Counts the lanes of `hit` (helper lanes dropped) for check site `site`.
+  void record_check(int32_t site, uint64_t hit);
 
   const CompiledStage& stage_;
   Budget budget_;
@@ -89,6 +112,10 @@ class Executor {
   uint64_t executed_ = 0;
   StageKernelFn kernel_ = nullptr;
   std::exception_ptr kernel_failure_;  // what a kernel callback threw
+  std::vector<CheckCount> checks_;     // per Module::checks site
+  uint64_t real_lanes_ = ~0ull, batch_key_ = 0;
+  const int* lane_x_ = nullptr;
+  const int* lane_y_ = nullptr;
 };
 
 }  // namespace fragcheck::interp

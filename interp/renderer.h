@@ -86,6 +86,9 @@ struct RenderState {
   bool front_ccw = true;
   int threads = 1;  // 0 = one per core; output is bit-identical for any count
   Budget budget;
+  /// Undefined operations the program's checks found (CompileOptions::ub) fail the
+  /// draw (--ub error) instead of being warnings (--ub warn).
+  bool findings_fail = false;
   const KernelProvider* kernels = nullptr;  // set: run the stages as compiled kernels
 };
 
@@ -96,8 +99,9 @@ struct RenderStats {
 
 struct DrawResult {
   bool ok = true;
-  Diagnostics diagnostics;  // runtime errors (budget exceeded, ...) and warnings
+  Diagnostics diagnostics;  // runtime errors (budget exceeded, ...), findings and warnings
   RenderStats stats;
+  uint64_t findings = 0;    // undefined operations reported (one per source place and kind)
 };
 
 DrawResult draw(const Program& program, const DrawCall& call, const RenderState& state,

@@ -30,6 +30,9 @@ struct KernelContext {
   /// Runs the interpreter's lookup of Module::tex_ops[tex_op] writing slots dst..dst+3 for
   /// all 64 lanes (sampling does not look at the mask). Returns 0, or non-zero on failure.
   int32_t (*sample)(KernelContext* ctx, int32_t tex_op, uint32_t dst);
+  /// Reports that Module::checks[site] held on `lanes` (active lanes where the checked
+  /// condition is true; the Executor drops helper lanes). Returns 0.
+  int32_t (*check)(KernelContext* ctx, int32_t site, uint64_t lanes);
 };
 
 /// A compiled stage: returns a KernelStatus.
@@ -37,6 +40,6 @@ using StageKernelFn = int32_t (*)(KernelContext* ctx);
 
 /// The ABI version the emitted code is written against; a kernel exports it as
 /// `fragcheck_kernel_abi` so a stale cached object is never called.
-constexpr int32_t kStageKernelAbi = 1;
+constexpr int32_t kStageKernelAbi = 2;
 
 }  // namespace fragcheck::interp

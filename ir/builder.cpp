@@ -56,6 +56,17 @@ Reg Builder::const_bits(ScalarType t, uint32_t bits) {
   return r;
 }
 
+void Builder::check(Reg violated, const std::string& what, SourceLoc at) {
+  m_.checks.push_back(CheckSite{at, what});
+  Inst i;
+  i.op = Op::kCheck;
+  i.src[0] = violated;
+  i.imm = int32_t(m_.checks.size() - 1);
+  i.loc = loc_;
+  i.origin = origin_;
+  append(Stmt{i});
+}
+
 Reg Builder::const_float(float v) { return const_bits(ScalarType::kFloat, std::bit_cast<uint32_t>(v)); }
 Reg Builder::const_int(int32_t v) { return const_bits(ScalarType::kInt, uint32_t(v)); }
 Reg Builder::const_uint(uint32_t v) { return const_bits(ScalarType::kUint, v); }
@@ -73,6 +84,7 @@ void Builder::emit_to(Op op, Reg dst, Reg a, Reg b, Reg c) {
   i.dst = dst;
   i.src = {a, b, c};
   i.loc = loc_;
+  i.origin = origin_;
   append(Stmt{i});
 }
 
@@ -86,6 +98,7 @@ Reg Builder::load_indexed(Reg range_first, uint32_t range_len, Reg index, Precis
   i.imm = int32_t(range_first);
   i.imm2 = int32_t(range_len);
   i.loc = loc_;
+  i.origin = origin_;
   append(Stmt{i});
   return dst;
 }
@@ -97,6 +110,7 @@ void Builder::store_indexed(Reg range_first, uint32_t range_len, Reg index, Reg 
   i.imm = int32_t(range_first);
   i.imm2 = int32_t(range_len);
   i.loc = loc_;
+  i.origin = origin_;
   append(Stmt{i});
 }
 
@@ -108,6 +122,7 @@ Reg Builder::sample(uint32_t tex, ScalarType t, Precision p) {
   i.dst = first;
   i.imm = int32_t(tex);
   i.loc = loc_;
+  i.origin = origin_;
   append(Stmt{i});
   return first;
 }

@@ -39,6 +39,10 @@ class Builder {
   /// A Sample of tex op `tex`: returns the first of 4 consecutive result registers.
   Reg sample(uint32_t tex, ScalarType t, Precision p);
 
+  /// A Check op reporting the lanes where `violated` holds, as "what" at `at`
+  /// (ir/passes/ub_checks.cpp).
+  void check(Reg violated, const std::string& what, SourceLoc at);
+
   void append(Stmt s);
   void jump(JumpKind k);
 
@@ -51,13 +55,19 @@ class Builder {
   /// inlining can multiply code without allocating registers (void f() { g(); g(); }).
   size_t appended() const { return appended_; }
 
-  void set_loc(SourceLoc loc) { loc_ = loc; }
+  /// Where the next instructions come from; set_loc clears the origin (Module::origins).
+  void set_loc(SourceLoc loc) {
+    loc_ = loc;
+    origin_ = -1;
+  }
+  void set_origin(int32_t origin) { origin_ = origin; }
   SourceLoc loc() const { return loc_; }
 
  private:
   Module& m_;
   std::vector<Block*> blocks_;
   SourceLoc loc_;
+  int32_t origin_ = -1;
   size_t appended_ = 0;
   std::unordered_map<uint64_t, Reg> constants_;
 };

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <variant>
 #include <vector>
 
@@ -49,6 +50,7 @@ struct Inst {
   int32_t imm = 0;   // LoadIdx/StoreIdx: range start; Sample: tex op index
   int32_t imm2 = 0;  // LoadIdx/StoreIdx: range length
   SourceLoc loc;
+  int32_t origin = -1;  // index into Module::origins: the user's call or operator (-1: none)
 };
 
 struct Stmt;
@@ -177,6 +179,25 @@ inline std::string varying_link_name(const std::string& vertex_output) {
   return vertex_output;
 }
 
+/// Where a Check op reports: the source location and what went undefined there, worded after
+/// the user's construct ("pow(x, y) with x < 0"), not after the lowered op.
+struct CheckSite {
+  SourceLoc loc;
+  std::string what;
+};
+
+/// What the user wrote where an instruction came from: "pow", "normalize", "/", "int", and
+/// where that name is (a call's instructions carry the closing parenthesis' place).
+struct Origin {
+  std::string name;
+  SourceLoc at;
+};
+
+/// A key for a source location (file, line, column), for tables indexed by it.
+inline uint64_t loc_key(const SourceLoc& l) {
+  return (uint64_t(l.file) << 48) | (uint64_t(l.line & 0xffffffu) << 24) | uint64_t(l.column & 0xffffffu);
+}
+
 struct Module {
   Stage stage = Stage::kFragment;
   int version = 100;       // GLSL version (100, 300, 110, 120, 130)
@@ -186,6 +207,11 @@ struct Module {
   std::vector<Variable> vars;
   std::vector<TexOp> tex_ops;
   std::vector<InterfaceVar> inputs, outputs, uniforms;
+  /// Check ops' sites (Inst::imm indexes it).
+  std::vector<CheckSite> checks;
+  /// The GLSL built-ins and operators instructions were lowered from (Inst::origin): findings
+  /// name them and point at them.
+  std::vector<Origin> origins;
   Block body;
 };
 

@@ -30,3 +30,24 @@ std::string precision_policy_names() {
 }
 
 }  // namespace fragcheck::ir
+
+#include "ir/ub_policy.h"
+
+namespace fragcheck::ir {
+
+const char* ub_policy_name(UbPolicy p) {
+  switch (p) {
+    case UbPolicy::kOff: return "off";
+    case UbPolicy::kWarn: return "warn";
+    case UbPolicy::kError: return "error";
+  }
+  return "?";
+}
+
+std::optional<UbPolicy> parse_ub_policy(std::string_view name) {
+  for (UbPolicy p : {UbPolicy::kOff, UbPolicy::kWarn, UbPolicy::kError})
+    if (name == ub_policy_name(p)) return p;
+  return std::nullopt;
+}
+
+}  // namespace fragcheck::ir

@@ -111,6 +111,7 @@ class Printer {
     if (i.op == Op::kLoadIdx || i.op == Op::kStoreIdx)
       arg("[" + reg_name(m_, Reg(i.imm)) + " +" + std::to_string(i.imm2) + "]");
     if (i.op == Op::kSample) arg("tex" + std::to_string(i.imm));
+    if ((i.op == Op::kCheck || i.op == Op::kCheckNewInf) && i.imm >= 0 && size_t(i.imm) < m_.checks.size()) arg("\"" + m_.checks[i.imm].what + "\"");
     loc(i.loc);
     out_ << "\n";
   }

@@ -256,6 +256,13 @@ FC_SEM_OP uint32_t UWrap(uint32_t a, uint32_t width) {
   return a & ((1u << width) - 1u);
 }
 
+// ---- Findings
+/// An overflow: r is infinite though its operands a and b are not (a unary op passes its
+/// operand twice). NaN operands give false.
+FC_SEM_OP bool FNewInf(float r, float a, float b) {
+  return __builtin_isinf(r) && !__builtin_isinf(a) && !__builtin_isinf(b);
+}
+
 // ---- Words: how the register file holds each operand type. Evaluators that store every
 // register as a 32-bit word call an op through Words<&Op>: it reads each operand's word as the
 // op's parameter type and writes the result back as a word.

@@ -94,6 +94,7 @@ class Validator {
           error(where + ": stores into a read-only range");
       }
     }
+    if ((i.op == Op::kCheck || i.op == Op::kCheckNewInf) && (i.imm < 0 || size_t(i.imm) >= m_.checks.size())) error(where + ": bad check index");
     if (i.op == Op::kSample) {
       if (i.imm < 0 || size_t(i.imm) >= m_.tex_ops.size()) error(where + ": bad tex op index");
       if (i.dst != kNoReg && i.dst + 4 > m_.regs.size()) error(where + ": result runs past registers");

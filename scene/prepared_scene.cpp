@@ -106,6 +106,7 @@ bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
   Stopwatch t1;
   frontend::CompileOptions options;
   options.precision = scene.precision;
+  options.ub = scene.ub;
   frontend::BuildResult built = frontend::build_program({out->vertex_text, scene.vertex_shader},
                                                         {out->fragment_text, scene.fragment_shader}, options);
   diags->insert(diags->end(), built.diagnostics.begin(), built.diagnostics.end());

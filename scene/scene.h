@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ir/precision_policy.h"
+#include "ir/ub_policy.h"
 #include "interp/renderer.h"
 #include "texture/texel_format.h"
 #include "base/diagnostic.h"
@@ -112,6 +113,8 @@ struct Scene {
   /// The precision fragcheck's evaluators run the shaders at (docs/precision.md); a command's
   /// --precision replaces it.
   ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
+  /// What the run does about undefined operations: the command's --ub (not a file field).
+  ir::UbPolicy ub = ir::UbPolicy::kOff;
   interp::RenderState::Cull cull = interp::RenderState::Cull::kNone;
 
   Camera camera;

@@ -468,6 +468,7 @@ class FunctionEmitter {
       return;
     }
     if (i.op == Op::kSample) throw std::logic_error("texture lookup in a generated function");
+    if (i.op == Op::kCheck || i.op == Op::kCheckNewInf) return;  // undefined-operation findings are the evaluators' (docs/precision.md)
     const ScalarType dt = m_.regs[i.dst].type;
     const std::string dtype = cpp_scalar(dt);
     std::string a = i.src[0] != ir::kNoReg ? read(i.src[0]) : "";
@@ -499,7 +500,9 @@ class FunctionEmitter {
         break;
       }
       case Op::kStoreIdx:
-      case Op::kSample: break;  // handled above
+      case Op::kSample:
+      case Op::kCheck:
+      case Op::kCheckNewInf: break;  // handled above
     }
     write(i.dst, e, out);
   }

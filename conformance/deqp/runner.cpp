@@ -14,6 +14,7 @@
 //
 // Names are "<file stem>.<group>...<case>[_vertex|_fragment]", i.e. dEQP's path below
 // "dEQP-GLESn.functional.shaders.", so they are unique across files and match dEQP logs.
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <exception>
@@ -163,11 +164,12 @@ const char* set_status_name(interp::UniformStore::SetStatus s) {
 struct Verdict {
   Outcome outcome = Outcome::kPass;
   std::string reason;
+  std::vector<std::string> warnings;  // undefined operations (--ub warn)
 };
 
-Verdict pass(std::string note = "") { return {Outcome::kPass, std::move(note)}; }
-Verdict fail(std::string why) { return {Outcome::kFail, clip(std::move(why))}; }
-Verdict skip(std::string why) { return {Outcome::kSkip, std::move(why)}; }
+Verdict pass(std::string note = "") { return {Outcome::kPass, std::move(note), {}}; }
+Verdict fail(std::string why) { return {Outcome::kFail, clip(std::move(why)), {}}; }
+Verdict skip(std::string why) { return {Outcome::kSkip, std::move(why), {}}; }
 
 /// The requirement checks dEQP runs before building (init() and the start of execute()).
 std::optional<Verdict> check_requirements(const CaseSpec& spec) {
@@ -271,6 +273,8 @@ Verdict render_rows(const CaseSpec& spec, Variant variant, interp::Program& prog
   interp::RenderState state;
   state.threads = opts.threads;
   state.kernels = opts.kernels;
+  state.findings_fail = opts.ub == ir::UbPolicy::kError;
+  std::vector<std::string> warnings;  // every row's findings, once each
 
   for (int row = 0; row < passes; ++row) {
     const std::string where = "row " + std::to_string(row + 1) + "/" + std::to_string(passes);
@@ -323,6 +327,8 @@ Verdict render_rows(const CaseSpec& spec, Variant variant, interp::Program& prog
     if (!dr.ok)
       return fail(where + ": draw failed:\n" + format_diagnostics(dr.diagnostics) +
                   format_row(vb, row));
+    for (const Diagnostic& f : dr.diagnostics)
+      if (std::find(warnings.begin(), warnings.end(), f.str()) == warnings.end()) warnings.push_back(f.str());
 
     // The check region of execute(): x in [ceil(1), floor(w - 0.5)] = [1, w-1], same for y.
     const int w = fb.width, h = fb.height;
@@ -343,10 +349,14 @@ Verdict render_rows(const CaseSpec& spec, Variant variant, interp::Program& prog
       char buf[160];
       std::snprintf(buf, sizeof buf, ": pixel (%d,%d) = (%d,%d,%d) not white (%d of %d pixels)",
                     bad_x, bad_y, bad_px[0], bad_px[1], bad_px[2], bad, (w - 1) * (h - 1));
-      return fail(where + buf + format_row(vb, row));
+      Verdict v = fail(where + buf + format_row(vb, row));
+      v.warnings = std::move(warnings);
+      return v;
     }
   }
-  return pass();
+  Verdict v = pass();
+  v.warnings = std::move(warnings);
+  return v;
 }
 
 /// Only the last component of the dotted instance name, for shader names in diagnostics.
@@ -372,12 +382,19 @@ Verdict run_instance(const CaseInstance& inst, const RunOptions& opts) {
   co.default_version = 100;  // version-less case text is GLSL ES 1.00; nothing is prepended
   co.max_draw_buffers = kMaxDrawBuffers;
   co.precision = opts.precision;
+  co.ub = opts.ub;
   frontend::BuildResult build =
       frontend::build_program({ex.vertex, leaf + ".vert"}, {ex.fragment, leaf + ".frag"}, co);
   if (auto v = check_build(spec, build)) return *v;
 
+  // Findings of the compile (literal calls glslang folded) go with the draws' ones.
+  std::vector<std::string> compile_findings;
+  for (const Diagnostic& d : build.diagnostics)
+    if (d.message.rfind("undefined: ", 0) == 0) compile_findings.push_back(d.str());
   interp::Program program(std::move(build.vertex), std::move(build.fragment));
-  return render_rows(spec, inst.variant, program, opts);
+  Verdict v = render_rows(spec, inst.variant, program, opts);
+  v.warnings.insert(v.warnings.begin(), compile_findings.begin(), compile_findings.end());
+  return v;
 }
 
 std::string file_stem(const std::string& path) {
@@ -407,7 +424,7 @@ std::vector<CaseResult> run_deqp_file(const std::string& path, const RunOptions&
     const ParseResult parsed = parse_file(path);
     if (!parsed.ok()) {
       // dEQP fails the whole file on a syntax error; one failed entry stands for it.
-      results.push_back({"deqp", path, stem, Outcome::kFail, parsed.error->str(), 0});
+      results.push_back({"deqp", path, stem, Outcome::kFail, parsed.error->str(), 0, {}});
       return results;
     }
     const std::vector<CaseInstance> instances = list_instances(parsed.nodes, stem);
@@ -422,6 +439,7 @@ std::vector<CaseResult> run_deqp_file(const std::string& path, const RunOptions&
         Verdict v = run_instance(inst, opts);
         r.outcome = v.outcome;
         r.reason = std::move(v.reason);
+        r.warnings = std::move(v.warnings);
       } catch (const InternalError& e) {
         // A fragcheck bug on this case: record it and keep going with the next one.
         r.outcome = Outcome::kFail;
@@ -439,7 +457,7 @@ std::vector<CaseResult> run_deqp_file(const std::string& path, const RunOptions&
   } catch (const std::exception& e) {
     // Only allocation failures can get here; report instead of escaping.
     results.push_back(
-        {"deqp", path, stem, Outcome::kFail, std::string("runner error: ") + e.what(), 0});
+        {"deqp", path, stem, Outcome::kFail, std::string("runner error: ") + e.what(), 0, {}});
   }
   return results;
 }

@@ -121,6 +121,18 @@ class Runner {
   TestConfig cfg_;
   RunOptions opts_;
   std::vector<std::string> notes_;
+  std::vector<std::string> warnings_;  // undefined operations the draws found (--ub warn)
+  /// Each shader section's name and the file line before its first: diagnostics in the
+  /// section's lines become the .shader_test file's.
+  std::vector<std::pair<std::string, int>> section_lines_;
+  void to_file_lines(Diagnostic& d) const {
+    for (const auto& [name, offset] : section_lines_)
+      if (d.file == name && d.line > 0) {
+        d.line += offset;
+        d.file = t_.path;
+        return;
+      }
+  }
 
   std::optional<interp::Program> program_;
   std::optional<interp::UniformStore> uniforms_;
@@ -195,6 +207,7 @@ LineResult Runner::build() {
   options.default_version = cfg_.es ? 100 : 110;
   options.max_draw_buffers = kEmulatedDrawBuffers;
   options.precision = opts_.precision;
+  options.ub = opts_.ub;
 
   struct Src {
     frontend::ShaderSource source;
@@ -246,14 +259,13 @@ LineResult Runner::build() {
   for (const Src& s : fsrcs) flist.push_back(s.source);
 
   frontend::BuildResult br = frontend::build_program(vlist, flist, options);
-  // Point diagnostics at lines of the .shader_test file.
+  // Point diagnostics at lines of the .shader_test file (the draws' findings too, later).
+  for (const std::vector<Src>* list : {&vsrcs, &fsrcs})
+    for (const Src& s : *list)
+      if (s.first_line != 0) section_lines_.push_back({s.source.name, s.first_line - 1 - (s.injected ? 1 : 0)});
   for (auto& d : br.diagnostics) {
-    for (const std::vector<Src>* list : {&vsrcs, &fsrcs})
-      for (const Src& s : *list) {
-        if (d.file != s.source.name || s.first_line == 0 || d.line <= 0) continue;
-        d.line = s.first_line + d.line - 1 - (s.injected ? 1 : 0);
-        d.file = t_.path;
-      }
+    to_file_lines(d);
+    if (d.message.rfind("undefined: ", 0) == 0) warnings_.push_back(d.str());
   }
   const std::string log = format_diagnostics(br.diagnostics);
   switch (br.status) {
@@ -399,8 +411,13 @@ LineResult Runner::draw(interp::Topology topo, uint32_t first, uint32_t count,
   state.depth_test = depth_test_ && cfg_.depth_buffer;
   state.threads = opts_.threads;
   state.kernels = opts_.kernels;
+  state.findings_fail = opts_.ub == ir::UbPolicy::kError;
   interp::DrawResult r = interp::draw(*program_, call, state, fb_);
+  for (Diagnostic& d : r.diagnostics) to_file_lines(d);
   if (!r.ok) return fail("draw failed:\n" + format_diagnostics(r.diagnostics));
+  for (const Diagnostic& d : r.diagnostics) {
+    if (std::find(warnings_.begin(), warnings_.end(), d.str()) == warnings_.end()) warnings_.push_back(d.str());
+  }
   return pass();
 }
 
@@ -794,6 +811,7 @@ LineResult Runner::execute(const Command& c) {
 void Runner::run(CaseResult* out) {
   auto finish = [&](Outcome o, std::string reason) {
     out->outcome = o;
+    out->warnings = warnings_;
     for (const auto& n : notes_) reason += (reason.empty() ? "" : "\n") + ("note: " + n);
     out->reason = std::move(reason);
   };

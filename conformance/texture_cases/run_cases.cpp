@@ -81,6 +81,7 @@ TextureCaseRow run_case(const TextureCase& c, const TextureRunOptions& opts, eng
   read_text_file(c.file, &text);
   if (!scene::load_scene_json(c.file, text, c.scene, &scene, &diags)) return fail(diag_text(diags));
   scene.precision = opts.precision;
+  scene.ub = opts.ub;
   scene::PreparedScene prepared;
   if (!scene::prepare_scene(scene, &prepared, &diags)) return fail(diag_text(diags));
 

@@ -1,5 +1,6 @@
 // Band scheduling and error collection (bands.h).
 #include "interp/pipeline/bands.h"
+#include "interp/pipeline/findings.h"
 
 #include <algorithm>
 #include <memory>
@@ -82,6 +83,10 @@ void shade_bands(const Program& prog, const DrawCall& call, const RenderState& s
     outcomes[size_t(band)] = {shader.stats(), shader.error()};
   });
   collect(outcomes, result);
+  std::vector<CheckCount> counts;
+  for (const auto& ex : executors)
+    if (ex) merge_check_counts(ex->check_counts(), &counts);
+  report_findings(prog.fragment(), counts, state, result);
 }
 
 }  // namespace fragcheck::interp::pipeline

@@ -161,7 +161,13 @@ void TileShader::pack_quads(Batch& batch, uint64_t key, int tx, int ty, uint64_t
 // flushed it) holds its positions and depths.
 void TileShader::shade_whole_tile(Batch& batch, uint64_t key, int tx, int ty) {
   uint64_t live;
-  if (!run(key, kLanes, ~0ull, &live)) return;
+  int xs[kLanes], ys[kLanes];
+  if (!fs_.checks.empty())
+    for (int l = 0; l < kLanes; ++l) {
+      xs[l] = tx * 8 + kTileLanes.x[l];
+      ys[l] = ty * 8 + kTileLanes.y[l];
+    }
+  if (!run(key, kLanes, ~0ull, &live, xs, ys)) return;
   if (live == ~0ull && io_.whole_tile_writes) {
     write_whole_tile(tx, ty);
     return;
@@ -187,15 +193,16 @@ void TileShader::flush(Batch& batch) {
     std::fill(r + lanes, r + kLanes, 0u);  // unused lanes: masked off, but deterministic
   }
   uint64_t live;
-  if (run(batch.first_key, lanes, cover, &live)) write_lanes(batch, lanes, live);
+  if (run(batch.first_key, lanes, cover, &live, batch.px, batch.py)) write_lanes(batch, lanes, live);
 }
 
-bool TileShader::run(uint64_t key, int lanes, uint64_t cover, uint64_t* live) {
+bool TileShader::run(uint64_t key, int lanes, uint64_t cover, uint64_t* live, const int* px, const int* py) {
   // The interpreter may reuse any register once its value is dead, so constant inputs are
   // rewritten for every batch too.
   for (ir::Reg r : io_.unwritten) std::fill_n(ex_.reg(r), kLanes, 0u);
   if (io_.point_coord != ir::kNoReg) std::fill_n(ex_.reg(io_.point_coord), 2 * kLanes, 0u);
   uint64_t quads = lanes == kLanes ? ~0ull : (1ull << lanes) - 1;
+  if (!fs_.checks.empty()) ex_.set_lane_context(cover & quads, px, py, key);  // helper lanes are not findings
   try {
     *live = ex_.run(quads) & cover;
   } catch (const RuntimeError& e) {

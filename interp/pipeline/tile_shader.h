@@ -90,7 +90,8 @@ class TileShader {
   void flush(Batch& batch);
   /// Runs the shader over the first `lanes` lanes; `live` gets the lanes of `cover` it did
   /// not discard. False on a runtime error, kept under `key` (the band stops).
-  inline bool run(uint64_t key, int lanes, uint64_t cover, uint64_t* live);
+  /// (px, py): the lanes' pixels, for the Check findings' first place.
+  inline bool run(uint64_t key, int lanes, uint64_t cover, uint64_t* live, const int* px, const int* py);
   /// Writes the outputs of a fully live tile (tx, ty) row by row.
   inline void write_whole_tile(int tx, int ty);
   /// Writes the `live` lanes of a shaded batch one by one: depth test, capture, outputs.

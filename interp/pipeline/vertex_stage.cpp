@@ -2,6 +2,7 @@
 // Each distinct id runs once, however many triangles share it (about six in a closed mesh),
 // and primitive assembly looks the results up by id.
 #include "interp/pipeline/vertex_stage.h"
+#include "interp/pipeline/findings.h"
 
 #include <algorithm>
 #include <bit>
@@ -135,6 +136,11 @@ bool run_vertex_stage(const Program& prog, const DrawCall& call, const RenderSta
     size_t n = std::min<size_t>(kLanes, unique.size() - base);
     fetch_attribs(ex, sources, unique, base, n);
     uint64_t active = n == kLanes ? ~0ull : ((1ull << n) - 1);
+    int vertex_ids[kLanes];
+    if (!vs.checks.empty()) {
+      for (size_t l = 0; l < n; ++l) vertex_ids[l] = int(unique[base + l]);
+      ex.set_lane_context(active, vertex_ids, nullptr, base);
+    }
     try {
       ex.run(active);
     } catch (const RuntimeError& e) {
@@ -148,6 +154,7 @@ bool run_vertex_stage(const Program& prog, const DrawCall& call, const RenderSta
     }
     store_vertices(ex, out->layout, base, n, out->vertices);
   }
+  report_findings(vs, ex.check_counts(), state, result);
   return true;
 }
 

@@ -56,6 +56,11 @@ class Dce {
 
   bool inst_needed(const Inst& i) const {
     if (i.op == Op::kStoreIdx) return range_needed(i);
+    if (i.op == Op::kCheckNewInf) return true;
+    if (i.op == Op::kCheck) {  // a finding is an effect of its own, unless it can never hold
+      const RegInfo& c = m_.regs[i.src[0]];
+      return !(c.cls == RegClass::kConstant && c.const_bits == 0);
+    }
     if (i.op == Op::kSample) {
       for (int k = 0; k < 4; ++k)
         if (needed_[i.dst + k]) return true;

@@ -173,6 +173,7 @@ class LowerPrecision {
         Reg t = b_.new_reg(range.type, range.precision);
         Inst q = quantize_to(t, v, want);
         q.loc = i.loc;
+        q.origin = i.origin;
         out.push_back(Stmt{q});
         i.src[0] = t;
       }
@@ -222,6 +223,7 @@ class LowerPrecision {
           Reg c = b_.new_reg(t, op_p);
           Inst q = quantize_to(c, r, op_level);
           q.loc = i.loc;
+          q.origin = i.origin;
           out.push_back(Stmt{q});
           i.src[k] = c;
         }
@@ -281,11 +283,13 @@ class LowerPrecision {
         mv.dst = dst;
         mv.src[0] = temps + Reg(k);
         mv.loc = i.loc;
+        mv.origin = i.origin;
         out.push_back(Stmt{mv});
         continue;
       }
       Inst q = quantize_to(dst, temps + Reg(k), l);
       q.loc = i.loc;
+      q.origin = i.origin;
       out.push_back(Stmt{q});
     }
   }

@@ -20,7 +20,20 @@ void eliminate_dead_stores(Module& m);
 /// Rounds every mediump and lowp value as the policy says (fp16, es-min), by inserting the
 /// rounding ops of ir/semantics.h; nothing for fp32 and fp64 (lower_precision.cpp).
 void lower_precision(Module& m, PrecisionPolicy policy);
-/// The standard pipeline: validate, lower the precision policy, promote, fold, DCE, validate.
-void run_passes(Module& m, PrecisionPolicy policy = PrecisionPolicy::kFp32);
+/// With `enabled`, adds a check for each operation whose result GLSL ES leaves undefined
+/// (pow of a negative base, division by zero, an index out of range, overflow, es-min's
+/// ranges ...); without, removes the checks the frontend made (ub_checks.cpp).
+void lower_ub_checks(Module& m, bool enabled, PrecisionPolicy policy);
+
+/// What the pipeline lowers besides optimizing.
+struct PassOptions {
+  PrecisionPolicy precision = PrecisionPolicy::kFp32;
+  bool ub_checks = false;  // --ub warn|error
+};
+/// The standard pipeline: validate, lower the precision policy and the checks, promote, fold,
+/// DCE, validate.
+void run_passes(Module& m, const PassOptions& options = {});
+/// The lowering passes alone (for unoptimized IR): precision, then checks.
+void run_lowering(Module& m, const PassOptions& options);
 
 }  // namespace fragcheck::ir

@@ -4,10 +4,16 @@
 
 namespace fragcheck::ir {
 
-void run_passes(Module& m, PrecisionPolicy policy) {
+void run_lowering(Module& m, const PassOptions& options) {
   check_valid(m, "lowering");
-  lower_precision(m, policy);
+  lower_precision(m, options.precision);
   check_valid(m, "precision lowering");
+  lower_ub_checks(m, options.ub_checks, options.precision);
+  check_valid(m, "undefined-operation checks");
+}
+
+void run_passes(Module& m, const PassOptions& options) {
+  run_lowering(m, options);
   promote_single_assignments(m);
   check_valid(m, "promotion");
   fold_constants(m);

@@ -348,6 +348,30 @@ void main() {
   }
 }
 
+TEST(CppEngine, UndefinedOperationsGiveTheSameFindings) {
+  // The kernels report Check sites through the executor's callback: the same counts and the
+  // same first pixel as the interpreter, in divergent control flow and with discards.
+  testing::DrawSpec spec;
+  spec.width = 24;
+  spec.height = 16;
+  spec.ub = ir::UbPolicy::kError;
+  testing::RenderOutput cpp = expect_same(std::string(kHeader) + R"(
+uniform float zero;
+void main() {
+  float r = 0.0;
+  if (fract(gl_FragCoord.x * 0.3) > 0.5) r = pow(v_uv.x - 0.5, 2.0);
+  else if (gl_FragCoord.y > 9.0) discard;
+  for (int i = 0; i < int(gl_FragCoord.y) % 3; ++i) r += 1.0 / (zero * float(i));
+  o = vec4(r, log(v_uv.y - 0.25), normalize(vec2(v_uv.x - 0.5, 0.0)).x, 1.0);
+}
+)",
+                                         spec);
+  EXPECT_FALSE(cpp.ok);
+  EXPECT_NE(cpp.log.find("undefined: pow(x, y) with x < 0"), std::string::npos) << cpp.log;
+  EXPECT_NE(cpp.log.find("undefined: x / y with y == 0"), std::string::npos) << cpp.log;
+  EXPECT_NE(cpp.log.find("undefined: log(x) with x <= 0"), std::string::npos) << cpp.log;
+}
+
 TEST(CppEngine, BundledScenesRenderTheSameWords) {
   for (const char* name : {"phong", "gouraud", "textured-sphere"})
   for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin}) {

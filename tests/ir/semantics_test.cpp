@@ -164,7 +164,7 @@ TEST(Semantics, TheFolderEvaluatesEveryScalarOpThroughTheTable) {
     EXPECT_EQ(folded, ir::is_pure_scalar_op(op)) << ir::op_name(op);
     scalar += folded;
   }
-  EXPECT_EQ(scalar, ir::kOpCount - 5);  // all but DFdx, DFdy, LoadIdx, StoreIdx, Sample
+  EXPECT_EQ(scalar, ir::kOpCount - 7);  // all but DFdx, DFdy, LoadIdx, StoreIdx, Sample, Check(NewInf)
   uint32_t args[2] = {bits(300.0f), 0u}, out = 0;
   ASSERT_TRUE(ir::eval_scalar_op(ir::Op::kFQuantHalf, args, &out));
   EXPECT_EQ(out, bits(300.0f));

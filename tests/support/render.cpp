@@ -23,6 +23,7 @@ RenderOutput render(const std::string& fs, const DrawSpec& spec, const std::stri
   frontend::BuildResult b = frontend::build_program({vs, "test.vert"}, {fs, "test.frag"}, [&] {
     frontend::CompileOptions o;
     o.precision = spec.precision;
+    o.ub = spec.ub;
     return o;
   }());
   if (!b.ok()) {
@@ -48,8 +49,11 @@ RenderOutput render(const std::string& fs, const DrawSpec& spec, const std::stri
   out.fb.clear_color(spec.clear);
   interp::RenderState state = spec.state;
   state.threads = spec.threads;
+  state.findings_fail = state.findings_fail || spec.ub == ir::UbPolicy::kError;
   interp::DrawResult r = interp::draw(prog, call, state, out.fb);
   out.ok = r.ok;
+  out.diagnostics = b.diagnostics;
+  out.diagnostics.insert(out.diagnostics.end(), r.diagnostics.begin(), r.diagnostics.end());
   if (!r.ok) out.log = format_diagnostics(r.diagnostics);
   return out;
 }

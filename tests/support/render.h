@@ -21,6 +21,7 @@ struct RenderOutput {
   bool ok = false;
   std::string log;  // diagnostics, when !ok
   interp::Framebuffer fb;
+  Diagnostics diagnostics;  // the build's and the draw's, warnings included
 };
 
 struct DrawSpec {
@@ -35,6 +36,7 @@ struct DrawSpec {
   interp::RenderState state;
   std::array<float, 4> clear{0, 0, 0, 0};
   ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
+  ir::UbPolicy ub = ir::UbPolicy::kOff;  // checks compiled in unless off; error fails the draw
 };
 
 /// Build and draw. `fs` is a fragment shader; `vs` defaults to kPassthroughVS.
