@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/output.h"
+#include "cli/precision_option.h"
 #include "codegen/header/cpp_types.h"
 #include "codegen/header/header_emitter.h"
 #include "frontend/frontend.h"
@@ -53,6 +54,7 @@ int run_emit_cpp_command(const EmitCppOptions& opts) {
   const std::string& f = opts.shader;
   bool vertex = opts.stage == "vertex" || (opts.stage.empty() && f.ends_with(".vert"));
   frontend::CompileOptions copts;
+  copts.precision = opts.precision.value_or(ir::PrecisionPolicy::kFp32);
   frontend::FunctionsResult r =
       frontend::lower_functions({text.str(), opts.shader}, vertex ? ir::Stage::kVertex : ir::Stage::kFragment, copts);
   print_diagnostics(r.diagnostics);
@@ -62,6 +64,7 @@ int run_emit_cpp_command(const EmitCppOptions& opts) {
   hopts.source_name = opts.shader.substr(opts.shader.find_last_of('/') == std::string::npos ? 0 : opts.shader.find_last_of('/') + 1);
   hopts.source_text = text.str();
   hopts.entry_table = opts.entry_table;
+  hopts.precision = ir::precision_policy_name(copts.precision);
   codegen::header::HeaderResult h = codegen::header::emit_header(r.functions, hopts);
   for (const std::string& s : h.skipped) std::fprintf(stderr, "%s: note: not generated: %s\n", opts.shader.c_str(), s.c_str());
   if (h.generated == 0) {
@@ -96,6 +99,7 @@ Command add_emit_cpp_command(CLI::App& app) {
   cmd->add_option("--namespace", o->namespace_name, "C++ namespace (default: the file's name)");
   cmd->add_option("--stage", o->stage, "vertex or fragment")->check(CLI::IsMember({"vertex", "fragment"}));
   cmd->add_flag("--entry-table", o->entry_table, "also emit word-level entry points (differential tests)");
+  add_precision_option(cmd, &o->precision);
   return {cmd, [o] { return run_emit_cpp_command(*o); }};
 }
 

@@ -3,7 +3,10 @@
 // writes the C++/GLM header of a shader's functions (codegen/header, docs/codegen-header.md).
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include "ir/precision_policy.h"
 
 namespace fragcheck::cli {
 
@@ -13,6 +16,7 @@ struct EmitCppOptions {
   std::string namespace_name;  // empty: from the file name
   std::string stage;           // empty: from the extension (.vert = vertex, else fragment)
   bool entry_table = false;    // also emit word-level entry points (for differential tests)
+  std::optional<ir::PrecisionPolicy> precision;  // the policy (docs/precision.md), default fp32
 };
 
 /// 0 on success; 1 when the shader does not compile or no function can be generated (with

@@ -15,6 +15,7 @@ struct HeaderOptions {
   std::string source_name;     // the shader's file name, for comments
   std::string source_text;     // the shader, for one comment per source line
   bool entry_table = false;    // also emit word-level entry points (entry_table.h)
+  std::string precision = "fp32";  // the policy the functions were lowered under, for comments
 };
 
 struct HeaderResult {

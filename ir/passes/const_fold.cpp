@@ -40,6 +40,16 @@ class Folder {
       return;
     }
     if (!is_pure_scalar_op(i.op)) return;
+    // x && false is false and x || true is true whatever x is (the checks ub_checks.cpp
+    // builds from a constant operand fold away so).
+    if (i.op == Op::kBAnd || i.op == Op::kBOr) {
+      bool absorbing = i.op == Op::kBOr;
+      for (int k = 0; k < 2; ++k)
+        if (is_const(i.src[k]) && (m_.regs[i.src[k]].const_bits != 0) == absorbing) {
+          replace_[i.dst] = b_.const_bool(absorbing);
+          return;
+        }
+    }
     int n = op_info(i.op).operand_count;
     uint32_t args[3] = {0, 0, 0};
     for (int k = 0; k < n; ++k) {

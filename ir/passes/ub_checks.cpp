@@ -12,6 +12,7 @@
 #include <cctype>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include "ir/builder.h"
 #include "ir/passes/passes.h"
@@ -293,6 +294,159 @@ class UbChecks {
   std::map<std::pair<uint64_t, std::string>, int32_t> sites_;
 };
 
+/// Reads of variables before anything wrote them (GLSL ES: undefined; fragcheck's zeroed
+/// registers would hide them). Each named variable gets a shadow of booleans, slot for slot,
+/// that every write of the variable sets (under the same execution mask, being a variable
+/// too) and every read checks. A shadow written once outside control flow is promoted and
+/// folded away with its checks, so straight-line code pays nothing.
+class UninitializedReads {
+ public:
+  explicit UninitializedReads(Module& m) : m_(m), b_(m) {}
+
+  void run() {
+    for (size_t v = 0; v < m_.vars.size(); ++v) {
+      const Variable& var = m_.vars[v];
+      if (var.cls != RegClass::kVariable || var.first == kNoReg) continue;
+      uint32_t n = var.type.slot_count();
+      Reg first = kNoReg;
+      for (uint32_t k = 0; k < n; ++k) {
+        Reg s = b_.new_reg(ScalarType::kBool, Precision::kNone, RegClass::kVariable);
+        if (k == 0) first = s;
+        shadow_[var.first + k] = {s, int(v)};
+      }
+      (void)first;
+    }
+    if (shadow_.empty()) return;
+    for_each_block(m_.body, [&](Block& blk) { block(blk); });
+  }
+
+ private:
+  struct Shadow {
+    Reg reg;
+    int var;
+  };
+
+  const Shadow* shadow_of(Reg r) const {
+    auto it = shadow_.find(r);
+    return it == shadow_.end() ? nullptr : &it->second;
+  }
+  /// The shadow range of a register range, when the whole range is one variable's.
+  const Shadow* range_shadow(int32_t first, int32_t len) const {
+    const Shadow* s = shadow_of(Reg(first));
+    if (!s) return nullptr;
+    for (int32_t k = 1; k < len; ++k) {
+      const Shadow* t = shadow_of(Reg(first + k));
+      if (!t || t->var != s->var || t->reg != s->reg + Reg(k)) return nullptr;
+    }
+    return s;
+  }
+
+  static void put(Block& out, const Inst& i) {
+    Stmt s;
+    s.node.emplace<Inst>(i);
+    out.push_back(std::move(s));
+  }
+  Inst make(Op op, Reg dst, Reg a, Reg bb, Reg c, const SourceLoc& loc) {
+    Inst i;
+    i.op = op;
+    i.dst = dst;
+    i.src = {a, bb, c};
+    i.loc = loc;
+    return i;
+  }
+
+  void check_read(Block& out, Reg shadow, int var, const SourceLoc& loc) {
+    Reg unwritten = b_.new_reg(ScalarType::kBool, Precision::kNone);
+    put(out, make(Op::kBNot, unwritten, shadow, kNoReg, kNoReg, loc));
+    const std::string& name = m_.vars[size_t(var)].name;
+    std::string what;
+    if (name.size() > 7 && name.ends_with(".return"))
+      what = "'" + name.substr(0, name.size() - 7) + "' ended without returning a value";
+    else
+      what = "a read of '" + name + "' before anything was written to it";
+    auto key = std::make_pair(loc_key(loc), what);
+    auto it = sites_.find(key);
+    int32_t site;
+    if (it != sites_.end()) {
+      site = it->second;
+    } else {
+      m_.checks.push_back(CheckSite{loc, what});
+      site = int32_t(m_.checks.size() - 1);
+      sites_.emplace(key, site);
+    }
+    Inst c = make(Op::kCheck, kNoReg, unwritten, kNoReg, kNoReg, loc);
+    c.imm = site;
+    put(out, c);
+  }
+  void check_reg(Block& out, Reg r, const SourceLoc& loc) {
+    if (const Shadow* s = shadow_of(r)) check_read(out, s->reg, s->var, loc);
+  }
+  void mark_written(Block& out, Reg r, const SourceLoc& loc) {
+    if (const Shadow* s = shadow_of(r)) put(out, make(Op::kMov, s->reg, b_.const_bool(true), kNoReg, kNoReg, loc));
+  }
+
+  void block(Block& blk) {
+    Block out;
+    out.reserve(blk.size());
+    for (Stmt& s : blk) {
+      visit(s, Overloaded{[&](Inst& i) { inst(i, out); },
+                          [&](IfStmt& f) {
+                            check_reg(out, f.cond, f.loc);
+                            out.push_back(std::move(s));
+                          },
+                          [&](SwitchStmt& sw) {
+                            check_reg(out, sw.selector, sw.loc);
+                            out.push_back(std::move(s));
+                          },
+                          [&](LoopStmt&) { out.push_back(std::move(s)); },
+                          [&](ScopeStmt&) { out.push_back(std::move(s)); },
+                          [&](JumpStmt&) { out.push_back(std::move(s)); }});
+    }
+    blk = std::move(out);
+  }
+
+  void inst(Inst& i, Block& out) {
+    const SourceLoc loc = i.loc;
+    if (i.op == Op::kCheck || i.op == Op::kCheckNewInf) {
+      put(out, i);  // checks read what the op they guard reads; that read is checked there
+      return;
+    }
+    if (i.op == Op::kLoadIdx) {
+      check_reg(out, i.src[0], loc);
+      if (const Shadow* s = range_shadow(i.imm, i.imm2)) {
+        Reg written = b_.new_reg(ScalarType::kBool, Precision::kNone);
+        Inst l = make(Op::kLoadIdx, written, i.src[0], kNoReg, kNoReg, loc);
+        l.imm = int32_t(s->reg);
+        l.imm2 = i.imm2;
+        put(out, l);
+        check_read(out, written, s->var, loc);
+      }
+    } else if (i.op == Op::kSample) {
+      for_each_tex_operand(m_.tex_ops[size_t(i.imm)], [&](Reg r) { check_reg(out, r, loc); });
+    } else {
+      for (int k = 0; k < op_info(i.op).operand_count && k < 3; ++k) check_reg(out, i.src[k], loc);
+    }
+    put(out, i);
+    if (i.op == Op::kStoreIdx) {
+      if (const Shadow* s = range_shadow(i.imm, i.imm2)) {
+        Inst st = make(Op::kStoreIdx, kNoReg, b_.const_bool(true), i.src[1], i.src[2], loc);
+        st.imm = int32_t(s->reg);
+        st.imm2 = i.imm2;
+        put(out, st);
+      }
+    } else if (i.op == Op::kSample) {
+      for (Reg k = 0; k < 4; ++k) mark_written(out, i.dst + k, loc);
+    } else if (i.dst != kNoReg) {
+      mark_written(out, i.dst, loc);
+    }
+  }
+
+  Module& m_;
+  Builder b_;
+  std::unordered_map<Reg, Shadow> shadow_;
+  std::map<std::pair<uint64_t, std::string>, int32_t> sites_;
+};
+
 }  // namespace
 
 void lower_ub_checks(Module& m, bool enabled, PrecisionPolicy policy) {
@@ -307,6 +461,7 @@ void lower_ub_checks(Module& m, bool enabled, PrecisionPolicy policy) {
     return;
   }
   UbChecks(m, policy).run();
+  UninitializedReads(m).run();
 }
 
 }  // namespace fragcheck::ir

@@ -16,6 +16,21 @@ foreach(name ${FRAGCHECK_CODEGEN_TEST_SHADERS})
     COMMENT "fragcheck emit-cpp ${name}.frag")
   list(APPEND FRAGCHECK_CODEGEN_HEADERS ${out})
 endforeach()
+# The mediump shader under the lower precision policies (docs/precision.md).
+foreach(policy fp16 es-min)
+  string(REPLACE "-" "_" id ${policy})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/codegen/shaders/mediump_ops.frag)
+  set(out ${FRAGCHECK_CODEGEN_GEN_DIR}/codegen_generated/mediump_ops_${id}.hpp)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${FRAGCHECK_CODEGEN_GEN_DIR}/codegen_generated
+    COMMAND $<TARGET_FILE:fragcheck> emit-cpp ${src} -o ${out} --namespace gen_mediump_${id} --entry-table
+            --precision ${policy}
+    COMMAND ${CMAKE_COMMAND} -E touch ${out}
+    DEPENDS ${src} fragcheck
+    COMMENT "fragcheck emit-cpp mediump_ops.frag --precision ${policy}")
+  list(APPEND FRAGCHECK_CODEGEN_HEADERS ${out})
+endforeach()
 add_custom_target(fragcheck_codegen_test_headers DEPENDS ${FRAGCHECK_CODEGEN_HEADERS})
 add_dependencies(fragcheck_tests fragcheck_codegen_test_headers)
 target_include_directories(fragcheck_tests PRIVATE ${FRAGCHECK_CODEGEN_GEN_DIR})

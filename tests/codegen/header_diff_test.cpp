@@ -16,6 +16,8 @@
 #include "codegen_generated/data.hpp"
 #include "codegen_generated/float_ops.hpp"
 #include "codegen_generated/int_ops.hpp"
+#include "codegen_generated/mediump_ops_es_min.hpp"
+#include "codegen_generated/mediump_ops_fp16.hpp"
 #include "frontend/frontend.h"
 #include "interp/compiled_stage.h"
 #include "interp/executor.h"
@@ -74,9 +76,12 @@ std::string hex(uint32_t w) {
 
 /// Runs every function of `shader` on both engines; returns the number of functions compared.
 int compare_shader(const std::string& shader, const std::vector<EntryRef>& entries,
-                   const std::vector<std::string>& skip = {}) {
+                   const std::vector<std::string>& skip = {},
+                   ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32) {
   std::string text = read_shader(shader);
-  frontend::FunctionsResult r = frontend::lower_functions({text, shader}, ir::Stage::kFragment, {});
+  frontend::CompileOptions options;
+  options.precision = precision;
+  frontend::FunctionsResult r = frontend::lower_functions({text, shader}, ir::Stage::kFragment, options);
   EXPECT_TRUE(r.ok) << shader;
   for (const Diagnostic& d : r.diagnostics) ADD_FAILURE() << d.str();
   int compared = 0;
@@ -153,6 +158,16 @@ TEST(HeaderDiff, IntOpsMatchTheInterpreterBitForBit) {
 
 TEST(HeaderDiff, ControlFlowMatchesTheInterpreterBitForBit) {
   EXPECT_EQ(compare_shader("control.frag", entries_of(gen_control::entries::kAll), {"endless"}), 11);
+}
+
+TEST(HeaderDiff, PrecisionPoliciesMatchTheInterpreterBitForBit) {
+  // The same IR rewrite feeds both, so the emitted rounding calls give the interpreter's bits.
+  EXPECT_EQ(compare_shader("mediump_ops.frag", entries_of(gen_mediump_fp16::entries::kAll), {},
+                           ir::PrecisionPolicy::kFp16),
+            8);
+  EXPECT_EQ(compare_shader("mediump_ops.frag", entries_of(gen_mediump_es_min::entries::kAll), {},
+                           ir::PrecisionPolicy::kEsMin),
+            8);
 }
 
 TEST(HeaderDiff, AggregatesMatchTheInterpreterBitForBit) {

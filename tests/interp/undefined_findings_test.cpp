@@ -80,7 +80,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"  r = clamp(v_uv.x, 1.0, 0.0);", "clamp(x, minVal, maxVal) with minVal > maxVal", 7, true},
         Case{"  r = mod(v_uv.x, zero);", "mod(x, y) with y == 0", 7, true},
         Case{"  r = exp(v_uv.x * 200.0);", "exp(...) overflowed to infinity from finite arguments", 7, false},
-        Case{"  r = (v_uv.x + 1.0) * 3e38;", "x * y overflowed to infinity from finite operands", 22, false}));
+        Case{"  r = (v_uv.x + 1.0) * 3e38;", "x * y overflowed to infinity from finite operands", 22, false},
+        // uninitialised reads point at the statement that reads: here the assignment's '='
+        Case{"  float s; if (v_uv.x > 0.5) s = 1.0; r = s;", "a read of 's' before anything was written to it", 41, false},
+        Case{"  vec2 w; w.x = 1.0; r = w.y;", "a read of 'w' before anything was written to it", 24, true}));
 
 TEST(UndefinedFindingsExtra, HelperLanesDoNotCount) {
   // One triangle covering the lower-left half of a 2x2 target: its quad has helper lanes,

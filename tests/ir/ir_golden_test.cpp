@@ -1,5 +1,6 @@
 // IR dump goldens: every tests/ir/goldens/NAME.frag (or .vert) compiles with the default
-// options (constant folding and DCE on) and its `ir::print_module` dump must equal NAME.ir
+// options (constant folding and DCE on; a `// ir-precision: P` or `// ir-ub: U` line sets the
+// policy) and its `ir::print_module` dump must equal NAME.ir
 // beside it, byte for byte.
 //
 // After an intended change to lowering, passes or the dump format, regenerate the goldens and
@@ -80,7 +81,11 @@ TEST_P(IrGoldenDump, Matches) {
   fs::path golden = fs::path(shader).replace_extension(".ir");
   std::string text = read_text(shader);
   ir::Stage stage = shader.extension() == ".vert" ? ir::Stage::kVertex : ir::Stage::kFragment;
-  frontend::StageResult r = frontend::compile_stage({text, GetParam()}, stage, frontend::CompileOptions{});
+  // `// ir-precision: fp16` and `// ir-ub: warn` lower a policy into the dump.
+  frontend::CompileOptions options;
+  for (const std::string& p : directives(text, "ir-precision")) options.precision = *ir::parse_precision_policy(p);
+  for (const std::string& u : directives(text, "ir-ub")) options.ub = *ir::parse_ub_policy(u);
+  frontend::StageResult r = frontend::compile_stage({text, GetParam()}, stage, options);
   ASSERT_TRUE(r.ok) << format_diagnostics(r.diagnostics);
   std::string dump = ir::print_module(r.module);
 
