@@ -21,5 +21,6 @@ Command add_render_command(CLI::App& app);
 Command add_test_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_emit_cpp_command(CLI::App& app);
+Command add_stability_command(CLI::App& app);
 
 }  // namespace fragcheck::cli

@@ -33,6 +33,10 @@ struct CompileOptions {
   /// off, and calls glslang folds from literal arguments reported now, as warnings, or as
   /// errors that fail the compile under kError. Off by default, which costs nothing.
   ir::UbPolicy ub = ir::UbPolicy::kOff;
+  /// Fragment-stage source places whose ops keep binary32 under fp16/es-min: the stability
+  /// report measures what each place's rounding costs by leaving it out.
+  std::vector<ir::SourceLoc> precision_exempt;
+  std::vector<std::string> precision_exempt_interface;  // uniforms/inputs read at binary32
   /// Hard limits against hostile input. Inlining every call can grow code exponentially
   /// (f1 calls f0 twice, f2 calls f1 twice, ...): lowering stops with a "too large" error when
   /// the stage needs more scalar registers, or more IR statements, than these. The interpreter

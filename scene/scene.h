@@ -115,6 +115,9 @@ struct Scene {
   ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
   /// What the run does about undefined operations: the command's --ub (not a file field).
   ir::UbPolicy ub = ir::UbPolicy::kOff;
+  /// Fragment shader places kept at binary32 under a lower precision (fragcheck stability).
+  std::vector<ir::SourceLoc> precision_exempt;
+  std::vector<std::string> precision_exempt_interface;  // and uniforms/inputs read at binary32
   interp::RenderState::Cull cull = interp::RenderState::Cull::kNone;
 
   Camera camera;

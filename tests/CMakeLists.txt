@@ -68,3 +68,17 @@ endforeach()
 add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.sh ${CMAKE_BINARY_DIR}
          ${CMAKE_SOURCE_DIR})
 set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600 RESOURCE_LOCK build_tree)
+
+# `fragcheck stability` names the guilty place of each stiff example (examples/stability,
+# docs/precision.md): the mediump varying for the world offset, the normal's normalize for the
+# 10,000 shininess.
+add_test(NAME stability_world_offset
+  COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/world_offset/scene.json
+          --precisions fp16 --top 1)
+set_tests_properties(stability_world_offset PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "not safe at fp16.*phong_mediump\\.frag:12: the reads of input 'v_worldpos'")
+add_test(NAME stability_shininess
+  COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/shininess/scene.json
+          --precisions es-min --top 1)
+set_tests_properties(stability_shininess PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "not safe at es-min.*phong_mediump\\.frag:16:22: vec3 n = normalize\\(v_normal\\)")

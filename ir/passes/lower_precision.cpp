@@ -35,7 +35,15 @@ struct Level {
 
 class LowerPrecision {
  public:
-  LowerPrecision(Module& m, PrecisionPolicy policy) : m_(m), policy_(policy), b_(m) {}
+  LowerPrecision(Module& m, PrecisionPolicy policy, const std::vector<SourceLoc>& exact,
+                 const std::vector<std::string>& exact_interface)
+      : m_(m), policy_(policy), b_(m) {
+    for (const SourceLoc& l : exact) exact_.insert(loc_key(l));
+    for (const auto* list : {&m.uniforms, &m.inputs})
+      for (const InterfaceVar& v : *list)
+        if (v.first != kNoReg && std::find(exact_interface.begin(), exact_interface.end(), v.name) != exact_interface.end())
+          for (uint32_t k = 0; k < v.type.slot_count(); ++k) exact_regs_.insert(v.first + k);
+  }
 
   void run() {
     for_each_inst(m_.body, [&](const Inst& i) {
@@ -111,6 +119,7 @@ class LowerPrecision {
   /// rounded entry copy, everything else as it is.
   Reg read(Reg r) {
     if (r == kNoReg || !is_input_class(r) || samplers_.count(r)) return r;
+    if (exact_regs_.count(r)) return r;  // this uniform's or input's reads, exempt
     const RegInfo& info = m_.regs[r];
     if (!reduced(level(info.precision), info.type)) return r;
     auto it = entry_copies_.find(r);
@@ -163,6 +172,10 @@ class LowerPrecision {
   void inst(Inst& i, Block& out) {
     const OpInfo& info = op_info(i.op);
     for (int k = 0; k < info.operand_count && k < 3; ++k) i.src[k] = read(i.src[k]);
+    if (exact_.count(loc_key(i.loc))) {  // left at binary32 on purpose
+      out.push_back(Stmt{i});
+      return;
+    }
 
     if (i.op == Op::kStoreIdx) {
       // The stored value is converted to the range's precision.
@@ -299,14 +312,17 @@ class LowerPrecision {
   Builder b_;
   std::unordered_set<Reg> samplers_;
   std::unordered_map<Reg, Reg> entry_copies_;  // uniform/input/built-in -> its rounded copy
+  std::unordered_set<uint64_t> exact_;          // loc_keys left at binary32
+  std::unordered_set<Reg> exact_regs_;          // interface registers read at binary32
 };
 
 }  // namespace
 
-void lower_precision(Module& m, PrecisionPolicy policy) {
+void lower_precision(Module& m, PrecisionPolicy policy, const std::vector<SourceLoc>& exact,
+                     const std::vector<std::string>& exact_interface) {
   if (policy != PrecisionPolicy::kFp16 && policy != PrecisionPolicy::kEsMin) return;
   if (!m.es) return;  // desktop GLSL has no precisions to lower (every one is kNone)
-  LowerPrecision(m, policy).run();
+  LowerPrecision(m, policy, exact, exact_interface).run();
 }
 
 }  // namespace fragcheck::ir

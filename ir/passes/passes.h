@@ -18,8 +18,11 @@ void promote_single_assignments(Module& m);
 /// Removes writes to variables that the same block overwrites before any read (dead_stores.cpp).
 void eliminate_dead_stores(Module& m);
 /// Rounds every mediump and lowp value as the policy says (fp16, es-min), by inserting the
-/// rounding ops of ir/semantics.h; nothing for fp32 and fp64 (lower_precision.cpp).
-void lower_precision(Module& m, PrecisionPolicy policy);
+/// rounding ops of ir/semantics.h; nothing for fp32 and fp64 (lower_precision.cpp). The ops
+/// at the locations in `exact`, and the reads of the uniforms and inputs named in
+/// `exact_interface`, keep binary32 (the stability report's attribution).
+void lower_precision(Module& m, PrecisionPolicy policy, const std::vector<SourceLoc>& exact = {},
+                     const std::vector<std::string>& exact_interface = {});
 /// With `enabled`, adds a check for each operation whose result GLSL ES leaves undefined
 /// (pow of a negative base, division by zero, an index out of range, overflow, es-min's
 /// ranges ...); without, removes the checks the frontend made (ub_checks.cpp).
@@ -29,6 +32,8 @@ void lower_ub_checks(Module& m, bool enabled, PrecisionPolicy policy);
 struct PassOptions {
   PrecisionPolicy precision = PrecisionPolicy::kFp32;
   bool ub_checks = false;  // --ub warn|error
+  std::vector<SourceLoc> precision_exempt;            // lower_precision's `exact`
+  std::vector<std::string> precision_exempt_interface;  // and its `exact_interface`
 };
 /// The standard pipeline: validate, lower the precision policy and the checks, promote, fold,
 /// DCE, validate.

@@ -6,7 +6,7 @@ namespace fragcheck::ir {
 
 void run_lowering(Module& m, const PassOptions& options) {
   check_valid(m, "lowering");
-  lower_precision(m, options.precision);
+  lower_precision(m, options.precision, options.precision_exempt, options.precision_exempt_interface);
   check_valid(m, "precision lowering");
   lower_ub_checks(m, options.ub_checks, options.precision);
   check_valid(m, "undefined-operation checks");

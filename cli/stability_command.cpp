@@ -1,0 +1,276 @@
+// `fragcheck stability SCENE [--precisions fp16,es-min] [--against fp32] [--json FILE]
+// [--strict] [--top N] [--threads N]`: how far a scene's image moves when its shaders run at a
+// lower precision, and which source places cause it (docs/precision.md, "The stability report").
+//
+// Attribution is measured, not modelled: for each place where the policy rounds (the rounding
+// ops lower_precision.cpp inserted, by source location, and the reads of each mediump uniform
+// or input), the scene is rendered again with only that place rounded and everything else in
+// binary32, so the place's inputs are exact and the error is its own rounding's. Shares are
+// that error against the full policy's; they need not add up to 100% (errors interact).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "base/text_file.h"
+#include "cli/commands.h"
+#include "cli/output.h"
+#include "cli/precision_option.h"
+#include "compare/metrics.h"
+#include "engines/evaluator_engine.h"
+#include "ir/walk.h"
+#include "scene/prepared_scene.h"
+#include "scene/scene.h"
+
+namespace fragcheck::cli {
+
+namespace {
+
+using nlohmann::json;
+
+struct StabilityOptions {
+  std::string scene, json_out;
+  std::vector<ir::PrecisionPolicy> precisions{ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin};
+  std::optional<ir::PrecisionPolicy> against;
+  bool strict = false;
+  int top = 5;
+  int threads = 0;
+};
+
+/// A place where a policy rounds: a source location of the fragment stage's rounding ops, or
+/// the reads of one mediump/lowp uniform or input (rounded at the stage's entry).
+struct Place {
+  ir::SourceLoc loc;      // line 0 for an interface variable
+  std::string interface;  // its name
+  std::string kind;       // "uniform" or "input"
+};
+
+std::vector<Place> rounding_places(const ir::Module& fs) {
+  std::map<uint64_t, ir::SourceLoc> locs;
+  ir::for_each_inst(fs.body, [&](const ir::Inst& i) {
+    if ((i.op == ir::Op::kFQuantHalf || i.op == ir::Op::kFQuantLowp || i.op == ir::Op::kSWrap ||
+         i.op == ir::Op::kUWrap) &&
+        i.loc.line > 0)
+      locs.emplace(ir::loc_key(i.loc), i.loc);
+  });
+  std::vector<Place> out;
+  for (const auto& [key, loc] : locs) out.push_back(Place{loc, "", ""});
+  for (const auto* list : {&fs.uniforms, &fs.inputs})
+    for (const ir::InterfaceVar& v : *list)
+      if (v.used && (v.precision == ir::Precision::kMedium || v.precision == ir::Precision::kLow) &&
+          !v.type.is_sampler())
+        out.push_back(Place{{}, v.name, list == &fs.uniforms ? "uniform" : "input"});
+  return out;
+}
+
+struct Render {
+  bool ok = false;
+  std::string error;
+  compare::EngineImage image;
+  std::vector<Place> places;
+  std::string fragment_text;
+};
+
+/// The scene's image at policy p; with `only`, every rounding place but that one is kept at
+/// binary32 (`all`: the places the policy has).
+Render render_at(scene::Scene scene, ir::PrecisionPolicy p, const Place* only, const std::vector<Place>& all,
+                 int threads) {
+  Render r;
+  scene.precision = p;
+  scene.ub = ir::UbPolicy::kOff;  // this report is about precision; --ub is the commands'
+  if (only)
+    for (const Place& pl : all) {
+      if (&pl == only) continue;
+      if (pl.interface.empty()) scene.precision_exempt.push_back(pl.loc);
+      else scene.precision_exempt_interface.push_back(pl.interface);
+    }
+  scene::PreparedScene prepared;
+  Diagnostics diags;
+  if (!scene::prepare_scene(scene, &prepared, &diags)) {
+    r.error = format_diagnostics(diags);
+    return r;
+  }
+  engines::EngineRun run = engines::run_interpreter(scene, prepared, threads, nullptr);
+  if (!run.ok) {
+    r.error = run.error;
+    return r;
+  }
+  r.ok = true;
+  r.image = std::move(run.image);
+  r.places = rounding_places(prepared.program->fragment());
+  r.fragment_text = prepared.fragment_text;
+  return r;
+}
+
+/// Line `line` of `text`, without its indentation and a closing ';'.
+std::string source_line(const std::string& text, uint32_t line) {
+  std::istringstream in(text);
+  std::string l;
+  for (uint32_t n = 1; std::getline(in, l); ++n)
+    if (n == line) {
+      size_t a = l.find_first_not_of(" \t");
+      l = a == std::string::npos ? "" : l.substr(a);
+      while (!l.empty() && (l.back() == ';' || l.back() == ' ' || l.back() == '\r')) l.pop_back();
+      return l;
+    }
+  return "";
+}
+
+/// The first line that mentions `name` as a word: its declaration, GLSL declaring before use.
+uint32_t declaration_line(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string l;
+  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (uint32_t n = 1; std::getline(in, l); ++n)
+    for (size_t at = l.find(name); at != std::string::npos; at = l.find(name, at + 1))
+      if ((at == 0 || !word(l[at - 1])) && (at + name.size() >= l.size() || !word(l[at + name.size()]))) return n;
+  return 0;
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+struct Blame {
+  Place place;
+  double share = 0, rmse_without = 0;
+};
+
+int run_stability(const StabilityOptions& o) {
+  scene::Scene scene;
+  Diagnostics diags;
+  if (!scene::load_scene(o.scene, &scene, &diags)) {
+    print_diagnostics(diags);
+    return 1;
+  }
+  print_diagnostics(diags);
+  const ir::PrecisionPolicy against = o.against.value_or(ir::PrecisionPolicy::kFp32);
+  Render ref = render_at(scene, against, nullptr, {}, o.threads);
+  if (!ref.ok) {
+    std::fprintf(stderr, "fragcheck stability: the reference (%s) did not render:\n%s\n",
+                 ir::precision_policy_name(against), ref.error.c_str());
+    return 1;
+  }
+  compare::Tolerance tol;
+  tol.rgba8_steps = scene.tolerance.rgba8_steps;
+  tol.abs = scene.tolerance.abs;
+  tol.channels = scene.tolerance.channels;
+
+  json report = {{"scene", scene.path}, {"against", ir::precision_policy_name(against)},
+                 {"tolerance_rgba8_steps", tol.rgba8_steps}, {"precisions", json::array()}};
+  std::printf("%s: %dx%d, against %s, tolerance %d RGBA8 step(s)\n", scene.path.c_str(), scene.width, scene.height,
+              ir::precision_policy_name(against), tol.rgba8_steps);
+  int status = 0;
+  for (ir::PrecisionPolicy p : o.precisions) {
+    const char* name = ir::precision_policy_name(p);
+    Render run = render_at(scene, p, nullptr, {}, o.threads);
+    if (!run.ok) {
+      std::fprintf(stderr, "%s: did not render:\n%s\n", name, run.error.c_str());
+      status = 1;
+      continue;
+    }
+    compare::CompareReport c = compare::compare_images(run.image, ref.image, tol);
+    bool safe = c.over_tolerance == 0;
+    const double pct = 100.0 * c.fraction_over;
+    std::string verdict =
+        safe ? std::string(name) + ": every covered pixel within " + std::to_string(tol.rgba8_steps) +
+                   " step(s): safe at " + name
+             : std::string(name) + ": " + fmt(pct >= 0.1 ? "%.1f" : "%.2g", pct) + "% of covered pixels off by more than " +
+                   std::to_string(tol.rgba8_steps) + " step(s): not safe at " + name;
+    std::printf("\n%s\n  max abs %s, RMSE %s, %llu of %llu pixels over, max %d step(s)\n", verdict.c_str(),
+                fmt("%.3g", c.max_abs).c_str(), fmt("%.3g", c.rmse).c_str(),
+                static_cast<unsigned long long>(c.over_tolerance), static_cast<unsigned long long>(c.compared),
+                c.max_rgba8_steps);
+    if (c.has_worst)
+      std::printf("  worst pixel (%d, %d): %s (%.6g, %.6g, %.6g, %.6g), %s (%.6g, %.6g, %.6g, %.6g)\n", c.worst.x,
+                  c.worst.y, name, c.worst.test[0], c.worst.test[1], c.worst.test[2], c.worst.test[3],
+                  ir::precision_policy_name(against), c.worst.reference[0], c.worst.reference[1],
+                  c.worst.reference[2], c.worst.reference[3]);
+    json pj = {{"precision", name}, {"verdict", verdict}, {"safe", safe}, {"against_reference", compare::to_json(c)},
+               {"attribution", json::array()}};
+    if (!safe) status = o.strict ? 1 : status;
+
+    // Attribution: each place's own rounding, alone (every other place kept at binary32, so
+    // its inputs are exact): the error that rounding by itself puts in the image.
+    std::vector<Blame> blames;
+    if (c.rmse > 0 && !run.places.empty()) {
+      std::vector<Place> places = run.places;
+      if (places.size() > 64) places.resize(64);  // bounded work: 64 renders at most
+      for (const Place& l : places) {
+        Render alone = render_at(scene, p, &l, places, o.threads);
+        if (!alone.ok) continue;
+        compare::CompareReport ca = compare::compare_images(alone.image, ref.image, tol);
+        Blame b{l, ca.rmse / c.rmse, ca.rmse};
+        if (b.share > 0.005) blames.push_back(b);
+      }
+      std::sort(blames.begin(), blames.end(), [](const Blame& a, const Blame& b) { return a.share > b.share; });
+      if (blames.size() > size_t(std::max(o.top, 0))) blames.resize(size_t(std::max(o.top, 0)));
+    }
+    if (!blames.empty())
+      std::printf("  where the %s error comes from (each place rounded alone, all else binary32):\n", name);
+    for (const Blame& b : blames) {
+      const Place& pl = b.place;
+      std::string where, text;
+      uint32_t line = pl.loc.line, column = pl.loc.column;
+      if (pl.interface.empty()) {
+        text = source_line(run.fragment_text, line);
+      } else {
+        line = declaration_line(run.fragment_text, pl.interface);
+        column = 0;
+        text = "the reads of " + pl.kind + " '" + pl.interface + "' at its precision";
+      }
+      where = scene.fragment_shader + ":" + std::to_string(line) + (column ? ":" + std::to_string(column) : "") + ": " + text;
+      // Alone, a place can do more harm than with the rest rounded too (a unit vector rounded
+      // where nothing downstream is): then the share says so instead of a percentage.
+      std::string share = b.share <= 1.0 ? fmt("%.0f", 100.0 * b.share) + "% of the " + name + " error"
+                                         : "more than the whole " + std::string(name) + " error";
+      std::printf("    %s: RMSE %s alone, %s\n", where.c_str(), fmt("%.3g", b.rmse_without).c_str(), share.c_str());
+      pj["attribution"].push_back({{"file", scene.fragment_shader},
+                                   {"line", line},
+                                   {"column", column},
+                                   {"text", text},
+                                   {"interface", pl.interface},
+                                   {"share", b.share},
+                                   {"rmse_alone", b.rmse_without}});
+    }
+    report["precisions"].push_back(pj);
+  }
+  if (!o.json_out.empty()) {
+    std::string err;
+    if (!write_text_file(o.json_out, report.dump(2) + "\n", &err)) {
+      std::fprintf(stderr, "fragcheck stability: %s\n", err.c_str());
+      return 1;
+    }
+  }
+  return status;
+}
+
+}  // namespace
+
+Command add_stability_command(CLI::App& app) {
+  auto o = std::make_shared<StabilityOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "stability", "how a scene's image moves at lower precisions, and which source places cause it");
+  cmd->add_option("scene", o->scene, "scene JSON file")->required();
+  add_precisions_option(cmd, &o->precisions)->description("precisions to judge (default fp16,es-min)");
+  cmd->add_option_function<std::string>(
+         "--against", [o](const std::string& n) { o->against = ir::parse_precision_policy(n); },
+         "the reference precision (default fp32; fp64 once it is built)")
+      ->check(CLI::IsMember({"fp32", "fp16", "es-min", "fp64"}));
+  cmd->add_option("--json", o->json_out, "write the report as JSON");
+  cmd->add_option("--top", o->top, "source places to name per precision (default 5)");
+  cmd->add_option("--threads", o->threads, "interpreter threads (0 = one per core)");
+  cmd->add_flag("--strict", o->strict, "exit 1 when a precision is not safe");
+  return {cmd, [o] { return run_stability(*o); }};
+}
+
+}  // namespace fragcheck::cli
