@@ -1,5 +1,5 @@
 // `fragcheck stability SCENE [--precisions fp16,es-min] [--against fp32] [--json FILE]
-// [--strict] [--top N] [--threads N]`: how far a scene's image moves when its shaders run at a
+// [--out DIR] [--sweep PATH=V1,V2,...] [--strict] [--top N] [--threads N]`: how far a scene's image moves when its shaders run at a
 // lower precision, and which source places cause it (docs/precision.md, "The stability report").
 //
 // Attribution is measured, not modelled: for each place where the policy rounds (the rounding
@@ -11,6 +11,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -23,7 +26,9 @@
 #include "cli/commands.h"
 #include "cli/output.h"
 #include "cli/precision_option.h"
+#include "compare/heatmap.h"
 #include "compare/metrics.h"
+#include "compare/plot.h"
 #include "engines/evaluator_engine.h"
 #include "ir/walk.h"
 #include "scene/prepared_scene.h"
@@ -36,7 +41,7 @@ namespace {
 using nlohmann::json;
 
 struct StabilityOptions {
-  std::string scene, json_out;
+  std::string scene, json_out, out_dir, sweep;
   std::vector<ir::PrecisionPolicy> precisions{ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin};
   std::optional<ir::PrecisionPolicy> against;
   bool strict = false;
@@ -73,6 +78,7 @@ std::vector<Place> rounding_places(const ir::Module& fs) {
 struct Render {
   bool ok = false;
   std::string error;
+  double render_ms = 0;
   compare::EngineImage image;
   std::vector<Place> places;
   std::string fragment_text;
@@ -103,6 +109,7 @@ Render render_at(scene::Scene scene, ir::PrecisionPolicy p, const Place* only, c
     return r;
   }
   r.ok = true;
+  r.render_ms = run.render_ms;
   r.image = std::move(run.image);
   r.places = rounding_places(prepared.program->fragment());
   r.fragment_text = prepared.fragment_text;
@@ -145,6 +152,123 @@ struct Blame {
   double share = 0, rmse_without = 0;
 };
 
+/// "material.shininess=1,10,100" -> the JSON pointer /material/shininess and the values; a
+/// path may index arrays: lights[0].position[1]. False with `why` when it does not parse.
+bool parse_sweep(const std::string& text, json::json_pointer* path, std::string* shown, std::vector<double>* values,
+                 std::string* why) {
+  size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    *why = "--sweep takes PATH=V1,V2,... (a numeric scene field, e.g. material.shininess=1,100,10000)";
+    return false;
+  }
+  *shown = text.substr(0, eq);
+  std::string pointer;
+  std::string token;
+  for (size_t k = 0; k <= eq; ++k) {
+    char ch = k < eq ? text[k] : '.';
+    if (ch == '.' || ch == '[' || ch == ']') {
+      if (!token.empty()) pointer += "/" + token;
+      token.clear();
+      continue;
+    }
+    if (ch == '/' || ch == '~') {
+      *why = "--sweep: '" + *shown + "' is not a field path";
+      return false;
+    }
+    token += ch;
+  }
+  *path = json::json_pointer(pointer);
+  std::stringstream in(text.substr(eq + 1));
+  for (std::string item; std::getline(in, item, ',');) {
+    char* end = nullptr;
+    double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end || !std::isfinite(v)) {
+      *why = "--sweep: '" + item + "' is not a number";
+      return false;
+    }
+    values->push_back(v);
+  }
+  if (values->empty() || values->size() > 64) {
+    *why = "--sweep needs 1 to 64 values";
+    return false;
+  }
+  return true;
+}
+
+/// The scene re-loaded with the field at `path` set to `v`; false (diagnostics printed) when
+/// the field does not exist or the scene is then bad.
+bool scene_with(const scene::Scene& base, const json::json_pointer& path, const std::string& shown, double v,
+                scene::Scene* out) {
+  json j = base.raw;
+  if (!j.contains(path) || !j.at(path).is_number()) {
+    std::fprintf(stderr, "%s: error: --sweep: the scene has no numeric field '%s'\n", base.path.c_str(), shown.c_str());
+    return false;
+  }
+  j[path] = v;
+  Diagnostics d;
+  if (!scene::load_scene_json(base.path, base.text, j, out, &d)) {
+    print_diagnostics(d);
+    return false;
+  }
+  return true;
+}
+
+/// --sweep: each precision's error against the reference for every value of the field, with
+/// the render time; printed, added to the report and plotted (with --out).
+int run_sweep(const StabilityOptions& o, const scene::Scene& base, ir::PrecisionPolicy against,
+              const compare::Tolerance& tol, json* report) {
+  json::json_pointer path;
+  std::string shown, why;
+  std::vector<double> values;
+  if (!parse_sweep(o.sweep, &path, &shown, &values, &why)) {
+    std::fprintf(stderr, "fragcheck stability: %s\n", why.c_str());
+    return 1;
+  }
+  std::printf("\nsweep of %s (error against %s)\n%-12s %-8s %12s %10s %10s\n", shown.c_str(),
+              ir::precision_policy_name(against), shown.c_str(), "policy", "RMSE", "over", "render ms");
+  json rows = json::array();
+  std::vector<compare::PlotPoint> by_value, by_time;
+  for (double v : values) {
+    scene::Scene s;
+    if (!scene_with(base, path, shown, v, &s)) return 1;
+    Render ref = render_at(s, against, nullptr, {}, o.threads);
+    if (!ref.ok) {
+      std::fprintf(stderr, "%s=%g: the reference did not render:\n%s\n", shown.c_str(), v, ref.error.c_str());
+      return 1;
+    }
+    for (ir::PrecisionPolicy p : o.precisions) {
+      Render run = render_at(s, p, nullptr, {}, o.threads);
+      if (!run.ok) {
+        std::fprintf(stderr, "%s=%g: %s did not render:\n%s\n", shown.c_str(), v, ir::precision_policy_name(p),
+                     run.error.c_str());
+        return 1;
+      }
+      compare::CompareReport c = compare::compare_images(run.image, ref.image, tol);
+      std::printf("%-12g %-8s %12s %9s%% %10.2f\n", v, ir::precision_policy_name(p), fmt("%.3g", c.rmse).c_str(),
+                  fmt("%.2f", 100.0 * c.fraction_over).c_str(), run.render_ms);
+      rows.push_back({{"value", v}, {"precision", ir::precision_policy_name(p)}, {"rmse", c.rmse},
+                      {"max_abs", c.max_abs}, {"fraction_over", c.fraction_over}, {"render_ms", run.render_ms}});
+      std::string label = std::string(ir::precision_policy_name(p)) + " @ " + fmt("%g", v);
+      by_value.push_back({label, v, c.rmse});
+      by_time.push_back({label, run.render_ms, c.rmse});
+    }
+  }
+  (*report)["sweep"] = {{"path", shown}, {"rows", rows}};
+  if (!o.out_dir.empty()) {
+    std::string err;
+    std::string title = "RMSE against " + std::string(ir::precision_policy_name(against));
+    if (!write_text_file(o.out_dir + "/sweep_error_vs_value.svg",
+                         compare::error_time_svg(by_value, title + " by " + shown, shown, "RMSE"), &err) ||
+        !write_text_file(o.out_dir + "/sweep_error_vs_time.svg",
+                         compare::error_time_svg(by_time, title + " by render time", "render time (ms)", "RMSE"),
+                         &err)) {
+      std::fprintf(stderr, "fragcheck stability: %s\n", err.c_str());
+      return 1;
+    }
+  }
+  return 0;
+}
+
 int run_stability(const StabilityOptions& o) {
   scene::Scene scene;
   Diagnostics diags;
@@ -154,6 +278,25 @@ int run_stability(const StabilityOptions& o) {
   }
   print_diagnostics(diags);
   const ir::PrecisionPolicy against = o.against.value_or(ir::PrecisionPolicy::kFp32);
+  if (!o.sweep.empty()) {  // a bad --sweep is said before any rendering
+    json::json_pointer path;
+    std::string shown, why;
+    std::vector<double> values;
+    if (!parse_sweep(o.sweep, &path, &shown, &values, &why)) {
+      std::fprintf(stderr, "fragcheck stability: %s\n", why.c_str());
+      return 1;
+    }
+    scene::Scene probe;
+    if (!scene_with(scene, path, shown, values[0], &probe)) return 1;
+  }
+  if (!o.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.out_dir, ec);
+    if (ec) {
+      std::fprintf(stderr, "fragcheck stability: cannot create %s: %s\n", o.out_dir.c_str(), ec.message().c_str());
+      return 1;
+    }
+  }
   Render ref = render_at(scene, against, nullptr, {}, o.threads);
   if (!ref.ok) {
     std::fprintf(stderr, "fragcheck stability: the reference (%s) did not render:\n%s\n",
@@ -197,6 +340,15 @@ int run_stability(const StabilityOptions& o) {
                   c.worst.reference[2], c.worst.reference[3]);
     json pj = {{"precision", name}, {"verdict", verdict}, {"safe", safe}, {"against_reference", compare::to_json(c)},
                {"attribution", json::array()}};
+    if (!o.out_dir.empty()) {
+      std::string err;
+      std::string file = o.out_dir + "/" + name + "_error.png";
+      if (!compare::write_heatmap(file, run.image, ref.image, tol, &err)) {
+        std::fprintf(stderr, "fragcheck stability: %s\n", err.c_str());
+        return 1;
+      }
+      pj["heatmap"] = file;
+    }
     if (!safe) status = o.strict ? 1 : status;
 
     // Attribution: each place's own rounding, alone (every other place kept at binary32, so
@@ -244,6 +396,7 @@ int run_stability(const StabilityOptions& o) {
     }
     report["precisions"].push_back(pj);
   }
+  if (!o.sweep.empty() && run_sweep(o, scene, against, tol, &report)) return 1;
   if (!o.json_out.empty()) {
     std::string err;
     if (!write_text_file(o.json_out, report.dump(2) + "\n", &err)) {
@@ -267,6 +420,10 @@ Command add_stability_command(CLI::App& app) {
          "the reference precision (default fp32; fp64 once it is built)")
       ->check(CLI::IsMember({"fp32", "fp16", "es-min", "fp64"}));
   cmd->add_option("--json", o->json_out, "write the report as JSON");
+  cmd->add_option("--out", o->out_dir, "directory for each precision's error heat map and the sweep's SVG plots");
+  cmd->add_option("--sweep", o->sweep,
+                  "PATH=V1,V2,...: a numeric scene field (material.shininess, lights[0].position[1], "
+                  "model.translate[0], camera.eye[2], uniforms.NAME, geometry.tessellation) over values");
   cmd->add_option("--top", o->top, "source places to name per precision (default 5)");
   cmd->add_option("--threads", o->threads, "interpreter threads (0 = one per core)");
   cmd->add_flag("--strict", o->strict, "exit 1 when a precision is not safe");

@@ -360,6 +360,14 @@ bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSou
                        stage == ir::Stage::kFragment ? opts.precision_exempt_interface : std::vector<std::string>{}};
     if (ok && opts.optimize) ir::run_passes(m, po);
     else if (ok) ir::run_lowering(m, po);
+    // The lowering passes add registers (rounding copies, checks, shadows of variables): a
+    // bounded factor of what lowering allowed, held to that bound here.
+    if (ok && m.regs.size() > 4 * size_t(opts.max_registers)) {
+      diags.push_back(Diagnostic{Severity::kError, src.name, 0, 0,
+                                 "the shader is too large once its precision and checks are lowered (" +
+                                     std::to_string(m.regs.size()) + " registers; try --ub off)"});
+      ok = false;
+    }
   } catch (const InternalError& e) {
     Diagnostic d;
     d.file = src.name;

@@ -82,3 +82,13 @@ add_test(NAME stability_shininess
           --precisions es-min --top 1)
 set_tests_properties(stability_shininess PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "not safe at es-min.*phong_mediump\\.frag:16:22: vec3 n = normalize\\(v_normal\\)")
+add_test(NAME stability_sweep
+  COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/shininess/scene.json
+          --precisions fp16 --top 0 --sweep material.shininess=8,512,10000)
+set_tests_properties(stability_sweep PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "sweep of material.shininess.*\n8 +fp16.*\n512 +fp16.*\n10000 +fp16")
+add_test(NAME stability_bad_sweep
+  COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/shininess/scene.json
+          --sweep material.no_such_field=1)
+set_tests_properties(stability_bad_sweep PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "scene.json: error: --sweep: the scene has no numeric field 'material.no_such_field'")
