@@ -31,6 +31,7 @@
 #include "compare/plot.h"
 #include "engines/evaluator_engine.h"
 #include "ir/walk.h"
+#include "scene/image_io.h"
 #include "scene/prepared_scene.h"
 #include "scene/scene.h"
 
@@ -269,6 +270,40 @@ int run_sweep(const StabilityOptions& o, const scene::Scene& base, ir::Precision
   return 0;
 }
 
+/// --out: where undefined operations happen (--ub checks at the reference precision), red on
+/// the image dimmed to grey; the findings themselves are printed. False when it cannot write.
+bool write_undefined_map(const scene::Scene& base, ir::PrecisionPolicy p, int threads, const std::string& path) {
+  scene::Scene s = base;
+  s.precision = p;
+  s.ub = ir::UbPolicy::kWarn;
+  scene::PreparedScene prepared;
+  Diagnostics diags;
+  if (!scene::prepare_scene(s, &prepared, &diags)) return true;  // the report's own renders said why
+  interp::Framebuffer fb;
+  std::vector<uint8_t> map;
+  interp::DrawResult d = engines::draw_with_interpreter(s, prepared, threads, nullptr, &fb, nullptr, &map);
+  if (!d.ok) return true;
+  print_diagnostics(d.diagnostics);
+  uint64_t marked = 0;
+  for (int y = 0; y < fb.height; ++y)
+    for (int x = 0; x < fb.width; ++x) {
+      float* px = fb.pixel(x, y);
+      float grey = 0.5f * std::clamp(0.3f * px[0] + 0.59f * px[1] + 0.11f * px[2], 0.0f, 1.0f);
+      bool hit = !map.empty() && map[size_t(y) * size_t(fb.width) + size_t(x)];
+      marked += hit;
+      px[0] = hit ? 1.0f : grey;
+      px[1] = px[2] = hit ? 0.0f : grey;
+      px[3] = 1.0f;
+    }
+  std::string err;
+  if (!scene::write_image(path, fb, &err)) {
+    std::fprintf(stderr, "fragcheck stability: %s\n", err.c_str());
+    return false;
+  }
+  std::printf("undefined operations at %llu pixel(s): %s\n", static_cast<unsigned long long>(marked), path.c_str());
+  return true;
+}
+
 int run_stability(const StabilityOptions& o) {
   scene::Scene scene;
   Diagnostics diags;
@@ -396,6 +431,7 @@ int run_stability(const StabilityOptions& o) {
     }
     report["precisions"].push_back(pj);
   }
+  if (!o.out_dir.empty() && !write_undefined_map(scene, against, o.threads, o.out_dir + "/undefined.png")) return 1;
   if (!o.sweep.empty() && run_sweep(o, scene, against, tol, &report)) return 1;
   if (!o.json_out.empty()) {
     std::string err;

@@ -31,7 +31,7 @@ bool interp_texture(const scene::PreparedTexture& t, texture::Texture* out, std:
 
 interp::DrawResult draw_with_interpreter(const scene::Scene& scene, const scene::PreparedScene& prepared,
                                          int threads, interp::FragmentCapture* capture, interp::Framebuffer* fb,
-                                         const interp::KernelProvider* kernels) {
+                                         const interp::KernelProvider* kernels, std::vector<uint8_t>* finding_map) {
   const interp::Program& program = *prepared.program;
   interp::UniformStore store(program);
   for (const scene::PreparedUniform& u : prepared.uniforms) store.set(u.name, u.values);
@@ -57,6 +57,7 @@ interp::DrawResult draw_with_interpreter(const scene::Scene& scene, const scene:
   call.count = scene.indices.empty() ? scene.vertex_count : uint32_t(scene.indices.size());
   call.uniforms = &store;
   call.capture = capture;
+  call.finding_map = finding_map;
   *fb = interp::Framebuffer(scene.width, scene.height, program.draw_buffer_count());
   fb->clear_color(scene.clear_color);
   interp::RenderState state = render_state(scene, prepared, threads);

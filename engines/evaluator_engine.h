@@ -21,7 +21,8 @@ interp::RenderState render_state(const scene::Scene& scene, const scene::Prepare
 /// capture of fragment inputs. `kernels` set: the stages run as compiled kernels.
 interp::DrawResult draw_with_interpreter(const scene::Scene& scene, const scene::PreparedScene& prepared,
                                          int threads, interp::FragmentCapture* capture, interp::Framebuffer* fb,
-                                         const interp::KernelProvider* kernels = nullptr);
+                                         const interp::KernelProvider* kernels = nullptr,
+                                         std::vector<uint8_t>* finding_map = nullptr);
 
 /// The interpreter (or, with `kernels`, the cpp engine) as an engine run: compile time includes
 /// building the kernels, render time is the draw. When `capture` is given, a second, untimed

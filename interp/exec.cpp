@@ -34,6 +34,11 @@ void Executor<P>::record_check(int32_t site, uint64_t hit) {
   if (!hit || site < 0 || size_t(site) >= checks_.size()) return;
   CheckCount& c = checks_[size_t(site)];
   c.lanes += uint64_t(std::popcount(hit));
+  if (finding_map_ && lane_x_ && lane_y_)
+    for (uint64_t h = hit; h; h &= h - 1) {
+      int l = std::countr_zero(h);
+      finding_map_[size_t(lane_y_[l]) * size_t(map_width_) + size_t(lane_x_[l])] = 1;
+    }
   int lane = std::countr_zero(hit);
   if (batch_key_ < c.first_key) {
     c.first_key = batch_key_;

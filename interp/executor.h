@@ -66,6 +66,11 @@ class Executor {
     lane_y_ = ys;
     batch_key_ = key;
   }
+  /// Marks map[y * width + x] for each pixel a Check finds (nullptr: no map).
+  void set_finding_map(uint8_t* map, int width) {
+    finding_map_ = map;
+    map_width_ = width;
+  }
   /// The findings of every run so far, by Module::checks index.
   const std::vector<CheckCount>& check_counts() const { return checks_; }
 
@@ -116,6 +121,8 @@ class Executor {
   uint64_t real_lanes_ = ~0ull, batch_key_ = 0;
   const int* lane_x_ = nullptr;
   const int* lane_y_ = nullptr;
+  uint8_t* finding_map_ = nullptr;
+  int map_width_ = 0;
 };
 
 }  // namespace fragcheck::interp

@@ -50,6 +50,9 @@ struct DrawCall {
   const UniformStore* uniforms = nullptr;
   std::array<const texture::Texture*, texture::kMaxTextureUnits> textures{};  // by texture unit
   FragmentCapture* capture = nullptr;  // optional; its inputs must be read by the shader
+  /// Optional: set to the framebuffer's size, 1 at each pixel where an undefined-operation
+  /// check held (row 0 = bottom), for maps of where they happened.
+  std::vector<uint8_t>* finding_map = nullptr;
 };
 
 /// Limits that stop hostile shaders: both raise an error naming the loop or the line.
