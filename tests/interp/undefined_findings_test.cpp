@@ -157,6 +157,22 @@ TEST(UndefinedFindingsExtra, EsMinReportsValuesBeyondTheSpecsMinimumRanges) {
   EXPECT_TRUE(fp32.diagnostics.empty()) << format_diagnostics(fp32.diagnostics);
 }
 
+TEST(UndefinedFindingsExtra, TheMapMarksExactlyThePixelsWhereAnOperationWasUndefined) {
+  // log(v_uv.x - 0.5) is undefined left of the middle column: on an 8x8 quad, the 4 columns
+  // whose centres have v_uv.x < 0.5.
+  std::vector<uint8_t> map;
+  testing::DrawSpec spec;
+  spec.ub = ir::UbPolicy::kWarn;
+  spec.finding_map = &map;
+  spec.threads = 2;
+  testing::RenderOutput out = testing::render(
+      std::string(kHeader) + "void main() {\n  gl_FragColor = vec4(log(v_uv.x - 0.5)); }\n", spec);
+  ASSERT_TRUE(out.ok) << out.log;
+  ASSERT_EQ(map.size(), 64u);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) EXPECT_EQ(map[size_t(y * 8 + x)], x < 4 ? 1 : 0) << x << "," << y;
+}
+
 TEST(UndefinedFindingsExtra, WellDefinedShadersHaveNoFindings) {
   testing::DrawSpec spec;
   spec.ub = ir::UbPolicy::kWarn;

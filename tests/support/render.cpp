@@ -36,6 +36,7 @@ RenderOutput render(const std::string& fs, const DrawSpec& spec, const std::stri
   interp::DrawCall call;
   call.uniforms = &store;
   call.textures = spec.textures;
+  call.finding_map = spec.finding_map;
   std::vector<float> pos = spec.positions, tc = spec.texcoords;
   if (pos.empty()) {
     pos = {-1, -1, 0, 1, 1, -1, 0, 1, -1, 1, 0, 1, -1, 1, 0, 1, 1, -1, 0, 1, 1, 1, 0, 1};

@@ -37,6 +37,7 @@ struct DrawSpec {
   std::array<float, 4> clear{0, 0, 0, 0};
   ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
   ir::UbPolicy ub = ir::UbPolicy::kOff;  // checks compiled in unless off; error fails the draw
+  std::vector<uint8_t>* finding_map = nullptr;  // DrawCall::finding_map
 };
 
 /// Build and draw. `fs` is a fragment shader; `vs` defaults to kPassthroughVS.
