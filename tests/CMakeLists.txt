@@ -82,6 +82,11 @@ add_test(NAME stability_shininess
           --precisions es-min --top 1)
 set_tests_properties(stability_shininess PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "not safe at es-min.*phong_mediump\\.frag:16:22: vec3 n = normalize\\(v_normal\\)")
+add_test(NAME stability_texcoords
+  COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/texcoords/scene.json
+          --precisions fp16 --top 1)
+set_tests_properties(stability_texcoords PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "not safe at fp16.*tiles\\.frag:11:28: vec2 uv = v_uv \\* u_tiles \\+ u_origin")
 add_test(NAME stability_sweep
   COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/shininess/scene.json
           --precisions fp16 --top 0 --sweep material.shininess=8,512,10000)
