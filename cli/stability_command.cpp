@@ -391,8 +391,15 @@ int run_stability(const StabilityOptions& o) {
     std::vector<Blame> blames;
     if (c.rmse > 0 && !run.places.empty()) {
       std::vector<Place> places = run.places;
-      if (places.size() > 64) places.resize(64);  // bounded work: 64 renders at most
-      for (const Place& l : places) {
+      // Bounded work on any scene: at most 64 places, and no more than 2^28 pixels rendered
+      // for the attribution of one precision (a 4096x4096 scene gets 16 places).
+      const uint64_t per_render = uint64_t(scene.width) * uint64_t(scene.height);
+      const size_t budget = size_t(std::max<uint64_t>(1, (uint64_t(1) << 28) / std::max<uint64_t>(per_render, 1)));
+      size_t limit = std::min<size_t>({places.size(), 64, budget});
+      if (limit < places.size())
+        std::printf("  (attribution of the first %zu of %zu places: the render budget)\n", limit, places.size());
+      for (size_t k = 0; k < limit; ++k) {
+        const Place& l = places[k];  // the others, all of them, stay exact in its render
         Render alone = render_at(scene, p, &l, places, o.threads);
         if (!alone.ok) continue;
         compare::CompareReport ca = compare::compare_images(alone.image, ref.image, tol);
