@@ -183,4 +183,30 @@ void for_each_block(B& b, F&& f) {
   f(b);
 }
 
+/// Rebuilds `b` statement by statement for a lowering pass that inserts code: inst(i, out)
+/// appends what replaces instruction i (usually i itself among new instructions), and
+/// read(r, loc, out) is called for the register an if or a switch tests, before the
+/// statement is kept, so a pass can check or replace it. Other statements are kept as they are
+/// (their blocks are for_each_block's to visit).
+template <class I, class R>
+void rewrite_statements(Block& b, I&& inst, R&& read) {
+  Block out;
+  out.reserve(b.size());
+  for (Stmt& s : b) {
+    visit(s, Overloaded{[&](Inst& i) { inst(i, out); },
+                        [&](IfStmt& f) {
+                          read(f.cond, f.loc, out);
+                          out.push_back(std::move(s));
+                        },
+                        [&](SwitchStmt& sw) {
+                          read(sw.selector, sw.loc, out);
+                          out.push_back(std::move(s));
+                        },
+                        [&](LoopStmt&) { out.push_back(std::move(s)); },
+                        [&](ScopeStmt&) { out.push_back(std::move(s)); },
+                        [&](JumpStmt&) { out.push_back(std::move(s)); }});
+  }
+  b = std::move(out);
+}
+
 }  // namespace fragcheck::ir

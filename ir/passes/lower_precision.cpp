@@ -150,23 +150,9 @@ class LowerPrecision {
   static int first_value_operand(Op op) { return op == Op::kSelect ? 1 : 0; }
 
   void block(Block& blk) {
-    Block out;
-    out.reserve(blk.size());
-    for (Stmt& s : blk) {
-      visit(s, Overloaded{[&](Inst& i) { inst(i, out); },
-                          [&](IfStmt& f) {
-                            f.cond = read(f.cond);
-                            out.push_back(std::move(s));
-                          },
-                          [&](SwitchStmt& sw) {
-                            sw.selector = read(sw.selector);
-                            out.push_back(std::move(s));
-                          },
-                          [&](LoopStmt&) { out.push_back(std::move(s)); },
-                          [&](ScopeStmt&) { out.push_back(std::move(s)); },
-                          [&](JumpStmt&) { out.push_back(std::move(s)); }});
-    }
-    blk = std::move(out);
+    rewrite_statements(
+        blk, [&](Inst& i, Block& out) { inst(i, out); },
+        [&](Reg& r, const SourceLoc&, Block&) { r = read(r); });
   }
 
   void inst(Inst& i, Block& out) {

@@ -25,6 +25,25 @@ namespace {
 const std::set<std::string> kIntConstructors = {"int", "ivec2", "ivec3", "ivec4"};
 const std::set<std::string> kUintConstructors = {"uint", "uvec2", "uvec3", "uvec4"};
 
+void put(Block& out, const Inst& i) {
+  Stmt s;
+  s.node.emplace<Inst>(i);
+  out.push_back(std::move(s));
+}
+
+/// The Module::checks index for (place, wording): one site each, so that a vec3 pow or a
+/// variable read in several components reports once.
+using SiteMap = std::map<std::pair<uint64_t, std::string>, int32_t>;
+int32_t check_site(Module& m, SiteMap& sites, const SourceLoc& at, const std::string& what) {
+  auto key = std::make_pair(loc_key(at), what);
+  auto it = sites.find(key);
+  if (it != sites.end()) return it->second;
+  m.checks.push_back(CheckSite{at, what});
+  int32_t site = int32_t(m.checks.size() - 1);
+  sites.emplace(key, site);
+  return site;
+}
+
 bool is_operator(const std::string& name) { return !name.empty() && !std::isalpha(static_cast<unsigned char>(name[0])) && name[0] != '_'; }
 
 class UbChecks {
@@ -37,25 +56,11 @@ class UbChecks {
 
  private:
   void block(Block& blk) {
-    Block out;
-    out.reserve(blk.size());
-    for (Stmt& s : blk) {
-      Inst* i = std::get_if<Inst>(&s.node);
-      if (!i) {
-        out.push_back(std::move(s));
-        continue;
-      }
-      inst(*i, out);
-    }
-    blk = std::move(out);
+    rewrite_statements(
+        blk, [&](Inst& i, Block& out) { inst(i, out); }, [](Reg&, const SourceLoc&, Block&) {});
   }
 
   // ---- emitting into the block being built
-  static void put(Block& out, const Inst& i) {
-    Stmt s;
-    s.node.emplace<Inst>(i);
-    out.push_back(std::move(s));
-  }
   Reg e(Block& out, Op op, ScalarType t, Reg a, Reg b = kNoReg, Reg c = kNoReg) {
     Reg r = b_.new_reg(t, Precision::kNone);
     Inst i;
@@ -79,17 +84,7 @@ class UbChecks {
   /// A Check of `violated` reported as `what` at the origin's place (one site per place and
   /// wording: a vec3 pow reports once).
   void check(Block& out, Reg violated, const std::string& what) {
-    SourceLoc at = origin_ ? origin_->at : loc_;
-    auto key = std::make_pair(loc_key(at), what);
-    auto it = sites_.find(key);
-    int32_t site;
-    if (it != sites_.end()) {
-      site = it->second;
-    } else {
-      m_.checks.push_back(CheckSite{at, what});
-      site = int32_t(m_.checks.size() - 1);
-      sites_.emplace(key, site);
-    }
+    const int32_t site = check_site(m_, sites_, origin_ ? origin_->at : loc_, what);
     Inst c;
     c.op = Op::kCheck;
     c.src[0] = violated;
@@ -291,7 +286,7 @@ class UbChecks {
   Builder b_;
   SourceLoc loc_;
   const Origin* origin_ = nullptr;
-  std::map<std::pair<uint64_t, std::string>, int32_t> sites_;
+  SiteMap sites_;
 };
 
 /// Reads of variables before anything wrote them (GLSL ES: undefined; fragcheck's zeroed
@@ -341,11 +336,6 @@ class UninitializedReads {
     return s;
   }
 
-  static void put(Block& out, const Inst& i) {
-    Stmt s;
-    s.node.emplace<Inst>(i);
-    out.push_back(std::move(s));
-  }
   Inst make(Op op, Reg dst, Reg a, Reg bb, Reg c, const SourceLoc& loc) {
     Inst i;
     i.op = op;
@@ -364,16 +354,7 @@ class UninitializedReads {
       what = "'" + name.substr(0, name.size() - 7) + "' ended without returning a value";
     else
       what = "a read of '" + name + "' before anything was written to it";
-    auto key = std::make_pair(loc_key(loc), what);
-    auto it = sites_.find(key);
-    int32_t site;
-    if (it != sites_.end()) {
-      site = it->second;
-    } else {
-      m_.checks.push_back(CheckSite{loc, what});
-      site = int32_t(m_.checks.size() - 1);
-      sites_.emplace(key, site);
-    }
+    const int32_t site = check_site(m_, sites_, loc, what);
     Inst c = make(Op::kCheck, kNoReg, unwritten, kNoReg, kNoReg, loc);
     c.imm = site;
     put(out, c);
@@ -386,23 +367,9 @@ class UninitializedReads {
   }
 
   void block(Block& blk) {
-    Block out;
-    out.reserve(blk.size());
-    for (Stmt& s : blk) {
-      visit(s, Overloaded{[&](Inst& i) { inst(i, out); },
-                          [&](IfStmt& f) {
-                            check_reg(out, f.cond, f.loc);
-                            out.push_back(std::move(s));
-                          },
-                          [&](SwitchStmt& sw) {
-                            check_reg(out, sw.selector, sw.loc);
-                            out.push_back(std::move(s));
-                          },
-                          [&](LoopStmt&) { out.push_back(std::move(s)); },
-                          [&](ScopeStmt&) { out.push_back(std::move(s)); },
-                          [&](JumpStmt&) { out.push_back(std::move(s)); }});
-    }
-    blk = std::move(out);
+    rewrite_statements(
+        blk, [&](Inst& i, Block& out) { inst(i, out); },
+        [&](Reg& r, const SourceLoc& loc, Block& out) { check_reg(out, r, loc); });
   }
 
   void inst(Inst& i, Block& out) {
@@ -444,7 +411,7 @@ class UninitializedReads {
   Module& m_;
   Builder b_;
   std::unordered_map<Reg, Shadow> shadow_;
-  std::map<std::pair<uint64_t, std::string>, int32_t> sites_;
+  SiteMap sites_;
 };
 
 }  // namespace
