@@ -216,15 +216,17 @@ bool scene_with(const scene::Scene& base, const json::json_pointer& path, const 
 
 /// --sweep: each precision's error against the reference for every value of the field, with
 /// the render time; printed, added to the report and plotted (with --out).
-int run_sweep(const StabilityOptions& o, const scene::Scene& base, ir::PrecisionPolicy against,
-              const compare::Tolerance& tol, json* report) {
+struct Sweep {
   json::json_pointer path;
-  std::string shown, why;
+  std::string shown;  // the path as the user wrote it
   std::vector<double> values;
-  if (!parse_sweep(o.sweep, &path, &shown, &values, &why)) {
-    std::fprintf(stderr, "fragcheck stability: %s\n", why.c_str());
-    return 1;
-  }
+};
+
+int run_sweep(const StabilityOptions& o, const Sweep& sweep, const scene::Scene& base, ir::PrecisionPolicy against,
+              const compare::Tolerance& tol, json* report) {
+  const json::json_pointer& path = sweep.path;
+  const std::string& shown = sweep.shown;
+  const std::vector<double>& values = sweep.values;
   std::printf("\nsweep of %s (error against %s)\n%-12s %-8s %12s %10s %10s\n", shown.c_str(),
               ir::precision_policy_name(against), shown.c_str(), "policy", "RMSE", "over", "render ms");
   json rows = json::array();
@@ -313,16 +315,15 @@ int run_stability(const StabilityOptions& o) {
   }
   print_diagnostics(diags);
   const ir::PrecisionPolicy against = o.against.value_or(ir::PrecisionPolicy::kFp32);
-  if (!o.sweep.empty()) {  // a bad --sweep is said before any rendering
-    json::json_pointer path;
-    std::string shown, why;
-    std::vector<double> values;
-    if (!parse_sweep(o.sweep, &path, &shown, &values, &why)) {
+  Sweep sweep;
+  if (!o.sweep.empty()) {  // parsed once, and a bad --sweep is said before any rendering
+    std::string why;
+    if (!parse_sweep(o.sweep, &sweep.path, &sweep.shown, &sweep.values, &why)) {
       std::fprintf(stderr, "fragcheck stability: %s\n", why.c_str());
       return 1;
     }
     scene::Scene probe;
-    if (!scene_with(scene, path, shown, values[0], &probe)) return 1;
+    if (!scene_with(scene, sweep.path, sweep.shown, sweep.values[0], &probe)) return 1;
   }
   if (!o.out_dir.empty()) {
     std::error_code ec;
@@ -439,7 +440,7 @@ int run_stability(const StabilityOptions& o) {
     report["precisions"].push_back(pj);
   }
   if (!o.out_dir.empty() && !write_undefined_map(scene, against, o.threads, o.out_dir + "/undefined.png")) return 1;
-  if (!o.sweep.empty() && run_sweep(o, scene, against, tol, &report)) return 1;
+  if (!o.sweep.empty() && run_sweep(o, sweep, scene, against, tol, &report)) return 1;
   if (!o.json_out.empty()) {
     std::string err;
     if (!write_text_file(o.json_out, report.dump(2) + "\n", &err)) {
