@@ -1,11 +1,12 @@
-// `fragcheck stability SCENE [--precisions fp16,es-min] [--against fp32] [--json FILE]
+// `fragcheck stability SCENE [--precisions fp16,es-min] [--against fp64] [--json FILE]
 // [--out DIR] [--sweep PATH=V1,V2,...] [--strict] [--top N] [--threads N]`: how far a scene's image moves when its shaders run at a
 // lower precision, and which source places cause it (docs/precision.md, "The stability report").
 //
 // Attribution is measured, not modelled: for each place where the policy rounds (the rounding
 // ops lower_precision.cpp inserted, by source location, and the reads of each mediump uniform
-// or input), the scene is rendered again with only that place rounded and everything else in
-// binary32, so the place's inputs are exact and the error is its own rounding's. Shares are
+// or input), the scene is rendered again with only that place rounded and everything else at
+// the reference's precision (binary64 against fp64, the default), so the place's inputs are
+// exact and the error is its own rounding's. Shares are
 // that error against the full policy's; they need not add up to 100% (errors interact).
 #include <CLI/CLI.hpp>
 
@@ -85,13 +86,15 @@ struct Render {
   std::string fragment_text;
 };
 
-/// The scene's image at policy p; with `only`, every rounding place but that one is kept at
-/// binary32 (`all`: the places the policy has).
+/// The scene's image at policy p; with `only`, every rounding place of `all` (the places the
+/// policy has) but that one keeps the evaluator's own precision: binary64 with
+/// `others_binary64`, else binary32.
 Render render_at(scene::Scene scene, ir::PrecisionPolicy p, const Place* only, const std::vector<Place>& all,
-                 int threads) {
+                 int threads, bool others_binary64 = false) {
   Render r;
   scene.precision = p;
   scene.ub = ir::UbPolicy::kOff;  // this report is about precision; --ub is the commands'
+  scene.binary64 = only && others_binary64;
   if (only)
     for (const Place& pl : all) {
       if (&pl == only) continue;
@@ -314,7 +317,10 @@ int run_stability(const StabilityOptions& o) {
     return 1;
   }
   print_diagnostics(diags);
-  const ir::PrecisionPolicy against = o.against.value_or(ir::PrecisionPolicy::kFp32);
+  const ir::PrecisionPolicy against = o.against.value_or(ir::PrecisionPolicy::kFp64);
+  // Against fp64 a place rounded alone has every other op in binary64, as the reference.
+  const bool others_binary64 = against == ir::PrecisionPolicy::kFp64;
+  const char* others = others_binary64 ? "binary64" : "binary32";
   Sweep sweep;
   if (!o.sweep.empty()) {  // parsed once, and a bad --sweep is said before any rendering
     std::string why;
@@ -387,8 +393,8 @@ int run_stability(const StabilityOptions& o) {
     }
     if (!safe) status = o.strict ? 1 : status;
 
-    // Attribution: each place's own rounding, alone (every other place kept at binary32, so
-    // its inputs are exact): the error that rounding by itself puts in the image.
+    // Attribution: each place's own rounding, alone (every other place kept at the reference's
+    // precision, so its inputs are exact): the error that rounding by itself puts in the image.
     std::vector<Blame> blames;
     if (c.rmse > 0 && !run.places.empty()) {
       std::vector<Place> places = run.places;
@@ -401,7 +407,7 @@ int run_stability(const StabilityOptions& o) {
         std::printf("  (attribution of the first %zu of %zu places: the render budget)\n", limit, places.size());
       for (size_t k = 0; k < limit; ++k) {
         const Place& l = places[k];  // the others, all of them, stay exact in its render
-        Render alone = render_at(scene, p, &l, places, o.threads);
+        Render alone = render_at(scene, p, &l, places, o.threads, others_binary64);
         if (!alone.ok) continue;
         compare::CompareReport ca = compare::compare_images(alone.image, ref.image, tol);
         Blame b{l, ca.rmse / c.rmse, ca.rmse};
@@ -411,7 +417,7 @@ int run_stability(const StabilityOptions& o) {
       if (blames.size() > size_t(std::max(o.top, 0))) blames.resize(size_t(std::max(o.top, 0)));
     }
     if (!blames.empty())
-      std::printf("  where the %s error comes from (each place rounded alone, all else binary32):\n", name);
+      std::printf("  where the %s error comes from (each place rounded alone, all else %s):\n", name, others);
     for (const Blame& b : blames) {
       const Place& pl = b.place;
       std::string where, text;
@@ -461,7 +467,7 @@ Command add_stability_command(CLI::App& app) {
   add_precisions_option(cmd, &o->precisions)->description("precisions to judge (default fp16,es-min)");
   cmd->add_option_function<std::string>(
          "--against", [o](const std::string& n) { o->against = ir::parse_precision_policy(n); },
-         "the reference precision (default fp32; fp64 once it is built)")
+         "the reference precision (default fp64)")
       ->check(CLI::IsMember({"fp32", "fp16", "es-min", "fp64"}));
   cmd->add_option("--json", o->json_out, "write the report as JSON");
   cmd->add_option("--out", o->out_dir, "directory for each precision's error heat map and the sweep's SVG plots");

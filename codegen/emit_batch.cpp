@@ -147,13 +147,16 @@ struct LocalAnalysis {
 class Emitter {
  public:
   Emitter(const interp::CompiledStage& c, std::vector<bool> locals)
-      : c_(c), m_(*c.module), local_(std::move(locals)) {}
+      : c_(c), m_(*c.module), local_(std::move(locals)),
+        word_(m_.binary64 ? "uint64_t" : "uint32_t"), ops_(m_.binary64 ? "fc64::" : "fc::") {}
 
   std::string run(const std::string& symbol) {
     o_ << "// " << ir::stage_name(m_.stage) << " stage of " << (m_.files.empty() ? "<shader>" : m_.files[0])
-       << ": " << c_.slot_count << " slots\n";
+       << ": " << c_.slot_count << " slots" << (m_.binary64 ? " of 64 bits (fp64)" : "") << "\n";
     o_ << "extern \"C\" FC_KERNEL_CLONES int32_t " << symbol << "(fc::KernelContext* ctx) {\n";
-    o_ << "  uint32_t* __restrict F = ctx->file;\n";
+    // The Executor lends its own file: 64-bit words for a module lowered at fp64.
+    if (m_.binary64) o_ << "  uint64_t* __restrict F = reinterpret_cast<uint64_t*>(ctx->file);\n";
+    else o_ << "  uint32_t* __restrict F = ctx->file;\n";
     o_ << "  const uint64_t batch = ctx->active;\n";
     o_ << "  uint64_t exec = batch, killed = 0, executed = 0;\n";
     o_ << "  (void)batch;\n";
@@ -269,7 +272,7 @@ class Emitter {
       indent(d + 1);
       o_ << "} else {\n";
       indent(d + 2);
-      o_ << "alignas(64) uint32_t wm[64];\n";
+      o_ << "alignas(64) " << word_ << " wm[64];\n";
       indent(d + 2);
       o_ << "fc::expand_mask(write, wm);\n";
       lane_loop(mb, cb, begin, end, true, d + 2);
@@ -319,7 +322,7 @@ class Emitter {
     indent(d);
     if (ci.op == Op::kCheck || ci.op == Op::kCheckNewInf) {
       const std::string cond = ci.op == Op::kCheck ? operand(mi, ci, 0)
-                                                   : "fc::FNewInf(" + operand(mi, ci, 0) + ", " + operand(mi, ci, 1) +
+                                                   : ops_ + "FNewInf(" + operand(mi, ci, 0) + ", " + operand(mi, ci, 1) +
                                                          ", " + operand(mi, ci, 2) + ")";
       o_ << "{ const uint32_t c = " << cond << "; ck_any" << check_index_ << " |= c; ck_w" << check_index_
          << "[l] = c; }\n";
@@ -341,14 +344,14 @@ class Emitter {
       value = "(" + operand(mi, ci, 0) + " < " + std::to_string(ci.imm2) + "u ? F[(" + std::to_string(ci.imm) +
               "u + " + operand(mi, ci, 0) + ") * 64u + unsigned(l)] : 0u)";
     } else {
-      value = std::string("fc::") + op_function(ci.op) + "(";
+      value = ops_ + op_function(ci.op) + "(";
       for (int k = 0; k < n; ++k) value += (k ? ", " : "") + operand(mi, ci, k);
       value += ")";
     }
     if (local_[mi.dst]) {
-      o_ << "const uint32_t r" << mi.dst << " = " << value << ";\n";
+      o_ << "const " << word_ << " r" << mi.dst << " = " << value << ";\n";
     } else if (blend && c_.masked[ci.dst]) {
-      o_ << "{ const uint32_t v = " << value << "; " << slot_lane(ci.dst) << " = (v & wm[l]) | (" << slot_lane(ci.dst)
+      o_ << "{ const " << word_ << " v = " << value << "; " << slot_lane(ci.dst) << " = (v & wm[l]) | (" << slot_lane(ci.dst)
          << " & ~wm[l]); }\n";
     } else {
       o_ << slot_lane(ci.dst) << " = " << value << ";\n";
@@ -365,7 +368,7 @@ class Emitter {
     } else {
       FC_CHECK(ci.src[0] < c_.slot_count && ci.dst < c_.slot_count);
       indent(d + 1);
-      o_ << "alignas(64) uint32_t v[64];\n";
+      o_ << "alignas(64) " << word_ << " v[64];\n";
       indent(d + 1);
       o_ << (ci.op == Op::kDFdx ? "fc::dfdx(" : "fc::dfdy(") << slot_ptr(ci.src[0]) << ", v);\n";
       indent(d + 1);
@@ -450,7 +453,7 @@ class Emitter {
     indent(d + 1);
     o_ << "const uint64_t saved" << id << " = exec;\n";
     indent(d + 1);
-    o_ << "const uint32_t* sel" << id << " = " << slot_ptr(sw.selector) << ";\n";
+    o_ << "const " << word_ << "* sel" << id << " = " << slot_ptr(sw.selector) << ";\n";
     indent(d + 1);
     o_ << "uint64_t any" << id << " = 0, active" << id << " = 0, brk" << id << " = 0;\n";
     for (size_t k = 0; k < sw.cases.size(); ++k) {
@@ -535,6 +538,8 @@ class Emitter {
   const interp::CompiledStage& c_;
   const ir::Module& m_;
   std::vector<bool> local_;
+  const std::string word_;  // a slot word: uint32_t, or uint64_t at fp64
+  const std::string ops_;   // the op functions' namespace for that word
   std::ostringstream o_;
   size_t check_index_ = 0;  // the Check being emitted: its statement index in the region's block
   std::vector<Breakable> breakables_;

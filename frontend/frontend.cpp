@@ -343,11 +343,9 @@ bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSou
   m.version = inter.getVersion();
   m.es = inter.getProfile() == EEsProfile;
   if (opts.ub != ir::UbPolicy::kOff && !report_literal_calls(src, opts.ub, diags)) return false;
-  if (opts.precision == ir::PrecisionPolicy::kFp64) {
-    // Needs 64-bit registers in the evaluators (docs/precision.md); not built yet.
-    diags.push_back(Diagnostic{Severity::kError, src.name, 0, 0, "precision fp64 is not available yet"});
-    return false;
-  }
+  // fp64 evaluates every float register in binary64 (Executor<Fp64Policy>); the passes know it
+  // so that constant folding does not round at binary32 what the run computes in binary64.
+  m.binary64 = opts.precision == ir::PrecisionPolicy::kFp64 || opts.binary64;
   glslang::TPoolAllocator scratch;
   glslang::SetThreadPoolAllocator(&scratch);
   bool ok = false;
@@ -632,6 +630,7 @@ FunctionsResult lower_functions_here(const ShaderSource& src, ir::Stage stage, c
     m.stage = stage;
     m.version = inter.getVersion();
     m.es = inter.getProfile() == EEsProfile;
+    m.binary64 = opts.precision == ir::PrecisionPolicy::kFp64 || opts.binary64;
     glslang::TPoolAllocator scratch;
     glslang::SetThreadPoolAllocator(&scratch);
     try {

@@ -37,6 +37,10 @@ struct CompileOptions {
   /// report measures what each place's rounding costs by leaving it out.
   std::vector<ir::SourceLoc> precision_exempt;
   std::vector<std::string> precision_exempt_interface;  // uniforms/inputs read at binary32
+  /// Evaluate every float register in binary64 whatever `precision` (which fp64 implies): the
+  /// policy's rounding ops still round, so a place rounded alone under fp16 has every other
+  /// op exact to binary64 (the stability report's attribution against an fp64 reference).
+  bool binary64 = false;
   /// Hard limits against hostile input. Inlining every call can grow code exponentially
   /// (f1 calls f0 twice, f2 calls f1 twice, ...): lowering stops with a "too large" error when
   /// the stage needs more scalar registers, or more IR statements, than these. The interpreter

@@ -222,9 +222,9 @@ bool Lowerer::builtin_common(BuiltinCall& call) {
     case glslang::EOpIsNan: c.map1(Op::kFIsNan); break;
     case glslang::EOpIsInf: c.map1(Op::kFIsInf); break;
     case glslang::EOpFloatBitsToInt:
-    case glslang::EOpFloatBitsToUint:
+    case glslang::EOpFloatBitsToUint: c.map1(Op::kFBits); break;
     case glslang::EOpIntBitsToFloat:
-    case glslang::EOpUintBitsToFloat: c.map1(Op::kBitcast); break;
+    case glslang::EOpUintBitsToFloat: c.map1(Op::kBitsF); break;
     case glslang::EOpMod:
       if (is_float) {
         for (uint32_t k = 0; k < n; ++k) {

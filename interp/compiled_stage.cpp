@@ -280,7 +280,7 @@ CompiledStage compile_stage(const ir::Module& m) {
     ir::RegClass cls = m.regs[r].cls;
     if (!pinned[r]) continue;
     uint32_t s = c.slot_of[r];
-    if (cls == ir::RegClass::kConstant) c.constants.push_back({s, m.regs[r].const_bits});
+    if (cls == ir::RegClass::kConstant) c.constants.push_back({s, m.regs[r].const_bits, m.regs[r].type});
     if (cls == ir::RegClass::kVariable || cls == ir::RegClass::kOutput) {
       c.zeroed.push_back(s);
       c.masked[s] = 1;

@@ -19,7 +19,11 @@ struct CompiledStage {
   std::vector<ir::TexOp> tex_ops;   // likewise
   std::vector<uint32_t> slot_of;    // module register -> slot
   uint32_t slot_count = 0;
-  std::vector<std::pair<uint32_t, uint32_t>> constants;  // (slot, bits)
+  struct Constant {
+    uint32_t slot, bits;
+    ir::ScalarType type;  // an fp64 executor widens float constants
+  };
+  std::vector<Constant> constants;
   std::vector<uint32_t> zeroed;     // variable and output slots, zeroed per batch
   std::vector<uint8_t> masked;      // per slot: writes look at the execution mask
 };

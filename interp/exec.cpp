@@ -18,14 +18,66 @@ using ir::Op;
 using ir::Reg;
 namespace sem = ir::sem;
 
+namespace {
+
+/// A 32-bit register value as policy P's word: under fp64 a float becomes its binary64 value
+/// (exactly), any other type sits in the low half.
+template <class P>
+typename P::Word widen_word(uint32_t bits, ir::ScalarType t) {
+  if constexpr (P::kWide)
+    if (t == ir::ScalarType::kFloat) return sem::to_word(double(std::bit_cast<float>(bits)));
+  return typename P::Word(bits);
+}
+
+/// The inverse, rounding a binary64 value to the nearest binary32.
+template <class P>
+uint32_t narrow_word(typename P::Word w, ir::ScalarType t) {
+  if constexpr (P::kWide)
+    if (t == ir::ScalarType::kFloat) return std::bit_cast<uint32_t>(float(std::bit_cast<double>(w)));
+  return uint32_t(w);
+}
+
+}  // namespace
+
 template <class P>
 Executor<P>::Executor(const CompiledStage& stage, const Budget& budget)
     : stage_(stage), budget_(budget) {
-  file_.assign(size_t(stage.slot_count) * kLanes, 0u);
-  scratch_.assign(kLanes * 4, 0u);
-  for (const auto& [s, bits] : stage.constants) std::fill_n(slot(s), kLanes, bits);
+  file_.assign(size_t(stage.slot_count) * kLanes, Word(0));
+  scratch_.assign(kLanes * 4, Word(0));
+  if constexpr (P::kWide) {
+    io_.assign(size_t(stage.slot_count) * kLanes, 0u);
+    if (const ir::Module* m = stage.module) {
+      auto interface = [&](const std::vector<ir::InterfaceVar>& vars, auto& out) {
+        for (const ir::InterfaceVar& v : vars)
+          for (uint32_t k = 0; v.first != ir::kNoReg && k < v.type.slot_count(); ++k)
+            out.push_back({stage.slot_of[v.first + k], m->regs[v.first + k].type});
+      };
+      interface(m->inputs, io_in_);
+      interface(m->outputs, io_out_);
+    }
+  }
+  for (const CompiledStage::Constant& c : stage.constants) std::fill_n(slot(c.slot), kLanes, widen_word<P>(c.bits, c.type));
   vertex_stage_ = stage.module && stage.module->stage == ir::Stage::kVertex;
   if (stage.module) checks_.resize(stage.module->checks.size());
+}
+
+template <class P>
+void Executor<P>::widen(uint32_t s, ir::ScalarType t) {
+  const uint32_t* from = &io_[size_t(s) * kLanes];
+  Word* to = slot(s);
+  for (int l = 0; l < kLanes; ++l) to[l] = widen_word<P>(from[l], t);
+}
+
+template <class P>
+void Executor<P>::narrow(uint32_t s, ir::ScalarType t) {
+  const Word* from = slot(s);
+  uint32_t* to = &io_[size_t(s) * kLanes];
+  for (int l = 0; l < kLanes; ++l) to[l] = narrow_word<P>(from[l], t);
+}
+
+std::unique_ptr<StageExecutor> make_executor(const CompiledStage& stage, const Budget& budget) {
+  if (stage.module && stage.module->binary64) return std::make_unique<Executor<Fp64Policy>>(stage, budget);
+  return std::make_unique<Executor<Fp32Policy>>(stage, budget);
 }
 
 template <class P>
@@ -55,20 +107,33 @@ int32_t Executor<P>::kernel_check(KernelContext* ctx, int32_t site, uint64_t lan
 
 template <class P>
 void Executor<P>::set_uniform_words(Reg first, const std::vector<uint32_t>& words) {
-  for (size_t k = 0; k < words.size(); ++k) std::fill_n(reg(first + Reg(k)), kLanes, words[k]);
+  for (size_t k = 0; k < words.size(); ++k) {
+    const Reg r = first + Reg(k);
+    const ir::ScalarType t = stage_.module ? stage_.module->regs[r].type : ir::ScalarType::kUint;
+    std::fill_n(slot(stage_.slot_of[r]), kLanes, widen_word<P>(words[k], t));
+  }
 }
 
 template <class P>
 uint64_t Executor<P>::run(uint64_t active) {
-  for (uint32_t s : stage_.zeroed) std::memset(slot(s), 0, kLanes * sizeof(uint32_t));
+  for (uint32_t s : stage_.zeroed) std::memset(slot(s), 0, kLanes * sizeof(Word));
+  if constexpr (P::kWide)
+    for (const auto& [s, t] : io_in_) widen(s, t);
   exec_ = batch_ = active;
   killed_ = 0;
   executed_ = 0;
   breakables_.clear();
   returns_.clear();
-  if (kernel_) return run_kernel(active);
-  block(stage_.body);
-  return active & ~killed_;
+  uint64_t live;
+  if (kernel_) {
+    live = run_kernel(active);
+  } else {
+    block(stage_.body);
+    live = active & ~killed_;
+  }
+  if constexpr (P::kWide)
+    for (const auto& [s, t] : io_out_) narrow(s, t);
+  return live;
 }
 
 template <class P>
@@ -94,7 +159,8 @@ int32_t Executor<P>::kernel_sample(KernelContext* ctx, int32_t tex_op, uint32_t 
 template <class P>
 uint64_t Executor<P>::run_kernel(uint64_t active) {
   KernelContext ctx{};
-  ctx.file = file_.data();
+  // The kernel was emitted for this word width (Module::binary64): 64-bit words under fp64.
+  ctx.file = reinterpret_cast<uint32_t*>(file_.data());
   ctx.active = active;
   ctx.max_loop_iterations = budget_.max_loop_iterations;
   ctx.max_instructions = budget_.max_instructions;
@@ -126,7 +192,7 @@ uint64_t Executor<P>::run_kernel(uint64_t active) {
 
 template <class P>
 uint64_t Executor<P>::mask_of(Reg cond) const {
-  const uint32_t* c = &file_[size_t(cond) * kLanes];
+  const Word* c = &file_[size_t(cond) * kLanes];
   uint64_t m = 0;
   for (int l = 0; l < kLanes; ++l) m |= uint64_t(c[l] != 0) << l;
   return m;
@@ -197,12 +263,12 @@ void Executor<P>::loop_stmt(const ir::LoopStmt& l) {
 template <class P>
 void Executor<P>::switch_stmt(const ir::SwitchStmt& sw) {
   uint64_t saved = exec_;
-  const uint32_t* sel = slot(sw.selector);
+  const Word* sel = slot(sw.selector);
   uint64_t any_label = 0;
   std::vector<uint64_t> matches(sw.cases.size(), 0);
   for (size_t c = 0; c < sw.cases.size(); ++c) {
     for (int32_t v : sw.cases[c].values)
-      for (int l = 0; l < kLanes; ++l) matches[c] |= uint64_t(sel[l] == uint32_t(v)) << l;
+      for (int l = 0; l < kLanes; ++l) matches[c] |= uint64_t(uint32_t(sel[l]) == uint32_t(v)) << l;
     any_label |= matches[c];
   }
   breakables_.push_back(Breakable{0, 0, false});
@@ -264,10 +330,10 @@ namespace {
 // Destinations never alias sources: slot allocation gives a result a slot no live operand
 // holds, and masked writes go through scratch. __restrict lets the loops vectorize; the word
 // conversions of sem::Words are bit casts, free in the vector loop.
-template <auto F>
-[[gnu::always_inline]] inline void lanes(uint32_t* __restrict d, const uint32_t* __restrict a,
-                                         const uint32_t* __restrict b, const uint32_t* __restrict c) {
-  using W = sem::Words<F>;
+template <auto F, class Word>
+[[gnu::always_inline]] inline void lanes(Word* __restrict d, const Word* __restrict a, const Word* __restrict b,
+                                         const Word* __restrict c) {
+  using W = sem::Words<F, Word>;
   if constexpr (W::kArity == 1) {
     for (int l = 0; l < kLanes; ++l) d[l] = W::call(a[l]);
   } else if constexpr (W::kArity == 2) {
@@ -283,13 +349,14 @@ template <auto F>
 template <class P>
 FRAGCHECK_KERNEL_CLONES void Executor<P>::inst(const ir::Inst& i) {
   if (i.op == Op::kStoreIdx) {
-    const uint32_t* v = slot(i.src[0]);
-    const int32_t* idx = reinterpret_cast<const int32_t*>(slot(i.src[1]));
-    const uint32_t* valid = i.src[2] != ir::kNoReg ? slot(i.src[2]) : nullptr;
+    const Word* v = slot(i.src[0]);
+    const Word* idx = slot(i.src[1]);
+    const Word* valid = i.src[2] != ir::kNoReg ? slot(i.src[2]) : nullptr;
     uint32_t len = uint32_t(i.imm2);
     for (int l = 0; l < kLanes; ++l) {
-      if (!((exec_ >> l) & 1) || uint32_t(idx[l]) >= len || (valid && !valid[l])) continue;
-      file_[size_t(i.imm + idx[l]) * kLanes + l] = v[l];
+      const uint32_t k = uint32_t(idx[l]);
+      if (!((exec_ >> l) & 1) || k >= len || (valid && !valid[l])) continue;
+      file_[size_t(uint32_t(i.imm) + k) * kLanes + l] = v[l];
     }
     return;
   }
@@ -302,9 +369,9 @@ FRAGCHECK_KERNEL_CLONES void Executor<P>::inst(const ir::Inst& i) {
     return;
   }
   if (i.op == Op::kCheckNewInf) {
-    const float* r = fslot(i.src[0]);
-    const float* a = fslot(i.src[1]);
-    const float* b = fslot(i.src[2]);
+    const Real* r = rslot(i.src[0]);
+    const Real* a = rslot(i.src[1]);
+    const Real* b = rslot(i.src[2]);
     uint32_t any = 0;
     for (int l = 0; l < kLanes; ++l) any |= uint32_t(sem::FNewInf(r[l], a[l], b[l]));
     if (!any) return;  // the common case: one vectorized pass and nothing found
@@ -314,40 +381,41 @@ FRAGCHECK_KERNEL_CLONES void Executor<P>::inst(const ir::Inst& i) {
     return;
   }
   bool masked = stage_.masked[i.dst] && (exec_ | ~batch_) != ~0ull;
-  uint32_t* du = masked ? scratch_.data() : slot(i.dst);
-  float* df = reinterpret_cast<float*>(du);
-  const uint32_t* au = i.src[0] != ir::kNoReg ? slot(i.src[0]) : nullptr;
-  const uint32_t* bu = i.src[1] != ir::kNoReg ? slot(i.src[1]) : nullptr;
-  const uint32_t* cu = i.src[2] != ir::kNoReg ? slot(i.src[2]) : nullptr;
-  const float* af = reinterpret_cast<const float*>(au);
-  const int32_t* ai = reinterpret_cast<const int32_t*>(au);
+  Word* du = masked ? scratch_.data() : slot(i.dst);
+  Real* df = reinterpret_cast<Real*>(du);
+  const Word* au = i.src[0] != ir::kNoReg ? slot(i.src[0]) : nullptr;
+  const Word* bu = i.src[1] != ir::kNoReg ? slot(i.src[1]) : nullptr;
+  const Word* cu = i.src[2] != ir::kNoReg ? slot(i.src[2]) : nullptr;
+  const Real* af = reinterpret_cast<const Real*>(au);
 
   switch (i.op) {
     // Every scalar op: its ir/semantics.h function on each lane.
 #define OP(name, mnemonic, nsrc, sig) \
-  case Op::k##name: lanes<&sem::name>(du, au, bu, cu); break;
+  case Op::k##name: lanes<&sem::name<Real>>(du, au, bu, cu); break;
 #define OP_NONSCALAR(name, mnemonic, nsrc, sig)
 #include "ir/ops.def"
 #undef OP_NONSCALAR
 #undef OP
     case Op::kDFdx:
       for (int q = 0; q < kLanes; q += 4) {
-        float top = sem::FSub(af[q + 1], af[q]), bottom = sem::FSub(af[q + 3], af[q + 2]);
+        Real top = sem::FSub(af[q + 1], af[q]), bottom = sem::FSub(af[q + 3], af[q + 2]);
         df[q] = df[q + 1] = top;
         df[q + 2] = df[q + 3] = bottom;
       }
       break;
     case Op::kDFdy:
       for (int q = 0; q < kLanes; q += 4) {
-        float left = sem::FSub(af[q + 2], af[q]), right = sem::FSub(af[q + 3], af[q + 1]);
+        Real left = sem::FSub(af[q + 2], af[q]), right = sem::FSub(af[q + 3], af[q + 1]);
         df[q] = df[q + 2] = left;
         df[q + 1] = df[q + 3] = right;
       }
       break;
     case Op::kLoadIdx: {
       uint32_t len = uint32_t(i.imm2);
-      for (int l = 0; l < kLanes; ++l)
-        du[l] = uint32_t(ai[l]) < len ? file_[size_t(i.imm + ai[l]) * kLanes + l] : 0u;
+      for (int l = 0; l < kLanes; ++l) {
+        const uint32_t k = uint32_t(au[l]);
+        du[l] = k < len ? file_[size_t(uint32_t(i.imm) + k) * kLanes + l] : Word(0);
+      }
       break;
     }
     case Op::kStoreIdx:
@@ -356,7 +424,7 @@ FRAGCHECK_KERNEL_CLONES void Executor<P>::inst(const ir::Inst& i) {
     case Op::kCheckNewInf: break;  // handled above
   }
   if (masked) {
-    uint32_t* d = slot(i.dst);
+    Word* d = slot(i.dst);
     for (int l = 0; l < kLanes; ++l)
       if ((exec_ >> l) & 1) d[l] = du[l];
   }
@@ -393,14 +461,31 @@ bool reads(const texture::Texture& tex, const ir::TexOp& t) {
 template <class P>
 void Executor<P>::sample(const ir::Inst& i) {
   const ir::TexOp& t = stage_.tex_ops[i.imm];
-  const uint32_t* unit = slot(t.sampler);
+  if constexpr (P::kWide) {
+    // The texture unit takes binary32 operands: narrow them into io_, sample there, and widen
+    // the four results back into the file.
+    std::vector<ir::Reg> regs;
+    ir::for_each_tex_operand(stage_.module->tex_ops[size_t(i.imm)], [&](ir::Reg r) { regs.push_back(r); });
+    size_t k = 0;
+    ir::for_each_tex_operand(t, [&](ir::Reg s) { narrow(s, stage_.module->regs[regs[k++]].type); });
+    sample_binary32(i, t);
+    const ir::ScalarType result = t.kind == ir::TexKind::kSize ? ir::ScalarType::kInt : t.result;
+    for (uint32_t r = 0; r < 4; ++r) widen(i.dst + r, result);
+  } else {
+    sample_binary32(i, t);
+  }
+}
+
+template <class P>
+void Executor<P>::sample_binary32(const ir::Inst& i, const ir::TexOp& t) {
+  const uint32_t* unit = tslot(t.sampler);
   float* out[4];
-  for (int k = 0; k < 4; ++k) out[k] = fslot(i.dst + Reg(k));
+  for (int k = 0; k < 4; ++k) out[k] = tfslot(i.dst + Reg(k));
   auto texture_of = [&](int l) -> const texture::Texture* {
     return unit[l] < texture::kMaxTextureUnits && textures_ ? (*textures_)[unit[l]] : nullptr;
   };
   if (t.kind == ir::TexKind::kSize) {
-    const int32_t* lod = reinterpret_cast<const int32_t*>(slot(t.lod_or_bias));
+    const int32_t* lod = reinterpret_cast<const int32_t*>(tslot(t.lod_or_bias));
     for (int l = 0; l < kLanes; ++l) {
       const texture::Texture* tex = texture_of(l);
       int size[3] = {0, 0, 0};
@@ -419,8 +504,8 @@ void Executor<P>::sample(const ir::Inst& i) {
     for (int l = 1; l < kLanes; ++l) uniform_unit = uniform_unit && unit[l] == unit[0];
     const texture::Texture* tex = uniform_unit ? texture_of(0) : nullptr;
     if (tex && reads(*tex, t)) {
-      const float* s = fslot(t.coord[0]);
-      const float* tc = fslot(t.coord[1]);
+      const float* s = tfslot(t.coord[0]);
+      const float* tc = tfslot(t.coord[1]);
       texture::SamplePlan p = texture::plan_sampling(*tex, rules_);
       if (p.incomplete) {
         for (int l = 0; l < kLanes; ++l) out[0][l] = out[1][l] = out[2][l] = 0, out[3][l] = 1;
@@ -438,10 +523,10 @@ void Executor<P>::sample(const ir::Inst& i) {
   // lanes reading different units (planned again only when the texture changes).
   const int dims = t.dim == ir::SamplerDim::k2D ? 2 : 3;
   const uint32_t* c[3] = {nullptr, nullptr, nullptr};
-  for (int k = 0; k < dims && k < t.coord_count; ++k) c[k] = slot(t.coord[k]);
-  const float* dref = t.shadow && t.coord_count > dims ? fslot(t.coord[dims]) : nullptr;
+  for (int k = 0; k < dims && k < t.coord_count; ++k) c[k] = tslot(t.coord[k]);
+  const float* dref = t.shadow && t.coord_count > dims ? tfslot(t.coord[dims]) : nullptr;
   const int32_t* fetch_lod =
-      t.kind == ir::TexKind::kFetch && t.lod_or_bias != ir::kNoReg ? reinterpret_cast<const int32_t*>(slot(t.lod_or_bias)) : nullptr;
+      t.kind == ir::TexKind::kFetch && t.lod_or_bias != ir::kNoReg ? reinterpret_cast<const int32_t*>(tslot(t.lod_or_bias)) : nullptr;
   const texture::TexelKind result_kind = kind_of(t.result);
   const texture::Texture* planned = nullptr;
   texture::SamplePlan plan;
@@ -479,7 +564,7 @@ void Executor<P>::sample(const ir::Inst& i) {
 template <class P>
 void Executor<P>::lods_2d(const ir::TexOp& t, const texture::SamplePlan& plan, float* lod) {
   if (t.kind == ir::TexKind::kLod) {
-    std::memcpy(lod, fslot(t.lod_or_bias), kLanes * sizeof(float));
+    std::memcpy(lod, tfslot(t.lod_or_bias), kLanes * sizeof(float));
     return;
   }
   if (t.kind != ir::TexKind::kGrad && vertex_stage_) {
@@ -491,7 +576,7 @@ void Executor<P>::lods_2d(const ir::TexOp& t, const texture::SamplePlan& plan, f
   if (t.kind == ir::TexKind::kGrad) {
     auto grad = [&](ir::Reg r, float* d) {
       if (r == ir::kNoReg) std::fill_n(d, kLanes, 0.0f);
-      else std::memcpy(d, fslot(r), kLanes * sizeof(float));
+      else std::memcpy(d, tfslot(r), kLanes * sizeof(float));
     };
     grad(t.ddx[0], dudx);
     grad(t.ddx[1], dvdx);
@@ -499,8 +584,8 @@ void Executor<P>::lods_2d(const ir::TexOp& t, const texture::SamplePlan& plan, f
     grad(t.ddy[1], dvdy);
   } else {
     // fine differences within the quad (lane 4q + x + 2y): dx per row, dy per column
-    const float* s = fslot(t.coord[0]);
-    const float* c = fslot(t.coord[1]);
+    const float* s = tfslot(t.coord[0]);
+    const float* c = tfslot(t.coord[1]);
     for (int q = 0; q < kLanes; q += 4) {
       float sx0 = s[q + 1] - s[q], sx1 = s[q + 3] - s[q + 2], sy0 = s[q + 2] - s[q], sy1 = s[q + 3] - s[q + 1];
       float tx0 = c[q + 1] - c[q], tx1 = c[q + 3] - c[q + 2], ty0 = c[q + 2] - c[q], ty1 = c[q + 3] - c[q + 1];
@@ -521,30 +606,30 @@ void Executor<P>::lods_2d(const ir::TexOp& t, const texture::SamplePlan& plan, f
     lod[l] = last_log2_rho_;
   }
   if (t.kind == ir::TexKind::kBias) {
-    const float* bias = fslot(t.lod_or_bias);
+    const float* bias = tfslot(t.lod_or_bias);
     for (int l = 0; l < kLanes; ++l) lod[l] = texture::biased_lod(plan, lod[l], bias[l]);
   }
 }
 
 template <class P>
 float Executor<P>::lane_lod(const ir::TexOp& t, const texture::SamplePlan& plan, int l) {
-  if (t.kind == ir::TexKind::kLod) return fslot(t.lod_or_bias)[l];
+  if (t.kind == ir::TexKind::kLod) return tfslot(t.lod_or_bias)[l];
   const int dims = t.dim == ir::SamplerDim::k2D ? 2 : 3;
   float dx[3] = {0, 0, 0}, dy[3] = {0, 0, 0};
   if (t.kind == ir::TexKind::kGrad) {
     for (int k = 0; k < dims; ++k) {
-      if (t.ddx[k] != ir::kNoReg) dx[k] = fslot(t.ddx[k])[l];
-      if (t.ddy[k] != ir::kNoReg) dy[k] = fslot(t.ddy[k])[l];
+      if (t.ddx[k] != ir::kNoReg) dx[k] = tfslot(t.ddx[k])[l];
+      if (t.ddy[k] != ir::kNoReg) dy[k] = tfslot(t.ddy[k])[l];
     }
   } else if (vertex_stage_) {
     // GLSL ES 3.00 §8.8 / ES 1.00 §8.7: without derivatives a vertex shader's implicit lookup
     // uses the base level: λ_base = 0 (any bias still adds).
-    return t.kind == ir::TexKind::kBias ? texture::biased_lod(plan, 0.0f, fslot(t.lod_or_bias)[l]) : 0.0f;
+    return t.kind == ir::TexKind::kBias ? texture::biased_lod(plan, 0.0f, tfslot(t.lod_or_bias)[l]) : 0.0f;
   } else {
     // fine differences within the quad (lane 4q + x + 2y)
     int q = l & ~3, row = (l - q) >> 1, col = (l - q) & 1;
     for (int k = 0; k < dims; ++k) {
-      const float* c = fslot(t.coord[k]);
+      const float* c = tfslot(t.coord[k]);
       dx[k] = c[q + 2 * row + 1] - c[q + 2 * row];
       dy[k] = c[q + 2 + col] - c[q + col];
     }
@@ -553,7 +638,7 @@ float Executor<P>::lane_lod(const ir::TexOp& t, const texture::SamplePlan& plan,
   switch (t.dim) {
     case ir::SamplerDim::k3D: lod = texture::lod_from_gradients_3d(plan, dx, dy); break;
     case ir::SamplerDim::kCube: {
-      float dir[3] = {fslot(t.coord[0])[l], fslot(t.coord[1])[l], fslot(t.coord[2])[l]};
+      float dir[3] = {tfslot(t.coord[0])[l], tfslot(t.coord[1])[l], tfslot(t.coord[2])[l]};
       lod = texture::lod_from_gradients_cube(plan, dir, dx, dy);
       break;
     }
@@ -569,10 +654,11 @@ float Executor<P>::lane_lod(const ir::TexOp& t, const texture::SamplePlan& plan,
       break;
     }
   }
-  if (t.kind == ir::TexKind::kBias) lod = texture::biased_lod(plan, lod, fslot(t.lod_or_bias)[l]);
+  if (t.kind == ir::TexKind::kBias) lod = texture::biased_lod(plan, lod, tfslot(t.lod_or_bias)[l]);
   return lod;
 }
 
 template class Executor<Fp32Policy>;
+template class Executor<Fp64Policy>;
 
 }  // namespace fragcheck::interp

@@ -35,8 +35,8 @@ bool eval_scalar_op(Op op, const uint32_t* a, uint32_t* out) {
   switch (op) {
 #define OP(name, mnemonic, nsrc, sig)                                                         \
   case Op::k##name:                                                                           \
-    static_assert(sem::Words<&sem::name>::kArity == nsrc, #name ": arity differs from ops.def"); \
-    *out = call_on_words<&sem::name>(a);                                                      \
+    static_assert(sem::Words<&sem::name<>>::kArity == nsrc, #name ": arity differs from ops.def"); \
+    *out = call_on_words<&sem::name<>>(a);                                                      \
     return true;
 #define OP_NONSCALAR(name, mnemonic, nsrc, sig) \
   case Op::k##name: return false;

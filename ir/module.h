@@ -202,6 +202,10 @@ struct Module {
   Stage stage = Stage::kFragment;
   int version = 100;       // GLSL version (100, 300, 110, 120, 130)
   bool es = true;
+  /// Lowered at the fp64 precision: every float register holds a binary64 value when the
+  /// stage runs (Executor<Fp64Policy>, fp64 kernels and headers); the interface stays binary32
+  /// (docs/precision.md, "fp64").
+  bool binary64 = false;
   std::vector<std::string> files;  // source names, indexed by SourceLoc::file
   std::vector<RegInfo> regs;
   std::vector<Variable> vars;

@@ -33,7 +33,8 @@ class Printer {
   explicit Printer(const Module& m) : m_(m) {}
 
   std::string run() {
-    out_ << stage_name(m_.stage) << " shader, GLSL " << (m_.es ? "ES " : "") << m_.version << "\n";
+    out_ << stage_name(m_.stage) << " shader, GLSL " << (m_.es ? "ES " : "") << m_.version
+         << (m_.binary64 ? ", float registers in binary64 (fp64)" : "") << "\n";
     interface("inputs", m_.inputs);
     interface("outputs", m_.outputs);
     interface("uniforms", m_.uniforms);

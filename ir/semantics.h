@@ -6,6 +6,12 @@
 // meanings. A precision policy is an IR pass (ir/passes/lower_precision.cpp) that inserts the
 // rounding ops defined here; it never edits these functions.
 //
+// Every op is a template over the real type R: float for the fp32, fp16 and es-min policies,
+// double for fp64, where every float register holds a binary64 value (docs/precision.md,
+// "fp64"). One body serves both, so fp64 cannot give an op a second meaning either; ops
+// without float operands ignore R, and are templates only so that the generated tables can
+// name any op's instance alike: &sem::FAdd<double>, &sem::SDiv<double>.
+//
 // Integer ops are total: GLSL leaves x/0, INT_MIN/-1 and oversized shifts undefined, and an
 // evaluator of untrusted shaders must not trap on them (docs/semantics.md).
 //
@@ -34,10 +40,54 @@ inline constexpr int32_t kIntMax = 2147483647;
 /// (correctly rounded), which can differ in the last bit from glibc's binary32 libm that runs
 /// when the operand is only known at run time. Every libm op goes through it, so an emitted
 /// header compiled with constant arguments computes the interpreter's bits.
-inline float opaque(float x) {
+template <class R>
+inline R opaque(R x) {
   __asm__("" : "+m"(x));
   return x;
 }
+
+/// The register word of a policy: 32 bits, or 64 under fp64 (a binary64 value, or another
+/// type's 32-bit value in the low half). Mov and Select move whole words.
+template <class R>
+struct WordOf {
+  using type = uint32_t;
+};
+template <>
+struct WordOf<double> {
+  using type = uint64_t;
+};
+template <class R>
+using word_t = typename WordOf<R>::type;
+
+// The libm and IEEE functions at the real type: the binary32 functions for float, binary64
+// (glibc's double libm) for double.
+#define FC_SEM_REAL(fn)                                        \
+  template <class R>                                           \
+  FC_SEM_OP R real_##fn(R a) {                                 \
+    if constexpr (sizeof(R) == 4) return __builtin_##fn##f(a); \
+    else return __builtin_##fn(a);                             \
+  }
+FC_SEM_REAL(fabs)
+FC_SEM_REAL(floor)
+FC_SEM_REAL(ceil)
+FC_SEM_REAL(trunc)
+FC_SEM_REAL(round)
+FC_SEM_REAL(nearbyint)
+FC_SEM_REAL(sqrt)
+#undef FC_SEM_REAL
+// Ops that call libm, their operands made opaque (see opaque()).
+#define FC_SEM_LIBM1(Name, fn)                                           \
+  template <class R = float>                                             \
+  FC_SEM_OP R Name(R a) {                                                \
+    if constexpr (sizeof(R) == 4) return __builtin_##fn##f(opaque(a));   \
+    else return __builtin_##fn(opaque(a));                               \
+  }
+#define FC_SEM_LIBM2(Name, fn)                                                     \
+  template <class R = float>                                                       \
+  FC_SEM_OP R Name(R a, R b) {                                                     \
+    if constexpr (sizeof(R) == 4) return __builtin_##fn##f(opaque(a), opaque(b));  \
+    else return __builtin_##fn(opaque(a), opaque(b));                              \
+  }
 
 /// binary32 -> binary16 bits, round to nearest even, overflow to infinity, NaN kept.
 inline uint32_t f2half(float f) {
@@ -88,132 +138,216 @@ inline float half2f(uint32_t h) {
   return __builtin_bit_cast(float, bits);
 }
 
-// ---- Data movement (words: any 32-bit value)
-FC_SEM_OP uint32_t Mov(uint32_t a) { return a; }
-FC_SEM_OP uint32_t Select(bool c, uint32_t a, uint32_t b) { return c ? a : b; }
-FC_SEM_OP uint32_t Bitcast(uint32_t a) { return a; }
+// ---- Data movement (words: any register word)
+template <class R = float>
+FC_SEM_OP word_t<R> Mov(word_t<R> a) { return a; }
+template <class R = float>
+FC_SEM_OP word_t<R> Select(bool c, word_t<R> a, word_t<R> b) { return c ? a : b; }
+template <class R = float>
+FC_SEM_OP uint32_t Bitcast(uint32_t a) { return a; }  // int <-> uint
+/// floatBitsToInt/Uint: the binary32 encoding (of the value rounded to binary32 under fp64).
+template <class R = float>
+FC_SEM_OP uint32_t FBits(R a) { return __builtin_bit_cast(uint32_t, float(a)); }
+/// intBitsToFloat/uintBitsToFloat: the binary32 value of the bits.
+template <class R = float>
+FC_SEM_OP R BitsF(uint32_t a) { return R(__builtin_bit_cast(float, a)); }
 
-// ---- Float arithmetic, binary32, round to nearest even (the IEEE operation itself)
-FC_SEM_OP float FAdd(float a, float b) { return a + b; }
-FC_SEM_OP float FSub(float a, float b) { return a - b; }
-FC_SEM_OP float FMul(float a, float b) { return a * b; }
-FC_SEM_OP float FDiv(float a, float b) { return a / b; }
-FC_SEM_OP float FNeg(float a) { return -a; }
-FC_SEM_OP float FAbs(float a) { return __builtin_fabsf(a); }
-FC_SEM_OP float FSign(float x) { return x > 0.0f ? 1.0f : (x < 0.0f ? -1.0f : 0.0f * x); }  // sign(±0) = ±0
-FC_SEM_OP float FFloor(float a) { return __builtin_floorf(a); }
-FC_SEM_OP float FCeil(float a) { return __builtin_ceilf(a); }
-FC_SEM_OP float FFract(float x) { return x - __builtin_floorf(x); }  // GLSL: x - floor(x)
-FC_SEM_OP float FTrunc(float a) { return __builtin_truncf(a); }
-FC_SEM_OP float FRound(float x) { return __builtin_roundf(x); }  // halfway away from zero
-FC_SEM_OP float FRoundEven(float x) { return __builtin_nearbyintf(x); }
+// ---- Float arithmetic at R, round to nearest even (the IEEE operation itself)
+template <class R = float>
+FC_SEM_OP R FAdd(R a, R b) { return a + b; }
+template <class R = float>
+FC_SEM_OP R FSub(R a, R b) { return a - b; }
+template <class R = float>
+FC_SEM_OP R FMul(R a, R b) { return a * b; }
+template <class R = float>
+FC_SEM_OP R FDiv(R a, R b) { return a / b; }
+template <class R = float>
+FC_SEM_OP R FNeg(R a) { return -a; }
+template <class R = float>
+FC_SEM_OP R FAbs(R a) { return real_fabs(a); }
+template <class R = float>
+FC_SEM_OP R FSign(R x) { return x > R(0) ? R(1) : (x < R(0) ? R(-1) : R(0) * x); }  // sign(±0) = ±0
+template <class R = float>
+FC_SEM_OP R FFloor(R a) { return real_floor(a); }
+template <class R = float>
+FC_SEM_OP R FCeil(R a) { return real_ceil(a); }
+template <class R = float>
+FC_SEM_OP R FFract(R x) { return x - real_floor(x); }  // GLSL: x - floor(x)
+template <class R = float>
+FC_SEM_OP R FTrunc(R a) { return real_trunc(a); }
+template <class R = float>
+FC_SEM_OP R FRound(R x) { return real_round(x); }  // halfway away from zero
+template <class R = float>
+FC_SEM_OP R FRoundEven(R x) { return real_nearbyint(x); }
 // GLSL min/max are defined as y < x ? y : x and x < y ? y : x.
-FC_SEM_OP float FMin(float x, float y) { return y < x ? y : x; }
-FC_SEM_OP float FMax(float x, float y) { return x < y ? y : x; }
-FC_SEM_OP float FSqrt(float a) { return __builtin_sqrtf(a); }
-FC_SEM_OP float FInvSqrt(float x) { return 1.0f / __builtin_sqrtf(x); }
-FC_SEM_OP float FExp(float a) { return __builtin_expf(opaque(a)); }
-FC_SEM_OP float FExp2(float a) { return __builtin_exp2f(opaque(a)); }
-FC_SEM_OP float FLog(float a) { return __builtin_logf(opaque(a)); }
-FC_SEM_OP float FLog2(float a) { return __builtin_log2f(opaque(a)); }
-FC_SEM_OP float FPow(float a, float b) { return __builtin_powf(opaque(a), opaque(b)); }
-FC_SEM_OP float FSin(float a) { return __builtin_sinf(opaque(a)); }
-FC_SEM_OP float FCos(float a) { return __builtin_cosf(opaque(a)); }
-FC_SEM_OP float FTan(float a) { return __builtin_tanf(opaque(a)); }
-FC_SEM_OP float FAsin(float a) { return __builtin_asinf(opaque(a)); }
-FC_SEM_OP float FAcos(float a) { return __builtin_acosf(opaque(a)); }
-FC_SEM_OP float FAtan(float a) { return __builtin_atanf(opaque(a)); }
-FC_SEM_OP float FAtan2(float y, float x) { return __builtin_atan2f(opaque(y), opaque(x)); }
-FC_SEM_OP float FSinh(float a) { return __builtin_sinhf(opaque(a)); }
-FC_SEM_OP float FCosh(float a) { return __builtin_coshf(opaque(a)); }
-FC_SEM_OP float FTanh(float a) { return __builtin_tanhf(opaque(a)); }
-FC_SEM_OP float FAsinh(float a) { return __builtin_asinhf(opaque(a)); }
-FC_SEM_OP float FAcosh(float a) { return __builtin_acoshf(opaque(a)); }
-FC_SEM_OP float FAtanh(float a) { return __builtin_atanhf(opaque(a)); }
-FC_SEM_OP bool FIsNan(float a) { return __builtin_isnan(a); }
-FC_SEM_OP bool FIsInf(float a) { return __builtin_isinf(a); }
-FC_SEM_OP bool FLt(float a, float b) { return a < b; }
-FC_SEM_OP bool FLe(float a, float b) { return a <= b; }
-FC_SEM_OP bool FGt(float a, float b) { return a > b; }
-FC_SEM_OP bool FGe(float a, float b) { return a >= b; }
-FC_SEM_OP bool FEq(float a, float b) { return a == b; }
-FC_SEM_OP bool FNe(float a, float b) { return a != b; }
+template <class R = float>
+FC_SEM_OP R FMin(R x, R y) { return y < x ? y : x; }
+template <class R = float>
+FC_SEM_OP R FMax(R x, R y) { return x < y ? y : x; }
+template <class R = float>
+FC_SEM_OP R FSqrt(R a) { return real_sqrt(a); }
+template <class R = float>
+FC_SEM_OP R FInvSqrt(R x) { return R(1) / real_sqrt(x); }
+FC_SEM_LIBM1(FExp, exp)
+FC_SEM_LIBM1(FExp2, exp2)
+FC_SEM_LIBM1(FLog, log)
+FC_SEM_LIBM1(FLog2, log2)
+FC_SEM_LIBM2(FPow, pow)
+FC_SEM_LIBM1(FSin, sin)
+FC_SEM_LIBM1(FCos, cos)
+FC_SEM_LIBM1(FTan, tan)
+FC_SEM_LIBM1(FAsin, asin)
+FC_SEM_LIBM1(FAcos, acos)
+FC_SEM_LIBM1(FAtan, atan)
+FC_SEM_LIBM2(FAtan2, atan2)  // atan(y, x)
+FC_SEM_LIBM1(FSinh, sinh)
+FC_SEM_LIBM1(FCosh, cosh)
+FC_SEM_LIBM1(FTanh, tanh)
+FC_SEM_LIBM1(FAsinh, asinh)
+FC_SEM_LIBM1(FAcosh, acosh)
+FC_SEM_LIBM1(FAtanh, atanh)
+template <class R = float>
+FC_SEM_OP bool FIsNan(R a) { return __builtin_isnan(a); }
+template <class R = float>
+FC_SEM_OP bool FIsInf(R a) { return __builtin_isinf(a); }
+template <class R = float>
+FC_SEM_OP bool FLt(R a, R b) { return a < b; }
+template <class R = float>
+FC_SEM_OP bool FLe(R a, R b) { return a <= b; }
+template <class R = float>
+FC_SEM_OP bool FGt(R a, R b) { return a > b; }
+template <class R = float>
+FC_SEM_OP bool FGe(R a, R b) { return a >= b; }
+template <class R = float>
+FC_SEM_OP bool FEq(R a, R b) { return a == b; }
+template <class R = float>
+FC_SEM_OP bool FNe(R a, R b) { return a != b; }
 
 // ---- Integers: two's complement words, wrapping ("n" ops serve int and uint alike)
+template <class R = float>
 FC_SEM_OP uint32_t IAdd(uint32_t a, uint32_t b) { return a + b; }
+template <class R = float>
 FC_SEM_OP uint32_t ISub(uint32_t a, uint32_t b) { return a - b; }
+template <class R = float>
 FC_SEM_OP uint32_t IMul(uint32_t a, uint32_t b) { return a * b; }
+template <class R = float>
 FC_SEM_OP uint32_t INeg(uint32_t a) { return 0u - a; }
+template <class R = float>
 FC_SEM_OP int32_t SDiv(int32_t a, int32_t b) {
   if (b == 0) return a < 0 ? 1 : -1;  // what most GPUs return; undefined in GLSL
   if (a == kIntMin && b == -1) return a;
   return a / b;
 }
+template <class R = float>
 FC_SEM_OP int32_t SMod(int32_t a, int32_t b) {
   if (b == 0 || (a == kIntMin && b == -1)) return 0;
   return a % b;
 }
+template <class R = float>
 FC_SEM_OP uint32_t UDiv(uint32_t a, uint32_t b) { return b == 0 ? 0xffffffffu : a / b; }
+template <class R = float>
 FC_SEM_OP uint32_t UMod(uint32_t a, uint32_t b) { return b == 0 ? a : a % b; }
+template <class R = float>
 FC_SEM_OP int32_t SMin(int32_t x, int32_t y) { return y < x ? y : x; }
+template <class R = float>
 FC_SEM_OP int32_t SMax(int32_t x, int32_t y) { return x < y ? y : x; }
+template <class R = float>
 FC_SEM_OP uint32_t UMin(uint32_t x, uint32_t y) { return y < x ? y : x; }
+template <class R = float>
 FC_SEM_OP uint32_t UMax(uint32_t x, uint32_t y) { return x < y ? y : x; }
+template <class R = float>
 FC_SEM_OP int32_t SAbs(int32_t a) { return a < 0 ? int32_t(0u - uint32_t(a)) : a; }
+template <class R = float>
 FC_SEM_OP int32_t SSign(int32_t a) { return a > 0 ? 1 : (a < 0 ? -1 : 0); }
+template <class R = float>
 FC_SEM_OP uint32_t Shl(uint32_t a, uint32_t n) { return a << (n & 31u); }  // shift count mod 32
+template <class R = float>
 FC_SEM_OP int32_t SShr(int32_t a, uint32_t n) { return a >> (n & 31u); }
+template <class R = float>
 FC_SEM_OP uint32_t UShr(uint32_t a, uint32_t n) { return a >> (n & 31u); }
+template <class R = float>
 FC_SEM_OP uint32_t BitAnd(uint32_t a, uint32_t b) { return a & b; }
+template <class R = float>
 FC_SEM_OP uint32_t BitOr(uint32_t a, uint32_t b) { return a | b; }
+template <class R = float>
 FC_SEM_OP uint32_t BitXor(uint32_t a, uint32_t b) { return a ^ b; }
+template <class R = float>
 FC_SEM_OP uint32_t BitNot(uint32_t a) { return ~a; }
+template <class R = float>
 FC_SEM_OP bool SLt(int32_t a, int32_t b) { return a < b; }
+template <class R = float>
 FC_SEM_OP bool SLe(int32_t a, int32_t b) { return a <= b; }
+template <class R = float>
 FC_SEM_OP bool SGt(int32_t a, int32_t b) { return a > b; }
+template <class R = float>
 FC_SEM_OP bool SGe(int32_t a, int32_t b) { return a >= b; }
+template <class R = float>
 FC_SEM_OP bool ULt(uint32_t a, uint32_t b) { return a < b; }
+template <class R = float>
 FC_SEM_OP bool ULe(uint32_t a, uint32_t b) { return a <= b; }
+template <class R = float>
 FC_SEM_OP bool UGt(uint32_t a, uint32_t b) { return a > b; }
+template <class R = float>
 FC_SEM_OP bool UGe(uint32_t a, uint32_t b) { return a >= b; }
+template <class R = float>
 FC_SEM_OP bool IEq(uint32_t a, uint32_t b) { return a == b; }
+template <class R = float>
 FC_SEM_OP bool INe(uint32_t a, uint32_t b) { return a != b; }
 
 // ---- Booleans
+template <class R = float>
 FC_SEM_OP bool BAnd(bool a, bool b) { return a && b; }
+template <class R = float>
 FC_SEM_OP bool BOr(bool a, bool b) { return a || b; }
+template <class R = float>
 FC_SEM_OP bool BXor(bool a, bool b) { return a != b; }
+template <class R = float>
 FC_SEM_OP bool BNot(bool a) { return !a; }
+template <class R = float>
 FC_SEM_OP bool BEq(bool a, bool b) { return a == b; }
 
 // ---- Conversions
 // Float to integer: truncate toward zero, saturate at the type's range, NaN gives 0.
-FC_SEM_OP int32_t F2S(float x) {
+template <class R = float>
+FC_SEM_OP int32_t F2S(R x) {
   if (!(x == x)) return 0;
-  if (x >= 2147483648.0f) return kIntMax;
-  if (x <= -2147483648.0f) return kIntMin;
+  if (x >= R(2147483648.0)) return kIntMax;
+  if (x <= R(-2147483648.0)) return kIntMin;
   return static_cast<int32_t>(x);
 }
-FC_SEM_OP uint32_t F2U(float x) {
-  if (!(x == x) || x <= 0.0f) return 0;
-  if (x >= 4294967296.0f) return 0xffffffffu;
+template <class R = float>
+FC_SEM_OP uint32_t F2U(R x) {
+  if (!(x == x) || x <= R(0)) return 0;
+  if (x >= R(4294967296.0)) return 0xffffffffu;
   return static_cast<uint32_t>(x);
 }
-FC_SEM_OP float S2F(int32_t a) { return float(a); }
-FC_SEM_OP float U2F(uint32_t a) { return float(a); }
-FC_SEM_OP float B2F(bool a) { return a ? 1.0f : 0.0f; }
+template <class R = float>
+FC_SEM_OP R S2F(int32_t a) { return R(a); }
+template <class R = float>
+FC_SEM_OP R U2F(uint32_t a) { return R(a); }
+template <class R = float>
+FC_SEM_OP R B2F(bool a) { return a ? R(1) : R(0); }
+template <class R = float>
 FC_SEM_OP uint32_t B2N(bool a) { return a ? 1u : 0u; }
-FC_SEM_OP bool F2B(float a) { return a != 0.0f; }
+template <class R = float>
+FC_SEM_OP bool F2B(R a) { return a != R(0); }
+template <class R = float>
 FC_SEM_OP bool N2B(uint32_t a) { return a != 0; }
-FC_SEM_OP uint32_t F2Half(float a) { return f2half(a); }
-FC_SEM_OP float Half2F(uint32_t a) { return half2f(a & 0xffffu); }  // the low 16 bits
+template <class R = float>
+FC_SEM_OP uint32_t F2Half(R a) { return f2half(float(a)); }  // via binary32 under fp64
+template <class R = float>
+FC_SEM_OP R Half2F(uint32_t a) { return R(half2f(a & 0xffffu)); }  // the low 16 bits
 
 // ---- Precision rounding, inserted by ir/passes/lower_precision.cpp (docs/precision.md)
 /// binary32 to the nearest binary16 value (round to nearest even, overflow to ±inf, subnormals
 /// kept), as binary32: the value half2f(f2half(a)) has, NaN excepted (a NaN stays the same
 /// NaN). Written without branches, so that the loops over lanes vectorize: it runs after
 /// every mediump op under the fp16 policy.
-FC_SEM_OP float FQuantHalf(float a) {
+template <class R = float>
+FC_SEM_OP R FQuantHalf(R a) {
+  // fp64 never inserts the rounding ops; their double forms round through binary32.
+  if constexpr (sizeof(R) == 8) return R(FQuantHalf(float(a)));
+  else {
   // Integer masks rather than float ?: so that GCC vectorizes the lane loop (it if-converts
   // these; float compares feeding selects it left as branches).
   const uint32_t bits = __builtin_bit_cast(uint32_t, a);
@@ -229,28 +363,35 @@ FC_SEM_OP float FQuantHalf(float a) {
   r = (0x7f800000u & is_overflow) | (r & ~is_overflow);
   r = (mag & is_nan) | (r & ~is_nan);
   return __builtin_bit_cast(float, r | sign);
+  }
 }
 
 /// GLSL ES lowp at its minimum (ES 1.00 §4.5.2, ES 3.00 §4.5.1): fixed point, step 2^-8, range
 /// (-2, 2). Rounds to the nearest step (ties to even) and saturates at ±2; NaN stays NaN.
 /// Branch-free like FQuantHalf: 1.5 * 2^15 has an ulp of 2^-8 across ±2 around it, so adding
 /// and subtracting it rounds to the step.
-FC_SEM_OP float FQuantLowp(float x) {
+template <class R = float>
+FC_SEM_OP R FQuantLowp(R x) {
+  if constexpr (sizeof(R) == 8) return R(FQuantLowp(float(x)));
+  else {
   float c = x < 2.0f ? x : 2.0f;   // min and max in GLSL's form, which vectorizes; a NaN
   c = -2.0f < c ? c : -2.0f;       // operand comes out as the bound and is put back below
   const uint32_t r = __builtin_bit_cast(uint32_t, (c + 49152.0f) - 49152.0f);
   const uint32_t bits = __builtin_bit_cast(uint32_t, x);
   const uint32_t is_nan = 0u - uint32_t((bits & 0x7fffffffu) > 0x7f800000u);
   return __builtin_bit_cast(float, (bits & is_nan) | (r & ~is_nan));
+  }
 }
 
 /// Signed integer of `width` bits (1..32), two's complement: the low bits, sign-extended.
+template <class R = float>
 FC_SEM_OP int32_t SWrap(int32_t a, uint32_t width) {
   if (width - 1u >= 31u) return a;
   uint32_t s = 32u - width;
   return int32_t(uint32_t(a) << s) >> s;
 }
 /// Unsigned integer of `width` bits (1..32): the low bits.
+template <class R = float>
 FC_SEM_OP uint32_t UWrap(uint32_t a, uint32_t width) {
   if (width - 1u >= 31u) return a;
   return a & ((1u << width) - 1u);
@@ -259,34 +400,42 @@ FC_SEM_OP uint32_t UWrap(uint32_t a, uint32_t width) {
 // ---- Findings
 /// An overflow: r is infinite though its operands a and b are not (a unary op passes its
 /// operand twice). NaN operands give false.
-FC_SEM_OP bool FNewInf(float r, float a, float b) {
+template <class R = float>
+FC_SEM_OP bool FNewInf(R r, R a, R b) {
   return __builtin_isinf(r) && !__builtin_isinf(a) && !__builtin_isinf(b);
 }
 
-// ---- Words: how the register file holds each operand type. Evaluators that store every
-// register as a 32-bit word call an op through Words<&Op>: it reads each operand's word as the
-// op's parameter type and writes the result back as a word.
-template <class T>
-FC_SEM_OP T from_word(uint32_t w) {
+// ---- Words: how the register file holds each operand type. Evaluators call an op through
+// Words<&Op<R>, W>: it reads each operand's register word (W: uint32_t, or uint64_t under fp64)
+// as the op's parameter type and writes the result back as a word. A 32-bit type sits in the
+// low half of a 64-bit word.
+template <class T, class W>
+FC_SEM_OP T from_word(W w) {
   if constexpr (sizeof(T) == 1) return w != 0;  // bool: any non-zero word is true
-  else return __builtin_bit_cast(T, w);
+  else if constexpr (sizeof(T) == 8) return __builtin_bit_cast(T, uint64_t(w));
+  else return __builtin_bit_cast(T, uint32_t(w));
 }
 FC_SEM_OP uint32_t to_word(float v) { return __builtin_bit_cast(uint32_t, v); }
+FC_SEM_OP uint64_t to_word(double v) { return __builtin_bit_cast(uint64_t, v); }
 FC_SEM_OP uint32_t to_word(int32_t v) { return uint32_t(v); }
 FC_SEM_OP uint32_t to_word(uint32_t v) { return v; }
+FC_SEM_OP uint64_t to_word(uint64_t v) { return v; }
 FC_SEM_OP uint32_t to_word(bool v) { return v ? 1u : 0u; }
 
-template <auto F>
+template <auto F, class W = uint32_t>
 struct Words;
-template <class R, class... A, R (*F)(A...)>
-struct Words<F> {
+template <class R, class... A, R (*F)(A...), class W>
+struct Words<F, W> {
   static constexpr int kArity = sizeof...(A);
-  template <class... W>
-  [[gnu::always_inline]] static uint32_t call(W... w) {
-    static_assert(sizeof...(W) == sizeof...(A), "wrong operand count for this op");
-    return to_word(F(from_word<A>(w)...));
+  template <class... V>
+  [[gnu::always_inline]] static W call(V... w) {
+    static_assert(sizeof...(V) == sizeof...(A), "wrong operand count for this op");
+    return W(to_word(F(from_word<A>(W(w))...)));
   }
 };
+
+#undef FC_SEM_LIBM1
+#undef FC_SEM_LIBM2
 
 }  // namespace fragcheck::ir::sem
 

@@ -78,7 +78,7 @@ class Validator {
         if (!have_x) {
           x_type = t;
           have_x = true;
-        } else if (t != x_type && i.op != Op::kBitcast) {
+        } else if (t != x_type) {
           error(where + ": operand types differ");
         }
       } else if (!letter_matches(letter, t)) {

@@ -118,6 +118,8 @@ struct Scene {
   /// Fragment shader places kept at binary32 under a lower precision (fragcheck stability).
   std::vector<ir::SourceLoc> precision_exempt;
   std::vector<std::string> precision_exempt_interface;  // and uniforms/inputs read at binary32
+  /// Float registers in binary64 under any precision (frontend::CompileOptions::binary64).
+  bool binary64 = false;
   interp::RenderState::Cull cull = interp::RenderState::Cull::kNone;
 
   Camera camera;

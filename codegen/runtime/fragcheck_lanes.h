@@ -1,5 +1,5 @@
 // Runtime header of the emitted batch kernels (codegen/emit_batch.cpp): the per-lane meaning
-// of every IR op on 32-bit slot words, which is ir/semantics.h's function for the op (the one
+// of every IR op on slot words (32-bit; 64-bit in fc64:: for a module lowered at fp64), which is ir/semantics.h's function for the op (the one
 // the interpreter calls), and the masks, derivatives and budget exits of interp/exec.cpp.
 // It includes nothing heavier than <cstdint>: <cmath> alone triples the host compiler's time
 // per shader, and ir/semantics.h is written the same way.
@@ -42,15 +42,35 @@ namespace sem = fragcheck::ir::sem;
 #define OP(name, mnemonic, nsrc, sig)                            \
   template <class... W>                                          \
   [[gnu::always_inline]] inline uint32_t name(W... w) {          \
-    return sem::Words<&sem::name>::call(uint32_t(w)...);         \
+    return sem::Words<&sem::name<>>::call(uint32_t(w)...);       \
   }
 #define OP_NONSCALAR(name, mnemonic, nsrc, sig)
 #include "ir/ops.def"
 #undef OP_NONSCALAR
 #undef OP
 
+}  // namespace fc
+
+/// The same ops on the 64-bit words of the fp64 policy (interp/policy.h): float registers hold
+/// binary64 values, and each op is semantics.h's function at double.
+namespace fc64 {
+namespace sem = fragcheck::ir::sem;
+#define OP(name, mnemonic, nsrc, sig)                                         \
+  template <class... W>                                                       \
+  [[gnu::always_inline]] inline uint64_t name(W... w) {                       \
+    return sem::Words<&sem::name<double>, uint64_t>::call(uint64_t(w)...);    \
+  }
+#define OP_NONSCALAR(name, mnemonic, nsrc, sig)
+#include "ir/ops.def"
+#undef OP_NONSCALAR
+#undef OP
+}  // namespace fc64
+
+namespace fc {
+
 /// Lanes whose condition word is non-zero (Executor::mask_of).
-inline uint64_t mask_of(const uint32_t* c) {
+template <class Word>
+inline uint64_t mask_of(const Word* c) {
   uint64_t m = 0;
   for (int l = 0; l < kLanes; ++l) m |= uint64_t(c[l] != 0) << l;
   return m;
@@ -58,13 +78,14 @@ inline uint64_t mask_of(const uint32_t* c) {
 
 /// Per-lane all-ones/zero words of a lane mask, so masked writes are blends the compiler can
 /// vectorize: d = (v & m) | (d & ~m) stores the old word where a lane is off.
-inline void expand_mask(uint64_t mask, uint32_t* words) {
+template <class Word>
+inline void expand_mask(uint64_t mask, Word* words) {
   // Two 32-lane halves with 32-bit shifts: a per-lane variable shift the AVX2 clone does eight
   // lanes at a time (a 64-bit shift per lane stays scalar, and its narrow stores then stall
   // the wide loads of the loop that reads the words).
   const uint32_t halves[2] = {uint32_t(mask), uint32_t(mask >> 32)};
   for (int h = 0; h < 2; ++h)
-    for (int l = 0; l < 32; ++l) words[32 * h + l] = 0u - ((halves[h] >> l) & 1u);
+    for (int l = 0; l < 32; ++l) words[32 * h + l] = Word(0) - Word((halves[h] >> l) & 1u);
 }
 
 /// The lanes a masked slot write reaches (Executor::inst): every lane when the whole batch is
@@ -86,6 +107,24 @@ inline void dfdy(const uint32_t* a, uint32_t* d) {
     float left = sem::FSub(F(a[q + 2]), F(a[q])), right = sem::FSub(F(a[q + 3]), F(a[q + 1]));
     d[q] = d[q + 2] = U(left);
     d[q + 1] = d[q + 3] = U(right);
+  }
+}
+
+// The fp64 forms: binary64 lanes in 64-bit words.
+inline double D(uint64_t x) { return __builtin_bit_cast(double, x); }
+inline uint64_t U64(double x) { return __builtin_bit_cast(uint64_t, x); }
+inline void dfdx(const uint64_t* a, uint64_t* d) {
+  for (int q = 0; q < kLanes; q += 4) {
+    double top = sem::FSub(D(a[q + 1]), D(a[q])), bottom = sem::FSub(D(a[q + 3]), D(a[q + 2]));
+    d[q] = d[q + 1] = U64(top);
+    d[q + 2] = d[q + 3] = U64(bottom);
+  }
+}
+inline void dfdy(const uint64_t* a, uint64_t* d) {
+  for (int q = 0; q < kLanes; q += 4) {
+    double left = sem::FSub(D(a[q + 2]), D(a[q])), right = sem::FSub(D(a[q + 3]), D(a[q + 1]));
+    d[q] = d[q + 2] = U64(left);
+    d[q + 1] = d[q + 3] = U64(right);
   }
 }
 

@@ -33,10 +33,10 @@ BandPlan plan_bands(const RenderState& state, const Framebuffer& fb, int max_wor
 }
 
 /// A fragment executor bound to the draw, made once per thread and kept over its bands.
-std::unique_ptr<Executor<Fp32Policy>> make_fragment_executor(const Program& prog, const DrawCall& call,
+std::unique_ptr<StageExecutor> make_fragment_executor(const Program& prog, const DrawCall& call,
                                                              const RenderState& state, StageKernelFn kernel,
                                                              const FragmentInterface& io, int fb_width) {
-  auto e = std::make_unique<Executor<Fp32Policy>>(prog.compiled_fragment(), state.budget);
+  std::unique_ptr<StageExecutor> e = make_executor(prog.compiled_fragment(), state.budget);
   bind_stage(*e, prog.fragment(), call, state, kernel);
   if (call.finding_map) e->set_finding_map(call.finding_map->data(), fb_width);
   for (ir::Reg r : io.unwritten) std::fill_n(e->reg(r), kLanes, 0u);
@@ -72,12 +72,12 @@ void shade_bands(const Program& prog, const DrawCall& call, const RenderState& s
                  DrawResult* result) {
   ThreadPool& pool = ThreadPool::shared();
   const BandPlan plan = plan_bands(state, fb, pool.max_workers());
-  std::vector<std::unique_ptr<Executor<Fp32Policy>>> executors(size_t(plan.threads));
+  std::vector<std::unique_ptr<StageExecutor>> executors(size_t(plan.threads));
   std::vector<BandOutcome> outcomes(size_t(plan.bands));
   if (call.finding_map) call.finding_map->assign(size_t(fb.width) * size_t(fb.height), 0);
   const ShadingContext ctx{io, prog.fragment(), state, call.capture, fb};
   pool.run(plan.bands, plan.threads, [&](int band, int worker) {
-    std::unique_ptr<Executor<Fp32Policy>>& ex = executors[size_t(worker)];
+    std::unique_ptr<StageExecutor>& ex = executors[size_t(worker)];
     if (!ex) ex = make_fragment_executor(prog, call, state, kernel, io, fb.width);
     TileShader shader(ctx, *ex, plan.tiles_y * band / plan.bands, plan.tiles_y * (band + 1) / plan.bands);
     for (size_t ti = 0; ti < triangles.size() && !shader.failed(); ++ti) shader.shade_triangle(ti, triangles[ti]);

@@ -6,7 +6,7 @@
 
 namespace fragcheck::interp::pipeline {
 
-void bind_stage(Executor<Fp32Policy>& ex, const ir::Module& m, const DrawCall& call, const RenderState& state,
+void bind_stage(StageExecutor& ex, const ir::Module& m, const DrawCall& call, const RenderState& state,
                 StageKernelFn kernel) {
   ex.set_kernel(kernel);
   if (const UniformStore* store = call.uniforms) {

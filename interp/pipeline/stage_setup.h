@@ -14,7 +14,7 @@ namespace fragcheck::interp::pipeline {
 
 /// Binds `ex` (running module `m`) to the draw: the stage's kernel (nullptr: interpreted), the
 /// uniforms `call` supplies by name (the others keep their zeros) and the texture units.
-void bind_stage(Executor<Fp32Policy>& ex, const ir::Module& m, const DrawCall& call, const RenderState& state,
+void bind_stage(StageExecutor& ex, const ir::Module& m, const DrawCall& call, const RenderState& state,
                 StageKernelFn kernel);
 
 /// A runtime error in user code (a budget ran out) at its line in the shader's source.

@@ -51,7 +51,7 @@ FRAGCHECK_KERNEL_CLONES void write_full_tile(float* row0, size_t row_stride, con
 
 }  // namespace
 
-TileShader::TileShader(const ShadingContext& ctx, Executor<Fp32Policy>& ex, int row_begin, int row_end)
+TileShader::TileShader(const ShadingContext& ctx, StageExecutor& ex, int row_begin, int row_end)
     : io_(ctx.io),
       fs_(ctx.fs),
       state_(ctx.state),

@@ -44,7 +44,7 @@ struct BandError {
 class TileShader {
  public:
   /// `ex` is bound to the draw (bands.cpp) and used by this band alone while it runs.
-  TileShader(const ShadingContext& ctx, Executor<Fp32Policy>& ex, int row_begin, int row_end);
+  TileShader(const ShadingContext& ctx, StageExecutor& ex, int row_begin, int row_end);
 
   /// Rasterizes triangle number `index` of the draw over the band and shades what it covers
   /// (batched quads may wait for later triangles of the same tile row).
@@ -102,7 +102,7 @@ class TileShader {
   const RenderState& state_;
   FragmentCapture* const capture_;
   Framebuffer& fb_;
-  Executor<Fp32Policy>& ex_;
+  StageExecutor& ex_;
   const int row_begin_, row_end_;
   std::vector<Batch> rows_;               // one per tile row of the band
   std::vector<float> tile_in_;            // inputs of the tile being packed: io.inputs.size() * kLanes

@@ -49,7 +49,7 @@ std::vector<AttribSource> attrib_sources(const ir::Module& vs, const DrawCall& c
 
 /// Fills the input registers of all 64 lanes: lane l < n gets vertex ids[base + l]; the lanes
 /// past n read vertex 0, masked off but deterministic.
-void fetch_attribs(Executor<Fp32Policy>& ex, const std::vector<AttribSource>& sources,
+void fetch_attribs(StageExecutor& ex, const std::vector<AttribSource>& sources,
                    const std::vector<uint32_t>& ids, size_t base, size_t n) {
   for (const AttribSource& as : sources) {
     const ir::InterfaceVar& in = *as.in;
@@ -87,7 +87,7 @@ void fetch_attribs(Executor<Fp32Policy>& ex, const std::vector<AttribSource>& so
 }
 
 /// Copies lane l < n out as vertex out[base + l].
-void store_vertices(Executor<Fp32Policy>& ex, const VaryingLayout& layout, size_t base, size_t n,
+void store_vertices(StageExecutor& ex, const VaryingLayout& layout, size_t base, size_t n,
                     std::vector<Vertex>& out) {
   for (size_t l = 0; l < n; ++l) {
     Vertex& v = out[base + l];
@@ -126,7 +126,8 @@ bool run_vertex_stage(const Program& prog, const DrawCall& call, const RenderSta
   std::sort(out->ids.begin(), out->ids.end());
   out->ids.erase(std::unique(out->ids.begin(), out->ids.end()), out->ids.end());
   const ir::Module& vs = prog.vertex();
-  Executor<Fp32Policy> ex(prog.compiled_vertex(), state.budget);
+  std::unique_ptr<StageExecutor> executor = make_executor(prog.compiled_vertex(), state.budget);
+  StageExecutor& ex = *executor;
   bind_stage(ex, vs, call, state, kernel);
   out->layout = layout_of(vs);
   const std::vector<AttribSource> sources = attrib_sources(vs, call);

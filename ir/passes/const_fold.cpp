@@ -40,6 +40,10 @@ class Folder {
       return;
     }
     if (!is_pure_scalar_op(i.op)) return;
+    // Under fp64 a float result is computed in binary64 when the stage runs: folding it here in
+    // binary32 would round it differently. Constants stay the binary32 values the source and
+    // glslang gave them (docs/precision.md, "fp64"); moves and selects of them are exact.
+    if (m_.binary64 && m_.regs[i.dst].type == ScalarType::kFloat && i.op != Op::kMov && i.op != Op::kSelect) return;
     // x && false is false and x || true is true whatever x is (the checks ub_checks.cpp
     // builds from a constant operand fold away so).
     if (i.op == Op::kBAnd || i.op == Op::kBOr) {

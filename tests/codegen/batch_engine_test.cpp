@@ -338,7 +338,8 @@ void main() {
   o = vec4(h * 1e-5, l + s, float(k % 3000) * 0.001, pow(v_uv.y + 0.01, 2.2) + 1.0 / 3.0);
 }
 )";
-  for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin}) {
+  for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin,
+                                ir::PrecisionPolicy::kFp64}) {
     SCOPED_TRACE(ir::precision_policy_name(p));
     testing::DrawSpec spec;
     spec.width = 40;
@@ -350,11 +351,15 @@ void main() {
 
 TEST(CppEngine, UndefinedOperationsGiveTheSameFindings) {
   // The kernels report Check sites through the executor's callback: the same counts and the
-  // same first pixel as the interpreter, in divergent control flow and with discards.
+  // same first pixel as the interpreter, in divergent control flow and with discards, with
+  // 32-bit and with fp64's 64-bit words.
+  for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp64}) {
+  SCOPED_TRACE(ir::precision_policy_name(p));
   testing::DrawSpec spec;
   spec.width = 24;
   spec.height = 16;
   spec.ub = ir::UbPolicy::kError;
+  spec.precision = p;
   testing::RenderOutput cpp = expect_same(std::string(kHeader) + R"(
 uniform float zero;
 void main() {
@@ -370,11 +375,13 @@ void main() {
   EXPECT_NE(cpp.log.find("undefined: pow(x, y) with x < 0"), std::string::npos) << cpp.log;
   EXPECT_NE(cpp.log.find("undefined: x / y with y == 0"), std::string::npos) << cpp.log;
   EXPECT_NE(cpp.log.find("undefined: log(x) with x <= 0"), std::string::npos) << cpp.log;
+  }
 }
 
 TEST(CppEngine, BundledScenesRenderTheSameWords) {
   for (const char* name : {"phong", "gouraud", "textured-sphere"})
-  for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin}) {
+  for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin,
+                                ir::PrecisionPolicy::kFp64}) {
     SCOPED_TRACE(std::string(name) + " at " + ir::precision_policy_name(p));
     std::string path = std::string(FRAGCHECK_SOURCE_DIR) + "/examples/" + name + "/scene.json";
     scene::Scene scene;

@@ -99,11 +99,12 @@ namespace fragcheck::conformance {
 namespace {
 
 // --precision reaches every format's evaluator: conformance/cases/precision squares 300 at
-// mediump, right at fp32 and infinite at fp16 and es-min (past binary16's 65504).
+// mediump, right at fp32 and fp64 and infinite at fp16 and es-min (past binary16's 65504).
 TEST(TestFormats, EveryFormatRunsAtTheChosenPrecision) {
   const std::string dir = std::string(FRAGCHECK_SOURCE_DIR) + "/conformance/cases/precision/";
   std::vector<std::unique_ptr<TestFormat>> formats = make_formats();
-  for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin}) {
+  for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin,
+                                ir::PrecisionPolicy::kFp64}) {
     SCOPED_TRACE(ir::precision_policy_name(p));
     RunOptions o;
     o.precision = p;
@@ -111,7 +112,8 @@ TEST(TestFormats, EveryFormatRunsAtTheChosenPrecision) {
         run_test_files({dir + "mediump_range.test", dir + "mediump_square.shader_test"}, o, formats);
     ASSERT_EQ(r.size(), 3u);  // the dEQP case in both stages, the piglit file
     for (const CaseResult& c : r)
-      EXPECT_EQ(c.outcome, p == ir::PrecisionPolicy::kFp32 ? Outcome::kPass : Outcome::kFail) << c.name << ": " << c.reason;
+      EXPECT_EQ(c.outcome, p == ir::PrecisionPolicy::kFp32 || p == ir::PrecisionPolicy::kFp64 ? Outcome::kPass : Outcome::kFail)
+          << c.name << ": " << c.reason;
   }
 }
 

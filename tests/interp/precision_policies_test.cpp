@@ -174,16 +174,6 @@ TEST(PrecisionPolicies, DesktopGlslHasNoPrecisionsToLower) {
   EXPECT_EQ(ir::print_module(r.module).find("fquant"), std::string::npos);
 }
 
-TEST(PrecisionPolicies, Fp64IsRefusedUntilBuiltWithAClearMessage) {
-  frontend::CompileOptions o;
-  o.precision = PrecisionPolicy::kFp64;
-  frontend::StageResult r = frontend::compile_stage({"void main() { gl_FragColor = vec4(1.0); }", "t.frag"},
-                                                    ir::Stage::kFragment, o);
-  EXPECT_FALSE(r.ok);
-  ASSERT_FALSE(r.diagnostics.empty());
-  EXPECT_NE(r.diagnostics[0].message.find("fp64"), std::string::npos);
-}
-
 TEST(PrecisionPolicies, PolicyNamesRoundTrip) {
   for (PrecisionPolicy p : {PrecisionPolicy::kFp32, PrecisionPolicy::kFp16, PrecisionPolicy::kEsMin,
                             PrecisionPolicy::kFp64})

@@ -24,6 +24,7 @@ RenderOutput render(const std::string& fs, const DrawSpec& spec, const std::stri
     frontend::CompileOptions o;
     o.precision = spec.precision;
     o.ub = spec.ub;
+    o.optimize = spec.optimize;
     return o;
   }());
   if (!b.ok()) {

@@ -38,6 +38,7 @@ struct DrawSpec {
   ir::PrecisionPolicy precision = ir::PrecisionPolicy::kFp32;
   ir::UbPolicy ub = ir::UbPolicy::kOff;  // checks compiled in unless off; error fails the draw
   std::vector<uint8_t>* finding_map = nullptr;  // DrawCall::finding_map
+  bool optimize = true;  // CompileOptions::optimize (false: the lowering passes alone)
 };
 
 /// Build and draw. `fs` is a fragment shader; `vs` defaults to kPassthroughVS.
