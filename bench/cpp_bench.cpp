@@ -54,4 +54,6 @@ BENCHMARK_CAPTURE(run_cpp_at, cpp_phong_mediump_fp32_1thread, "phong_mediump.fra
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run_cpp_at, cpp_phong_mediump_fp16_1thread, "phong_mediump.frag", ir::PrecisionPolicy::kFp16)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run_cpp_at, cpp_phong_fp64_1thread, "phong.frag", ir::PrecisionPolicy::kFp64)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run_cpp_checked, cpp_phong_ub_warn_1thread, "phong.frag")->Unit(benchmark::kMillisecond)->UseRealTime();

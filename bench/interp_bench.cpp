@@ -47,6 +47,12 @@ BENCHMARK_CAPTURE(run_at, phong_mediump_fp16_1thread, "phong_mediump.frag", ir::
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run_at, phong_mediump_esmin_1thread, "phong_mediump.frag", ir::PrecisionPolicy::kEsMin)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
+// fp64: the whole shader in binary64 (64-bit register words, double libm), the reference of
+// `fragcheck stability`; on the plain Phong shader and its textured form.
+BENCHMARK_CAPTURE(run_at, phong_fp64_1thread, "phong.frag", ir::PrecisionPolicy::kFp64)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(run_at, phong_tex_fp64_1thread, "phong_tex.frag", ir::PrecisionPolicy::kFp64)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 // What --ub warn costs: the same shaders with every check compiled in.
 BENCHMARK_CAPTURE(run_checked, phong_ub_warn_1thread, "phong.frag")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(run_checked, phong_tex_ub_warn_1thread, "phong_tex.frag")->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -44,7 +44,7 @@ using nlohmann::json;
 
 struct StabilityOptions {
   std::string scene, json_out, out_dir, sweep;
-  std::vector<ir::PrecisionPolicy> precisions{ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin};
+  std::vector<ir::PrecisionPolicy> precisions;  // empty: fp32, fp16 and es-min, less --against
   std::optional<ir::PrecisionPolicy> against;
   bool strict = false;
   int top = 5;
@@ -57,18 +57,22 @@ struct Place {
   ir::SourceLoc loc;      // line 0 for an interface variable
   std::string interface;  // its name
   std::string kind;       // "uniform" or "input"
+  bool vertex = false;    // a place of the vertex shader (source locations only)
 };
 
-std::vector<Place> rounding_places(const ir::Module& fs) {
+/// `interface`: the policy reads mediump/lowp uniforms and inputs rounded (not fp32).
+std::vector<Place> rounding_places(const ir::Module& fs, bool interface = true) {
   std::map<uint64_t, ir::SourceLoc> locs;
+  const bool vertex = fs.stage == ir::Stage::kVertex;
   ir::for_each_inst(fs.body, [&](const ir::Inst& i) {
-    if ((i.op == ir::Op::kFQuantHalf || i.op == ir::Op::kFQuantLowp || i.op == ir::Op::kSWrap ||
+    if ((i.op == ir::Op::kFQuantHalf || i.op == ir::Op::kFQuantLowp || i.op == ir::Op::kFQuantSingle || i.op == ir::Op::kSWrap ||
          i.op == ir::Op::kUWrap) &&
         i.loc.line > 0)
       locs.emplace(ir::loc_key(i.loc), i.loc);
   });
   std::vector<Place> out;
-  for (const auto& [key, loc] : locs) out.push_back(Place{loc, "", ""});
+  for (const auto& [key, loc] : locs) out.push_back(Place{loc, "", "", vertex});
+  if (!interface || vertex) return out;
   for (const auto* list : {&fs.uniforms, &fs.inputs})
     for (const ir::InterfaceVar& v : *list)
       if (v.used && (v.precision == ir::Precision::kMedium || v.precision == ir::Precision::kLow) &&
@@ -83,7 +87,7 @@ struct Render {
   double render_ms = 0;
   compare::EngineImage image;
   std::vector<Place> places;
-  std::string fragment_text;
+  std::string fragment_text, vertex_text;
 };
 
 /// The scene's image at policy p; with `only`, every rounding place of `all` (the places the
@@ -98,8 +102,9 @@ Render render_at(scene::Scene scene, ir::PrecisionPolicy p, const Place* only, c
   if (only)
     for (const Place& pl : all) {
       if (&pl == only) continue;
-      if (pl.interface.empty()) scene.precision_exempt.push_back(pl.loc);
-      else scene.precision_exempt_interface.push_back(pl.interface);
+      if (!pl.interface.empty()) scene.precision_exempt_interface.push_back(pl.interface);
+      else if (pl.vertex) scene.precision_exempt_vertex.push_back(pl.loc);
+      else scene.precision_exempt.push_back(pl.loc);
     }
   scene::PreparedScene prepared;
   Diagnostics diags;
@@ -115,8 +120,22 @@ Render render_at(scene::Scene scene, ir::PrecisionPolicy p, const Place* only, c
   r.ok = true;
   r.render_ms = run.render_ms;
   r.image = std::move(run.image);
-  r.places = rounding_places(prepared.program->fragment());
+  // Both stages' places: a vertex shader at a lower precision (or fp32's world transform)
+  // can be where the accuracy goes.
+  r.places = rounding_places(prepared.program->vertex());
+  for (Place& pl : rounding_places(prepared.program->fragment())) r.places.push_back(std::move(pl));
   r.fragment_text = prepared.fragment_text;
+  r.vertex_text = prepared.vertex_text;
+  if (!only && p == ir::PrecisionPolicy::kFp32 && others_binary64) {
+    // fp32 rounds everywhere, which only a binary64 evaluation shows as places: every float
+    // op's rounding to binary32 (FQuantSingle, lower_precision.cpp).
+    scene.binary64 = true;
+    scene::PreparedScene wide;
+    if (scene::prepare_scene(scene, &wide, &diags)) {
+      r.places = rounding_places(wide.program->vertex(), false);
+      for (Place& pl : rounding_places(wide.program->fragment(), false)) r.places.push_back(std::move(pl));
+    }
+  }
   return r;
 }
 
@@ -321,6 +340,10 @@ int run_stability(const StabilityOptions& o) {
   // Against fp64 a place rounded alone has every other op in binary64, as the reference.
   const bool others_binary64 = against == ir::PrecisionPolicy::kFp64;
   const char* others = others_binary64 ? "binary64" : "binary32";
+  std::vector<ir::PrecisionPolicy> precisions = o.precisions;
+  if (precisions.empty())
+    for (ir::PrecisionPolicy p : {ir::PrecisionPolicy::kFp32, ir::PrecisionPolicy::kFp16, ir::PrecisionPolicy::kEsMin})
+      if (p != against) precisions.push_back(p);
   Sweep sweep;
   if (!o.sweep.empty()) {  // parsed once, and a bad --sweep is said before any rendering
     std::string why;
@@ -355,9 +378,9 @@ int run_stability(const StabilityOptions& o) {
   std::printf("%s: %dx%d, against %s, tolerance %d RGBA8 step(s)\n", scene.path.c_str(), scene.width, scene.height,
               ir::precision_policy_name(against), tol.rgba8_steps);
   int status = 0;
-  for (ir::PrecisionPolicy p : o.precisions) {
+  for (ir::PrecisionPolicy p : precisions) {
     const char* name = ir::precision_policy_name(p);
-    Render run = render_at(scene, p, nullptr, {}, o.threads);
+    Render run = render_at(scene, p, nullptr, {}, o.threads, others_binary64);
     if (!run.ok) {
       std::fprintf(stderr, "%s: did not render:\n%s\n", name, run.error.c_str());
       status = 1;
@@ -422,20 +445,22 @@ int run_stability(const StabilityOptions& o) {
       const Place& pl = b.place;
       std::string where, text;
       uint32_t line = pl.loc.line, column = pl.loc.column;
+      const std::string& file = pl.vertex ? scene.vertex_shader : scene.fragment_shader;
       if (pl.interface.empty()) {
-        text = source_line(run.fragment_text, line);
+        text = source_line(pl.vertex ? run.vertex_text : run.fragment_text, line);
       } else {
         line = declaration_line(run.fragment_text, pl.interface);
         column = 0;
         text = "the reads of " + pl.kind + " '" + pl.interface + "' at its precision";
       }
-      where = scene.fragment_shader + ":" + std::to_string(line) + (column ? ":" + std::to_string(column) : "") + ": " + text;
+      where = file + ":" + std::to_string(line) + (column ? ":" + std::to_string(column) : "") + ": " + text;
       // Alone, a place can do more harm than with the rest rounded too (a unit vector rounded
       // where nothing downstream is): then the share says so instead of a percentage.
       std::string share = b.share <= 1.0 ? fmt("%.0f", 100.0 * b.share) + "% of the " + name + " error"
                                          : "more than the whole " + std::string(name) + " error";
       std::printf("    %s: RMSE %s alone, %s\n", where.c_str(), fmt("%.3g", b.rmse_without).c_str(), share.c_str());
-      pj["attribution"].push_back({{"file", scene.fragment_shader},
+      pj["attribution"].push_back({{"file", file},
+                                   {"stage", pl.vertex ? "vertex" : "fragment"},
                                    {"line", line},
                                    {"column", column},
                                    {"text", text},
@@ -446,7 +471,9 @@ int run_stability(const StabilityOptions& o) {
     report["precisions"].push_back(pj);
   }
   if (!o.out_dir.empty() && !write_undefined_map(scene, against, o.threads, o.out_dir + "/undefined.png")) return 1;
-  if (!o.sweep.empty() && run_sweep(o, sweep, scene, against, tol, &report)) return 1;
+  StabilityOptions resolved = o;
+  resolved.precisions = precisions;
+  if (!o.sweep.empty() && run_sweep(resolved, sweep, scene, against, tol, &report)) return 1;
   if (!o.json_out.empty()) {
     std::string err;
     if (!write_text_file(o.json_out, report.dump(2) + "\n", &err)) {
@@ -464,7 +491,7 @@ Command add_stability_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "stability", "how a scene's image moves at lower precisions, and which source places cause it");
   cmd->add_option("scene", o->scene, "scene JSON file")->required();
-  add_precisions_option(cmd, &o->precisions)->description("precisions to judge (default fp16,es-min)");
+  add_precisions_option(cmd, &o->precisions)->description("precisions to judge (default fp32,fp16,es-min, less --against)");
   cmd->add_option_function<std::string>(
          "--against", [o](const std::string& n) { o->against = ir::parse_precision_policy(n); },
          "the reference precision (default fp64)")

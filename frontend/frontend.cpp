@@ -354,7 +354,7 @@ bool lower_stage(glslang::TIntermediate& inter, ir::Stage stage, const ShaderSou
     ok = lowerer.run(diags);
     if (!ok && link_error) *link_error = *link_error || lowerer.failed_at_link();
     ir::PassOptions po{opts.precision, opts.ub != ir::UbPolicy::kOff,
-                       stage == ir::Stage::kFragment ? opts.precision_exempt : std::vector<ir::SourceLoc>{},
+                       stage == ir::Stage::kFragment ? opts.precision_exempt : opts.precision_exempt_vertex,
                        stage == ir::Stage::kFragment ? opts.precision_exempt_interface : std::vector<std::string>{}};
     if (ok && opts.optimize) ir::run_passes(m, po);
     else if (ok) ir::run_lowering(m, po);
@@ -637,7 +637,7 @@ FunctionsResult lower_functions_here(const ShaderSource& src, ir::Stage stage, c
       Lowerer lowerer(m, inter, src.name, src.text, opts.max_registers, opts.max_statements);
       if (lowerer.run_function(f.mangled, f, r.diagnostics)) {
         ir::PassOptions po{opts.precision, opts.ub != ir::UbPolicy::kOff,
-                       stage == ir::Stage::kFragment ? opts.precision_exempt : std::vector<ir::SourceLoc>{},
+                       stage == ir::Stage::kFragment ? opts.precision_exempt : opts.precision_exempt_vertex,
                        stage == ir::Stage::kFragment ? opts.precision_exempt_interface : std::vector<std::string>{}};
         if (opts.optimize) ir::run_passes(m, po);
         else ir::run_lowering(m, po);

@@ -37,6 +37,7 @@ struct CompileOptions {
   /// report measures what each place's rounding costs by leaving it out.
   std::vector<ir::SourceLoc> precision_exempt;
   std::vector<std::string> precision_exempt_interface;  // uniforms/inputs read at binary32
+  std::vector<ir::SourceLoc> precision_exempt_vertex;   // the vertex stage's such places
   /// Evaluate every float register in binary64 whatever `precision` (which fp64 implies): the
   /// policy's rounding ops still round, so a place rounded alone under fp16 has every other
   /// op exact to binary64 (the stability report's attribution against an fp64 reference).

@@ -75,10 +75,6 @@ void Executor<P>::narrow(uint32_t s, ir::ScalarType t) {
   for (int l = 0; l < kLanes; ++l) to[l] = narrow_word<P>(from[l], t);
 }
 
-std::unique_ptr<StageExecutor> make_executor(const CompiledStage& stage, const Budget& budget) {
-  if (stage.module && stage.module->binary64) return std::make_unique<Executor<Fp64Policy>>(stage, budget);
-  return std::make_unique<Executor<Fp32Policy>>(stage, budget);
-}
 
 template <class P>
 void Executor<P>::record_check(int32_t site, uint64_t hit) {
@@ -660,5 +656,13 @@ float Executor<P>::lane_lod(const ir::TexOp& t, const texture::SamplePlan& plan,
 
 template class Executor<Fp32Policy>;
 template class Executor<Fp64Policy>;
+
+// After every definition: a use of Executor<P> ahead of inst()'s definition instantiates the
+// class early, and GCC then drops inst()'s target_clones (kernel_clones.h), costing the fp32
+// path its AVX2 loops (measured: 7-10% on the Phong benchmarks).
+std::unique_ptr<StageExecutor> make_executor(const CompiledStage& stage, const Budget& budget) {
+  if (stage.module && stage.module->binary64) return std::make_unique<Executor<Fp64Policy>>(stage, budget);
+  return std::make_unique<Executor<Fp32Policy>>(stage, budget);
+}
 
 }  // namespace fragcheck::interp

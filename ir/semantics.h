@@ -383,6 +383,11 @@ FC_SEM_OP R FQuantLowp(R x) {
   }
 }
 
+/// To the nearest binary32 value: nothing at float; under fp64 the rounding of one fp32 place
+/// that the stability report's attribution puts into a binary64 evaluation.
+template <class R = float>
+FC_SEM_OP R FQuantSingle(R a) { return R(float(a)); }
+
 /// Signed integer of `width` bits (1..32), two's complement: the low bits, sign-extended.
 template <class R = float>
 FC_SEM_OP int32_t SWrap(int32_t a, uint32_t width) {

@@ -109,6 +109,7 @@ bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
   options.ub = scene.ub;
   options.precision_exempt = scene.precision_exempt;
   options.precision_exempt_interface = scene.precision_exempt_interface;
+  options.precision_exempt_vertex = scene.precision_exempt_vertex;
   options.binary64 = scene.binary64;
   frontend::BuildResult built = frontend::build_program({out->vertex_text, scene.vertex_shader},
                                                         {out->fragment_text, scene.fragment_shader}, options);

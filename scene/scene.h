@@ -118,6 +118,7 @@ struct Scene {
   /// Fragment shader places kept at binary32 under a lower precision (fragcheck stability).
   std::vector<ir::SourceLoc> precision_exempt;
   std::vector<std::string> precision_exempt_interface;  // and uniforms/inputs read at binary32
+  std::vector<ir::SourceLoc> precision_exempt_vertex;   // vertex shader places so kept
   /// Float registers in binary64 under any precision (frontend::CompileOptions::binary64).
   bool binary64 = false;
   interp::RenderState::Cull cull = interp::RenderState::Cull::kNone;

@@ -49,7 +49,8 @@ void collect(const ir::Block& b, std::vector<bool>& referenced, std::vector<Rang
 
 class FunctionEmitter {
  public:
-  FunctionEmitter(const ir::FunctionModule& f, const EmitContext& ctx) : f_(f), m_(f.module), ctx_(ctx) {}
+  FunctionEmitter(const ir::FunctionModule& f, const EmitContext& ctx)
+      : f_(f), m_(f.module), ctx_(ctx), wide_(f.module.binary64) {}
 
   std::string run() {
     std::vector<bool> referenced(m_.regs.size(), false);
@@ -104,15 +105,24 @@ class FunctionEmitter {
     executed_ = names_.unique("executed");
   }
 
+  /// The C++ type of a register: its GLSL scalar, except that under fp64 (Module::binary64)
+  /// a float register is a double. The function's parameters, uniforms and results keep
+  /// GLSL's binary32 types, as a stage's interface does (docs/precision.md, "fp64").
+  std::string reg_type(ScalarType t) const { return wide_ && t == ScalarType::kFloat ? "double" : cpp_scalar(t); }
+  /// A binary32 value (a literal, a parameter, a uniform) as a register of type t reads it.
+  std::string widened(ScalarType t, const std::string& v) const {
+    return wide_ && t == ScalarType::kFloat ? "double(" + v + ")" : v;
+  }
+
   /// The C++ expression a read-only register stands for, or "" for ordinary registers.
   std::string fixed_value(Reg r) {
     const ir::RegInfo& info = m_.regs[r];
-    if (info.cls == ir::RegClass::kConstant) return literal(info.type, info.const_bits);
+    if (info.cls == ir::RegClass::kConstant) return widened(info.type, literal(info.type, info.const_bits));
     if (info.cls == ir::RegClass::kInput || info.cls == ir::RegClass::kUniform) {
       auto it = fixed_paths_.find(r);
       if (it == fixed_paths_.end())
         throw std::logic_error("register " + std::to_string(r) + " is an input or uniform outside the interface");
-      return it->second;
+      return widened(info.type, it->second);
     }
     return "";
   }
@@ -155,13 +165,13 @@ class FunctionEmitter {
       for (uint32_t k = 0; k < g.length; ++k) g.words = g.words || m_.regs[g.first + k].type != g.type;
       int var = m_.regs[g.first].var;
       g.name = names_.unique(var >= 0 && size_t(var) < m_.vars.size() ? identifier(m_.vars[size_t(var)].name) : "range");
-      std::string type = g.words ? "uint32_t" : cpp_scalar(g.type);
+      std::string type = g.words ? (wide_ ? "uint64_t" : "uint32_t") : reg_type(g.type);
       std::string init;
       for (uint32_t k = 0; k < g.length; ++k) {
         Reg r = g.first + k;
         places_[r] = Place{Kind::kGroup, "", int(gi), k};
         std::string v = fixed_value(r);
-        if (v.empty()) v = literal(m_.regs[r].type, 0);
+        if (v.empty()) v = widened(m_.regs[r].type, literal(m_.regs[r].type, 0));
         if (g.words) v = std::string(kRt) + "to_bits(" + v + ")";
         init += (k ? ", " : "") + v;
       }
@@ -195,7 +205,7 @@ class FunctionEmitter {
     std::string name = names_.unique(local_base(r));
     places_[r] = Place{Kind::kLocal, name, -1, 0};
     ScalarType t = m_.regs[r].type;
-    declarations_ += "  [[maybe_unused]] " + cpp_scalar(t) + " " + name + " = " + literal(t, 0) + ";\n";
+    declarations_ += "  [[maybe_unused]] " + reg_type(t) + " " + name + " = " + widened(t, literal(t, 0)) + ";\n";
   }
 
   std::string read(Reg r) {
@@ -208,7 +218,7 @@ class FunctionEmitter {
       case Kind::kGroup: {
         const Group& g = groups_[size_t(p.group)];
         std::string e = g.name + "[" + std::to_string(p.offset) + "]";
-        return g.words ? std::string(kRt) + "from_bits<" + cpp_scalar(m_.regs[r].type) + ">(" + e + ")" : e;
+        return g.words ? std::string(kRt) + "from_bits<" + reg_type(m_.regs[r].type) + ">(" + e + ")" : e;
       }
       case Kind::kNone: break;
     }
@@ -217,7 +227,7 @@ class FunctionEmitter {
 
   void write(Reg r, const std::string& value, std::string& out) {
     const Place& p = places_.at(r);
-    std::string t = cpp_scalar(m_.regs[r].type);
+    std::string t = reg_type(m_.regs[r].type);
     if (p.kind == Kind::kLocal) {
       line(out, p.text + " = " + value + ";");
     } else if (p.kind == Kind::kGroup) {
@@ -444,8 +454,9 @@ class FunctionEmitter {
     return e;
   }
 
-  static std::string sem_call(const char* op, std::initializer_list<std::string> args, int count) {
-    std::string s = std::string(kRt) + "sem::" + op + "(";
+  /// The op's semantics.h function: at double under fp64, else at its default (float).
+  std::string sem_call(const char* op, std::initializer_list<std::string> args, int count) const {
+    std::string s = std::string(kRt) + "sem::" + op + (wide_ ? "<double>(" : "(");
     int k = 0;
     for (const std::string& x : args) {
       if (k == count) break;
@@ -463,14 +474,14 @@ class FunctionEmitter {
       std::string cond = idx + " < " + std::to_string(i.imm2) + "u";
       if (i.src[2] != ir::kNoReg) cond += " && " + read(i.src[2]);
       std::string v = read(i.src[0]);
-      if (g.words) v = std::string(kRt) + "to_bits(static_cast<" + cpp_scalar(m_.regs[i.src[0]].type) + ">(" + v + "))";
+      if (g.words) v = std::string(kRt) + "to_bits(static_cast<" + reg_type(m_.regs[i.src[0]].type) + ">(" + v + "))";
       line(out, "if (" + cond + ") " + g.name + "[" + std::to_string(p.offset) + "u + " + idx + "] = " + v + ";");
       return;
     }
     if (i.op == Op::kSample) throw std::logic_error("texture lookup in a generated function");
     if (i.op == Op::kCheck || i.op == Op::kCheckNewInf) return;  // undefined-operation findings are the evaluators' (docs/precision.md)
     const ScalarType dt = m_.regs[i.dst].type;
-    const std::string dtype = cpp_scalar(dt);
+    const std::string dtype = reg_type(dt);
     std::string a = i.src[0] != ir::kNoReg ? read(i.src[0]) : "";
     std::string b = i.src[1] != ir::kNoReg ? read(i.src[1]) : "";
     std::string c = i.src[2] != ir::kNoReg ? read(i.src[2]) : "";
@@ -521,8 +532,11 @@ class FunctionEmitter {
       } else {
         target = identifier(o.name);
       }
-      for (uint32_t k = 0; k < o.type.slot_count(); ++k)
-        line(out, element_path(target, o.type, k) + " = " + read(o.first + k) + ";");
+      for (uint32_t k = 0; k < o.type.slot_count(); ++k) {
+        // Under fp64 a float result is rounded once, here, to its binary32 type.
+        const bool narrow = wide_ && m_.regs[o.first + k].type == ScalarType::kFloat;
+        line(out, element_path(target, o.type, k) + " = " + (narrow ? "float(" + read(o.first + k) + ")" : read(o.first + k)) + ";");
+      }
     }
     if (!result.empty()) line(out, "return " + result + ";");
     return out;
@@ -536,6 +550,7 @@ class FunctionEmitter {
   const ir::FunctionModule& f_;
   const ir::Module& m_;
   const EmitContext& ctx_;
+  const bool wide_;  // fp64: float registers are doubles
   NameTable names_;
   std::map<Reg, std::string> fixed_paths_;
   std::vector<Group> groups_;

@@ -13,6 +13,11 @@
 // A value written under these rules is already at its register's precision, so ops that
 // cannot leave the set of representable values (min, max, abs, floor, a move ...) of such
 // operands need no rounding after them.
+//
+// In a module evaluated in binary64 (Module::binary64 with fp32, fp16 or es-min: the stability
+// report's attribution against fp64), values the policy leaves alone stay binary64, and fp32
+// itself becomes a rounding to binary32 (FQuantSingle) after every float op, so that each of
+// its places can be rounded alone with the rest exact.
 #include <algorithm>
 #include <unordered_map>
 #include <unordered_set>
@@ -26,8 +31,8 @@ namespace fragcheck::ir {
 
 namespace {
 
-/// How coarse a register's values are under the policy. Floats: 0 binary32, 1 binary16,
-/// 2 lowp fixed point (each set inside the one before). Ints: the width in bits.
+/// How coarse a register's values are under the policy. Floats: -1 binary64, 0 binary32,
+/// 1 binary16, 2 lowp fixed point (each set inside the one before). Ints: the width in bits.
 struct Level {
   int float_grain = 0;
   uint32_t int_bits = 32;
@@ -63,6 +68,11 @@ class LowerPrecision {
  private:
   Level level(Precision p) const {
     Level l;
+    l.float_grain = finest_grain();
+    if (policy_ == PrecisionPolicy::kFp32) {
+      l.float_grain = 0;  // only reached in a binary64 module: every float at binary32
+      return l;
+    }
     bool reduced = p == Precision::kMedium || p == Precision::kLow;
     if (!reduced) return l;
     if (policy_ == PrecisionPolicy::kFp16) {
@@ -77,10 +87,17 @@ class LowerPrecision {
     return l;
   }
 
+  /// The grain of a value no rounding touches: binary32, or binary64 in a binary64 module.
+  int finest_grain() const { return m_.binary64 ? -1 : 0; }
   static bool is_float(ScalarType t) { return t == ScalarType::kFloat; }
   static bool is_integer(ScalarType t) { return t == ScalarType::kInt || t == ScalarType::kUint; }
   bool reduced(const Level& l, ScalarType t) const {
-    return is_float(t) ? l.float_grain > 0 : is_integer(t) && l.int_bits < 32;
+    return is_float(t) ? l.float_grain > finest_grain() : is_integer(t) && l.int_bits < 32;
+  }
+  /// Whether a value that is binary32 already (a constant, a uniform, an input, a texel)
+  /// needs rounding to reach level l: not for binary32 itself.
+  bool rounds_binary32(const Level& l, ScalarType t) const {
+    return reduced(l, t) && !(is_float(t) && l.float_grain == 0);
   }
   /// Whether a value at level `have` is also representable at level `want`, for type t.
   static bool within(const Level& have, const Level& want, ScalarType t) {
@@ -107,7 +124,7 @@ class LowerPrecision {
     q.src[0] = src;
     ScalarType t = m_.regs[dst].type;
     if (is_float(t)) {
-      q.op = l.float_grain >= 2 ? Op::kFQuantLowp : Op::kFQuantHalf;
+      q.op = l.float_grain >= 2 ? Op::kFQuantLowp : l.float_grain == 1 ? Op::kFQuantHalf : Op::kFQuantSingle;
     } else {
       q.op = t == ScalarType::kInt ? Op::kSWrap : Op::kUWrap;
       q.src[1] = b_.const_uint(l.int_bits);
@@ -121,7 +138,7 @@ class LowerPrecision {
     if (r == kNoReg || !is_input_class(r) || samplers_.count(r)) return r;
     if (exact_regs_.count(r)) return r;  // this uniform's or input's reads, exempt
     const RegInfo& info = m_.regs[r];
-    if (!reduced(level(info.precision), info.type)) return r;
+    if (!rounds_binary32(level(info.precision), info.type)) return r;
     auto it = entry_copies_.find(r);
     if (it != entry_copies_.end()) return it->second;
     Reg copy = b_.new_reg(info.type, info.precision, RegClass::kTemp);
@@ -183,7 +200,8 @@ class LowerPrecision {
       for_each_tex_operand(m_.tex_ops[size_t(i.imm)], [&](Reg& r) {
         if (r != m_.tex_ops[size_t(i.imm)].sampler) r = read(r);
       });
-      round_results(i, 4, out);
+      if (policy_ == PrecisionPolicy::kFp32) out.push_back(Stmt{i});  // texels are binary32 already
+      else round_results(i, 4, out);
       return;
     }
     if (i.dst == kNoReg) {
@@ -218,7 +236,7 @@ class LowerPrecision {
       Reg r = i.src[k];
       ScalarType t = m_.regs[r].type;
       if (!has_precision(r)) {
-        if (reduced(op_level, t)) {
+        if (rounds_binary32(op_level, t)) {
           Reg c = b_.new_reg(t, op_p);
           Inst q = quantize_to(c, r, op_level);
           q.loc = i.loc;
@@ -306,8 +324,11 @@ class LowerPrecision {
 
 void lower_precision(Module& m, PrecisionPolicy policy, const std::vector<SourceLoc>& exact,
                      const std::vector<std::string>& exact_interface) {
-  if (policy != PrecisionPolicy::kFp16 && policy != PrecisionPolicy::kEsMin) return;
-  if (!m.es) return;  // desktop GLSL has no precisions to lower (every one is kNone)
+  if (policy == PrecisionPolicy::kFp64) return;
+  if (policy == PrecisionPolicy::kFp32 && !m.binary64) return;  // nothing to round
+  // Desktop GLSL has no precisions to lower (every one is kNone); fp32 in binary64 rounds
+  // every float whatever its precision.
+  if (!m.es && policy != PrecisionPolicy::kFp32) return;
   LowerPrecision(m, policy, exact, exact_interface).run();
 }
 

@@ -31,6 +31,20 @@ foreach(policy fp16 es-min)
     COMMENT "fragcheck emit-cpp mediump_ops.frag --precision ${policy}")
   list(APPEND FRAGCHECK_CODEGEN_HEADERS ${out})
 endforeach()
+# The whole-precision policy fp64: float registers as doubles, the interface binary32.
+foreach(name ${FRAGCHECK_CODEGEN_TEST_SHADERS})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/codegen/shaders/${name}.frag)
+  set(out ${FRAGCHECK_CODEGEN_GEN_DIR}/codegen_generated/${name}_fp64.hpp)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${FRAGCHECK_CODEGEN_GEN_DIR}/codegen_generated
+    COMMAND $<TARGET_FILE:fragcheck> emit-cpp ${src} -o ${out} --namespace gen_${name}_fp64 --entry-table
+            --precision fp64
+    COMMAND ${CMAKE_COMMAND} -E touch ${out}
+    DEPENDS ${src} fragcheck
+    COMMENT "fragcheck emit-cpp ${name}.frag --precision fp64")
+  list(APPEND FRAGCHECK_CODEGEN_HEADERS ${out})
+endforeach()
 add_custom_target(fragcheck_codegen_test_headers DEPENDS ${FRAGCHECK_CODEGEN_HEADERS})
 add_dependencies(fragcheck_tests fragcheck_codegen_test_headers)
 target_include_directories(fragcheck_tests PRIVATE ${FRAGCHECK_CODEGEN_GEN_DIR})

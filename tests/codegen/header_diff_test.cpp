@@ -13,9 +13,13 @@
 
 #include "codegen/header/entry_table.h"
 #include "codegen_generated/control.hpp"
+#include "codegen_generated/control_fp64.hpp"
 #include "codegen_generated/data.hpp"
+#include "codegen_generated/data_fp64.hpp"
 #include "codegen_generated/float_ops.hpp"
+#include "codegen_generated/float_ops_fp64.hpp"
 #include "codegen_generated/int_ops.hpp"
+#include "codegen_generated/int_ops_fp64.hpp"
 #include "codegen_generated/mediump_ops_es_min.hpp"
 #include "codegen_generated/mediump_ops_fp16.hpp"
 #include "frontend/frontend.h"
@@ -97,7 +101,8 @@ int compare_shader(const std::string& shader, const std::vector<EntryRef>& entri
       continue;
     }
     interp::CompiledStage stage = interp::compile_stage(f.module);
-    interp::Executor<interp::Fp32Policy> ex(stage, interp::Budget{});
+    std::unique_ptr<interp::StageExecutor> executor = interp::make_executor(stage, interp::Budget{});  // fp64: 64-bit words
+    interp::StageExecutor& ex = *executor;
     std::vector<const ir::InterfaceVar*> uniforms = codegen::header::entry_uniforms(f);
     int mismatches = 0;
     for (int batch = 0; batch < 8 && mismatches < 5; ++batch) {
@@ -168,6 +173,16 @@ TEST(HeaderDiff, PrecisionPoliciesMatchTheInterpreterBitForBit) {
   EXPECT_EQ(compare_shader("mediump_ops.frag", entries_of(gen_mediump_es_min::entries::kAll), {},
                            ir::PrecisionPolicy::kEsMin),
             8);
+}
+
+TEST(HeaderDiff, Fp64MatchesTheInterpreterBitForBit) {
+  // Headers emitted with --precision fp64 compute in double (libm's binary64 functions
+  // included) and round once at their binary32 results, as Executor<Fp64Policy> does.
+  EXPECT_EQ(compare_shader("float_ops.frag", entries_of(gen_float_ops_fp64::entries::kAll), {}, ir::PrecisionPolicy::kFp64), 10);
+  EXPECT_EQ(compare_shader("int_ops.frag", entries_of(gen_int_ops_fp64::entries::kAll), {}, ir::PrecisionPolicy::kFp64), 14);
+  EXPECT_EQ(compare_shader("control.frag", entries_of(gen_control_fp64::entries::kAll), {"endless"}, ir::PrecisionPolicy::kFp64),
+            11);
+  EXPECT_EQ(compare_shader("data.frag", entries_of(gen_data_fp64::entries::kAll), {}, ir::PrecisionPolicy::kFp64), 12);
 }
 
 TEST(HeaderDiff, AggregatesMatchTheInterpreterBitForBit) {

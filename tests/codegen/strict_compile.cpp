@@ -4,3 +4,7 @@
 #include "codegen_generated/data.hpp"
 #include "codegen_generated/float_ops.hpp"
 #include "codegen_generated/int_ops.hpp"
+#include "codegen_generated/control_fp64.hpp"
+#include "codegen_generated/data_fp64.hpp"
+#include "codegen_generated/float_ops_fp64.hpp"
+#include "codegen_generated/int_ops_fp64.hpp"

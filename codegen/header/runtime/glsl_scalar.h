@@ -58,6 +58,14 @@ inline uint32_t to_bits(bool v) { return v ? 1u : 0u; }
 inline uint32_t to_bits(float v) { return std::bit_cast<uint32_t>(v); }
 inline uint32_t to_bits(int32_t v) { return uint32_t(v); }
 inline uint32_t to_bits(uint32_t v) { return v; }
+// Under fp64 (a header emitted with --precision fp64) such ranges hold 64-bit words: a double,
+// or another type's 32 bits in the low half.
+template <class T>
+inline T from_bits(uint64_t w) {
+  if constexpr (std::is_same_v<T, double>) return std::bit_cast<double>(w);
+  else return from_bits<T>(uint32_t(w));
+}
+inline uint64_t to_bits(double v) { return std::bit_cast<uint64_t>(v); }
 /// floatBitsToInt and friends: the same 32 bits as another type.
 template <class To, class From>
 inline To bitcast(From v) { return from_bits<To>(to_bits(v)); }
