@@ -139,6 +139,16 @@ Render render_at(scene::Scene scene, ir::PrecisionPolicy p, const Place* only, c
   return r;
 }
 
+/// The error the attribution ranks by: the RMSE with each NaN channel counted as an error of
+/// 1 (the whole colour range), so that a place whose rounding makes NaN is not missed when the
+/// RMSE over the finite channels is 0.
+double error_score(const compare::CompareReport& c, int channels) {
+  const double total = double(c.compared) * double(std::clamp(channels, 1, 4));
+  if (total <= 0) return 0;
+  const double finite = total - double(c.nan_channels);
+  return std::sqrt((c.rmse * c.rmse * finite + double(c.nan_channels)) / total);
+}
+
 /// Line `line` of `text`, without its indentation and a closing ';'.
 std::string source_line(const std::string& text, uint32_t line) {
   std::istringstream in(text);
@@ -269,9 +279,12 @@ int run_sweep(const StabilityOptions& o, const Sweep& sweep, const scene::Scene&
         return 1;
       }
       compare::CompareReport c = compare::compare_images(run.image, ref.image, tol);
-      std::printf("%-12g %-8s %12s %9s%% %10.2f\n", v, ir::precision_policy_name(p), fmt("%.3g", c.rmse).c_str(),
+      // RMSE is over the finite channels: NaN ones are said, not averaged away.
+      std::printf("%-12g %-8s %12s %9s%% %10.2f\n", v, ir::precision_policy_name(p),
+                  (fmt("%.3g", c.rmse) + (c.nan_channels ? "+NaN" : "")).c_str(),
                   fmt("%.2f", 100.0 * c.fraction_over).c_str(), run.render_ms);
       rows.push_back({{"value", v}, {"precision", ir::precision_policy_name(p)}, {"rmse", c.rmse},
+                      {"nan_channels", c.nan_channels},
                       {"max_abs", c.max_abs}, {"fraction_over", c.fraction_over}, {"render_ms", run.render_ms}});
       std::string label = std::string(ir::precision_policy_name(p)) + " @ " + fmt("%g", v);
       by_value.push_back({label, v, c.rmse});
@@ -394,10 +407,11 @@ int run_stability(const StabilityOptions& o) {
                    " step(s): safe at " + name
              : std::string(name) + ": " + fmt(pct >= 0.1 ? "%.1f" : "%.2g", pct) + "% of covered pixels off by more than " +
                    std::to_string(tol.rgba8_steps) + " step(s): not safe at " + name;
-    std::printf("\n%s\n  max abs %s, RMSE %s, %llu of %llu pixels over, max %d step(s)\n", verdict.c_str(),
+    std::printf("\n%s\n  max abs %s, RMSE %s, %llu of %llu pixels over, max %d step(s)%s\n", verdict.c_str(),
                 fmt("%.3g", c.max_abs).c_str(), fmt("%.3g", c.rmse).c_str(),
                 static_cast<unsigned long long>(c.over_tolerance), static_cast<unsigned long long>(c.compared),
-                c.max_rgba8_steps);
+                c.max_rgba8_steps,
+                c.nan_channels ? (", " + std::to_string(c.nan_channels) + " NaN channel(s) (RMSE is over the others)").c_str() : "");
     if (c.has_worst)
       std::printf("  worst pixel (%d, %d): %s (%.6g, %.6g, %.6g, %.6g), %s (%.6g, %.6g, %.6g, %.6g)\n", c.worst.x,
                   c.worst.y, name, c.worst.test[0], c.worst.test[1], c.worst.test[2], c.worst.test[3],
@@ -419,7 +433,8 @@ int run_stability(const StabilityOptions& o) {
     // Attribution: each place's own rounding, alone (every other place kept at the reference's
     // precision, so its inputs are exact): the error that rounding by itself puts in the image.
     std::vector<Blame> blames;
-    if (c.rmse > 0 && !run.places.empty()) {
+    const double score = error_score(c, tol.channels);
+    if (score > 0 && !run.places.empty()) {
       std::vector<Place> places = run.places;
       // Bounded work on any scene: at most 64 places, and no more than 2^28 pixels rendered
       // for the attribution of one precision (a 4096x4096 scene gets 16 places).
@@ -433,14 +448,16 @@ int run_stability(const StabilityOptions& o) {
         Render alone = render_at(scene, p, &l, places, o.threads, others_binary64);
         if (!alone.ok) continue;
         compare::CompareReport ca = compare::compare_images(alone.image, ref.image, tol);
-        Blame b{l, ca.rmse / c.rmse, ca.rmse};
+        const double alone_score = error_score(ca, tol.channels);
+        Blame b{l, alone_score / score, alone_score};
         if (b.share > 0.005) blames.push_back(b);
       }
       std::sort(blames.begin(), blames.end(), [](const Blame& a, const Blame& b) { return a.share > b.share; });
       if (blames.size() > size_t(std::max(o.top, 0))) blames.resize(size_t(std::max(o.top, 0)));
     }
     if (!blames.empty())
-      std::printf("  where the %s error comes from (each place rounded alone, all else %s):\n", name, others);
+      std::printf("  where the %s error comes from (each place rounded alone, all else %s%s):\n", name, others,
+                  c.nan_channels ? "; a NaN channel counts as an error of 1" : "");
     for (const Blame& b : blames) {
       const Place& pl = b.place;
       std::string where, text;

@@ -52,6 +52,9 @@ namespace fragcheck::scene::detail {
 /// tolerance (load_world.cpp) and geometry (load_geometry.cpp).
 bool parse_world(SceneErrors& err, const nlohmann::json& j, Scene* scene);
 bool parse_geometry(SceneErrors& err, const nlohmann::json& g, Scene* scene);
+/// The "stiff" section (load_stiff.cpp): generators of stiff and extreme cases that move the
+/// camera, the lights and the model the rest of the file placed.
+bool apply_stiff(SceneErrors& err, const nlohmann::json& s, Scene* scene);
 /// Most texels a texture's level 0 may hold in all its slices, faces or layers (hostile scene
 /// files: 4096 x 4096 float RGBA is 256 MiB in the interpreter).
 constexpr uint64_t kMaxTexels = uint64_t(4096) * 4096;

@@ -56,6 +56,13 @@ bool parse_camera(SceneErrors& err, const json& c, Scene* scene) {
   }
   cam.view = glm::lookAt(cam.eye, target, up);
   cam.projection = glm::perspective(glm::radians(fovy), aspect, near, far);
+  cam.look_at = true;
+  cam.target = target;
+  cam.up = up;
+  cam.fovy_deg = fovy;
+  cam.near = near;
+  cam.far = far;
+  cam.aspect = aspect;
   return true;
 }
 
@@ -241,6 +248,7 @@ bool parse_world(SceneErrors& err, const json& j, Scene* scene) {
   }
   if (j.contains("phong") && !parse_phong(err, j["phong"], scene)) return false;
   if (j.contains("tolerance") && !parse_tolerance(err, j["tolerance"], scene)) return false;
+  if (j.contains("stiff") && !apply_stiff(err, j["stiff"], scene)) return false;
   return true;
 }
 

@@ -58,6 +58,11 @@ struct Camera {
   bool given = false;
   glm::dmat4 view{1.0}, projection{1.0};
   glm::dvec3 eye{0.0};  // world-space eye position (from look-at, or the inverse view)
+  // The look-at form's parameters (look_at false for a camera given as matrices), which the
+  // stiff-case generators move.
+  bool look_at = false;
+  glm::dvec3 target{0.0}, up{0.0, 1.0, 0.0};
+  double fovy_deg = 45, near = 0.1, far = 100, aspect = 1;
 };
 
 /// Scene lights and material: bound to shader uniforms by name ("light[0].position") and read

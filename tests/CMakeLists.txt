@@ -87,6 +87,37 @@ add_test(NAME stability_texcoords
           --precisions fp16 --top 1)
 set_tests_properties(stability_texcoords PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "not safe at fp16.*tiles\\.frag:11:28: vec2 uv = v_uv \\* u_tiles \\+ u_origin")
+# fp32 against fp64: the world transform in the vertex shader, not the fragment shader, is
+# where a world offset of 3000 costs binary32 its accuracy.
+add_test(NAME stability_world_offset_fp32
+  COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/world_offset/scene.json
+          --precisions fp32 --top 1)
+set_tests_properties(stability_world_offset_fp32 PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "against fp64.*fp32: every covered pixel within 1 step\\(s\\): safe at fp32.*all else binary64.*phong\\.vert:18:35: gl_Position = u_view_projection \\* world")
+# The stiff-case generators (scene/load_stiff.cpp): a light 10^5 away overflows binary16 in
+# the light direction; a world scaled by 10^-38 overflows binary32 in normalize(v_normal) (the
+# normal matrix scales by 10^38); a grazing light and view stay within a step; a world offset
+# of 10^6 breaks binary32 itself.
+add_test(NAME stability_light_distance
+  COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/light_distance/scene.json
+          --precisions fp16 --top 1)
+set_tests_properties(stability_light_distance PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "not safe at fp16.*NaN channel.*phong_mediump\\.frag:16:34: vec3 l = normalize\\(u_light_pos - v_worldpos\\)")
+add_test(NAME stability_denormal
+  COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/denormal/scene.json
+          --precisions fp32 --top 3)
+set_tests_properties(stability_denormal PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "not safe at fp32.*phong\\.frag:20:22: vec3 n = normalize\\(v_normal\\): RMSE [0-9.]+ alone, 100% of the fp32 error")
+add_test(NAME stability_grazing
+  COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/grazing/scene.json
+          --precisions fp16 --top 0 --sweep stiff.light_angle=0,89,89.99)
+set_tests_properties(stability_grazing PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "safe at fp16.*sweep of stiff.light_angle.*\n0 +fp16.*\n89 +fp16.*\n89.99 +fp16 +[0-9.e-]+ +0.00%")
+add_test(NAME stability_world_offset_sweep
+  COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/world_offset/scene.json
+          --precisions fp32 --top 0 --sweep stiff.world_offset[0]=0,1e6)
+set_tests_properties(stability_world_offset_sweep PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "\n0 +fp32 +[0-9.e-]+ +0.00%.*\n1e\\+06 +fp32 +[0-9.e-]+ +[1-9][0-9]*\\.[0-9]+%")
 add_test(NAME stability_sweep
   COMMAND $<TARGET_FILE:fragcheck> stability ${CMAKE_SOURCE_DIR}/examples/stability/shininess/scene.json
           --precisions fp16 --top 0 --sweep material.shininess=8,512,10000)
