@@ -27,12 +27,6 @@ using fragcheck::interp::KernelContext;
 
 constexpr int kLanes = 64;
 
-inline float F(uint32_t x) { return __builtin_bit_cast(float, x); }
-inline int32_t I(uint32_t x) { return int32_t(x); }
-inline uint32_t U(float x) { return __builtin_bit_cast(uint32_t, x); }
-inline uint32_t U(int32_t x) { return uint32_t(x); }
-inline uint32_t B(bool x) { return x ? 1u : 0u; }
-
 /// The scalar rules: ir/semantics.h itself, the file the interpreter and the folder use.
 namespace sem = fragcheck::ir::sem;
 
@@ -94,37 +88,36 @@ inline uint64_t write_mask(uint64_t exec, uint64_t batch) {
   return (exec | ~batch) == ~0ull ? ~0ull : exec;
 }
 
-// Quad derivatives, fine differencing (lane 4q + x + 2y), for all lanes as Executor::inst.
-inline void dfdx(const uint32_t* a, uint32_t* d) {
+// Quad derivatives, fine differencing (lane 4q + x + 2y), for all lanes as Executor::inst, on
+// 32-bit words (binary32) or fp64's 64-bit ones (binary64).
+template <class Word>
+struct RealOf {
+  using type = float;
+};
+template <>
+struct RealOf<uint64_t> {
+  using type = double;
+};
+template <class Word>
+inline void dfdx(const Word* a, Word* d) {
+  using R = typename RealOf<Word>::type;
+  auto at = [&](int l) { return sem::from_word<R>(a[l]); };
   for (int q = 0; q < kLanes; q += 4) {
-    float top = sem::FSub(F(a[q + 1]), F(a[q])), bottom = sem::FSub(F(a[q + 3]), F(a[q + 2]));
-    d[q] = d[q + 1] = U(top);
-    d[q + 2] = d[q + 3] = U(bottom);
+    const Word top = Word(sem::to_word(sem::FSub(at(q + 1), at(q))));
+    const Word bottom = Word(sem::to_word(sem::FSub(at(q + 3), at(q + 2))));
+    d[q] = d[q + 1] = top;
+    d[q + 2] = d[q + 3] = bottom;
   }
 }
-inline void dfdy(const uint32_t* a, uint32_t* d) {
+template <class Word>
+inline void dfdy(const Word* a, Word* d) {
+  using R = typename RealOf<Word>::type;
+  auto at = [&](int l) { return sem::from_word<R>(a[l]); };
   for (int q = 0; q < kLanes; q += 4) {
-    float left = sem::FSub(F(a[q + 2]), F(a[q])), right = sem::FSub(F(a[q + 3]), F(a[q + 1]));
-    d[q] = d[q + 2] = U(left);
-    d[q + 1] = d[q + 3] = U(right);
-  }
-}
-
-// The fp64 forms: binary64 lanes in 64-bit words.
-inline double D(uint64_t x) { return __builtin_bit_cast(double, x); }
-inline uint64_t U64(double x) { return __builtin_bit_cast(uint64_t, x); }
-inline void dfdx(const uint64_t* a, uint64_t* d) {
-  for (int q = 0; q < kLanes; q += 4) {
-    double top = sem::FSub(D(a[q + 1]), D(a[q])), bottom = sem::FSub(D(a[q + 3]), D(a[q + 2]));
-    d[q] = d[q + 1] = U64(top);
-    d[q + 2] = d[q + 3] = U64(bottom);
-  }
-}
-inline void dfdy(const uint64_t* a, uint64_t* d) {
-  for (int q = 0; q < kLanes; q += 4) {
-    double left = sem::FSub(D(a[q + 2]), D(a[q])), right = sem::FSub(D(a[q + 3]), D(a[q + 1]));
-    d[q] = d[q + 2] = U64(left);
-    d[q + 1] = d[q + 3] = U64(right);
+    const Word left = Word(sem::to_word(sem::FSub(at(q + 2), at(q))));
+    const Word right = Word(sem::to_word(sem::FSub(at(q + 3), at(q + 1))));
+    d[q] = d[q + 2] = left;
+    d[q + 1] = d[q + 3] = right;
   }
 }
 
