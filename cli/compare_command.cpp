@@ -82,6 +82,8 @@ void print_table(const std::vector<Row>& rows, const std::string& against, const
     } else if (row.compared) {
       maxabs = fmt_error(row.report.max_abs);
       rmse = fmt_error(row.report.rmse);
+      // The RMSE is over the finite channels: NaN ones are said, not averaged away.
+      if (row.report.nan_channels) rmse += "+NaN";
       steps = std::to_string(row.report.max_rgba8_steps);
       over = over_text(row.report);
     }

@@ -390,6 +390,29 @@ int run_stability(const StabilityOptions& o) {
                  {"tolerance_rgba8_steps", tol.rgba8_steps}, {"precisions", json::array()}};
   std::printf("%s: %dx%d, against %s, tolerance %d RGBA8 step(s)\n", scene.path.c_str(), scene.width, scene.height,
               ir::precision_policy_name(against), tol.rgba8_steps);
+  {
+    // GLSL ES 1.00 asks less of highp than binary32 (§4.5.2: relative 2^-16 over (-2^62, 2^62)).
+    // fragcheck keeps highp binary32 under every policy, as every GPU offering highp does; the
+    // report says so rather than emulating the weaker minimum.
+    scene::Scene probe = scene;
+    probe.ub = ir::UbPolicy::kOff;
+    scene::PreparedScene prepared;
+    Diagnostics d;
+    if (scene::prepare_scene(probe, &prepared, &d)) {
+      bool es100_highp = false;
+      for (const ir::Module* m : {&prepared.program->vertex(), &prepared.program->fragment()})
+        if (m->es && m->version == 100)
+          for (const ir::RegInfo& r : m->regs)
+            es100_highp = es100_highp || (r.type == ir::ScalarType::kFloat && r.precision == ir::Precision::kHigh);
+      if (es100_highp) {
+        const char* note =
+            "GLSL ES 1.00 requires of highp only a relative precision of 2^-16 over (-2^62, 2^62) (section 4.5.2); "
+            "fp32, fp16 and es-min keep highp binary32, as every GPU that offers highp does";
+        std::printf("note: %s\n", note);
+        report["notes"].push_back(note);
+      }
+    }
+  }
   int status = 0;
   for (ir::PrecisionPolicy p : precisions) {
     const char* name = ir::precision_policy_name(p);
