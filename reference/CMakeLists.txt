@@ -1,5 +1,5 @@
 # Independent oracles. Nothing here links or includes frontend/, ir/ or interp/.
-file(GLOB FRAGCHECK_REFERENCE_SOURCES CONFIGURE_DEPENDS phong/*.cpp texture/*.cpp mesa/*.cpp)
+file(GLOB FRAGCHECK_REFERENCE_SOURCES CONFIGURE_DEPENDS phong/*.cpp texture/*.cpp mesa/*.cpp spec_bounds/*.cpp)
 add_library(fragcheck_reference STATIC ${FRAGCHECK_REFERENCE_SOURCES})
 fragcheck_expose(fragcheck_reference reference)
 target_link_libraries(fragcheck_reference PUBLIC glm::glm PRIVATE fragcheck_warnings)
