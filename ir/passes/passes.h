@@ -18,9 +18,11 @@ void promote_single_assignments(Module& m);
 /// Removes writes to variables that the same block overwrites before any read (dead_stores.cpp).
 void eliminate_dead_stores(Module& m);
 /// Rounds every mediump and lowp value as the policy says (fp16, es-min), by inserting the
-/// rounding ops of ir/semantics.h; nothing for fp32 and fp64 (lower_precision.cpp). The ops
-/// at the locations in `exact`, and the reads of the uniforms and inputs named in
-/// `exact_interface`, keep binary32 (the stability report's attribution).
+/// rounding ops of ir/semantics.h; nothing for fp32 and fp64 (lower_precision.cpp). In a
+/// module evaluated in binary64 (Module::binary64 under fp32, fp16 or es-min) the other values
+/// stay binary64, and fp32 rounds every float result to binary32 (FQuantSingle). The ops at
+/// the locations in `exact`, and the reads of the uniforms and inputs named in
+/// `exact_interface`, keep the evaluator's precision (the stability report's attribution).
 void lower_precision(Module& m, PrecisionPolicy policy, const std::vector<SourceLoc>& exact = {},
                      const std::vector<std::string>& exact_interface = {});
 /// With `enabled`, adds a check for each operation whose result GLSL ES leaves undefined
