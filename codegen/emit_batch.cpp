@@ -485,8 +485,13 @@ class Emitter {
       o_ << "active" << id << " = exec;\n";
     }
     breakables_.pop_back();
+    // Executor::switch_stmt: lanes no label matches skip a switch without a default.
+    bool has_default = false;
+    for (const ir::SwitchCase& c : sw.cases) has_default = has_default || c.is_default;
     indent(d + 1);
-    o_ << "exec = active" << id << " | brk" << id << ";\n";
+    o_ << "exec = active" << id << " | brk" << id;
+    if (!has_default) o_ << " | (saved" << id << " & ~any" << id << ")";
+    o_ << ";\n";
     indent(d);
     o_ << "}\n";
   }

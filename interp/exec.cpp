@@ -277,7 +277,11 @@ void Executor<P>::switch_stmt(const ir::SwitchStmt& sw) {
     if (exec_) block(sw.cases[c].body);
     active = exec_;
   }
-  exec_ = active | breakables_[me].break_mask;
+  // Lanes no label matches skip a switch without a default (GLSL ES 3.00 §6.2): they go on
+  // after it, with the lanes that broke out and those that fell off the last case.
+  bool has_default = false;
+  for (const ir::SwitchCase& c : sw.cases) has_default = has_default || c.is_default;
+  exec_ = active | breakables_[me].break_mask | (has_default ? 0 : saved & ~any_label);
   // continue inside a switch belongs to the enclosing loop: forward it
   uint64_t cont = breakables_[me].continue_mask;
   breakables_.pop_back();
