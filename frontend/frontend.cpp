@@ -259,6 +259,7 @@ TBuiltInResource make_resources(const CompileOptions& opts) {
 
 struct ParsedStage {
   std::unique_ptr<glslang::TShader> shader;
+  std::string text;  // what glslang parsed: the source with its float literals made binary32
   bool ok = false;
 };
 
@@ -273,8 +274,19 @@ ParsedStage parse_stage(const ShaderSource& src, ir::Stage stage, const CompileO
                                    " bytes; the limit is " + std::to_string(opts.max_source_bytes) + ")"});
     return p;
   }
-  const char* text = src.text.c_str();
-  int length = int(src.text.size());
+  // Float literals are binary32 values (GLSL ES 3.00 §4.1.4); glslang keeps them in double
+  // and folds with them, so the ones binary32 cannot hold are rewritten in place first.
+  std::vector<Binary32Literal> literals;
+  p.text = binary32_literals(src.text, &literals);
+  for (const Binary32Literal& l : literals)
+    if (!l.rewritten)
+      diags.push_back(Diagnostic{Severity::kWarning, src.name, l.at.line, l.at.column,
+                                 "float literal " + l.text +
+                                     " is beyond binary32 and so infinity (GLSL ES 3.00 4.1.4), but glslang folds "
+                                     "constant expressions with its double value; write it with 5 or more characters "
+                                     "(1.0e39) to have it folded as infinity"});
+  const char* text = p.text.c_str();
+  int length = int(p.text.size());
   // No string name is given to glslang: with one, __FILE__ would need
   // GL_GOOGLE_cpp_style_line_directive, while GLSL ES defines it as the source string number.
   // Diagnostics map string 0 back to the file name.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 
 namespace fragcheck::frontend {
@@ -278,6 +279,72 @@ TextPos find_version_directive(const std::string& source) {
     out.column = col;
     return false;
   });
+  return out;
+}
+
+}  // namespace fragcheck::frontend
+
+namespace fragcheck::frontend {
+
+std::string binary32_literals(const std::string& source, std::vector<Binary32Literal>* found) {
+  // Which characters are code (comments are not; preprocessor lines are, since a #define's
+  // body is code once expanded), with their lines and columns.
+  std::vector<TextPos> pos(source.size());
+  std::vector<bool> code(source.size(), false);
+  walk_code(source, false, [&](size_t i, int line, int col, bool) {
+    code[i] = true;
+    pos[i] = TextPos{line, col};
+    return true;
+  });
+  std::string out = source;
+  auto digit = [&](size_t k) { return k < source.size() && code[k] && std::isdigit(static_cast<unsigned char>(source[k])); };
+  for (size_t i = 0; i < source.size(); ++i) {
+    if (!code[i] || !(digit(i) || (source[i] == '.' && digit(i + 1)))) continue;
+    if (i > 0 && code[i - 1] && (is_ident_char(source[i - 1]) || source[i - 1] == '.')) continue;
+    // [digits] [. digits] [e [+-] digits] [f|F], and nothing identifier-like after it.
+    size_t q = i;
+    bool is_float = false;
+    while (digit(q)) ++q;
+    if (q < source.size() && source[q] == '.') {
+      is_float = true;
+      ++q;
+      while (digit(q)) ++q;
+    }
+    if (q < source.size() && (source[q] == 'e' || source[q] == 'E')) {
+      size_t e = q + 1;
+      if (e < source.size() && (source[e] == '+' || source[e] == '-')) ++e;
+      if (digit(e)) {
+        is_float = true;
+        q = e;
+        while (digit(q)) ++q;
+      }
+    }
+    const size_t number_end = q;
+    if (q < source.size() && (source[q] == 'f' || source[q] == 'F')) ++q;
+    const bool clean = q >= source.size() || !(is_ident_char(source[q]) || source[q] == '.');
+    if (!is_float || !clean) {  // an int, hex, a swizzle after a literal ...: skip the token
+      while (q < source.size() && (is_ident_char(source[q]) || source[q] == '.')) ++q;
+      i = q - 1;
+      continue;
+    }
+    const std::string number = source.substr(i, number_end - i);
+    const double v = std::strtod(number.c_str(), nullptr);
+    // Rounded to nearest binary32: infinity from FLT_MAX's half step up (its significand is
+    // odd, so the tie rounds up), zero at 2^-150 and below (the tie rounds to even).
+    const bool overflows = std::fabs(v) >= 0x1.ffffffp+127;
+    const bool underflows = v != 0.0 && std::fabs(v) <= 0x1p-150;
+    const size_t len = number_end - i;
+    std::string replacement;
+    if (overflows && len >= 5) {
+      replacement = "9e" + std::string(len - 2, '9');  // at least 9e999, past double's range
+    } else if (underflows) {
+      replacement = len >= 2 ? "0." + std::string(len - 2, '0') : "0";
+    }
+    const bool wrong = overflows || underflows;
+    if (wrong && found) found->push_back(Binary32Literal{pos[i], number, !replacement.empty()});
+    if (!replacement.empty()) out.replace(i, len, replacement);
+    i = q - 1;
+  }
   return out;
 }
 

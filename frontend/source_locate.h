@@ -57,6 +57,23 @@ struct LiteralCall {
 /// decimal or float syntax, an optional f suffix), outside comments and preprocessor lines.
 std::vector<LiteralCall> find_literal_calls(const std::string& source, const std::vector<std::string>& names);
 
+/// A float literal whose binary32 value is not the double glslang keeps (GLSL ES 3.00 §4.1.4:
+/// a float literal is a single-precision value, infinity when too large).
+struct Binary32Literal {
+  TextPos at;
+  std::string text;
+  bool rewritten = false;  // false: too short to rewrite in place (see binary32_literals)
+};
+
+/// `source` with every float literal that overflows binary32 rewritten, in place and at the
+/// same length, to one that overflows double too ("1.0e40" -> "9e9999"), and every one that
+/// underflows binary32 to zero rewritten to "0.0...". glslang keeps literals in double and
+/// folds constant expressions with them (`isinf(1.0e40)` would fold to false); rewritten,
+/// they fold as the binary32 values they are. Lines and columns do not move, so every
+/// location glslang reports is still right. Four-character literals that overflow ("1e39")
+/// have no same-length double overflow and are reported in `found` without a rewrite.
+std::string binary32_literals(const std::string& source, std::vector<Binary32Literal>* found);
+
 /// The `#version` directive's position (even after comments, where ES 3.00 forbids it).
 TextPos find_version_directive(const std::string& source);
 
