@@ -257,6 +257,24 @@ TBuiltInResource make_resources(const CompileOptions& opts) {
   return r;
 }
 
+/// Sequence operators whose left operand is an array, with their places and that array's
+/// length: the probe of `(E, 0)` finds the length of each rewritten `E.length()` this way.
+class ArrayCommas : public glslang::TIntermTraverser {
+ public:
+  struct Found {
+    int line, column, length;
+  };
+  std::vector<Found> found;
+  bool visitAggregate(glslang::TVisit, glslang::TIntermAggregate* node) override {
+    const glslang::TIntermSequence& seq = node->getSequence();
+    if (node->getOp() == glslang::EOpComma && seq.size() == 2 && seq[0]->getAsTyped()) {
+      const glslang::TType& t = seq[0]->getAsTyped()->getType();
+      if (t.isSizedArray()) found.push_back({node->getLoc().line, node->getLoc().column, t.getOuterArraySize()});
+    }
+    return true;
+  }
+};
+
 struct ParsedStage {
   std::unique_ptr<glslang::TShader> shader;
   std::string text;  // what glslang parsed: the source with its float literals made binary32
@@ -285,17 +303,49 @@ ParsedStage parse_stage(const ShaderSource& src, ir::Stage stage, const CompileO
                                      " is beyond binary32 and so infinity (GLSL ES 3.00 4.1.4), but glslang folds "
                                      "constant expressions with its double value; write it with 5 or more characters "
                                      "(1.0e39) to have it folded as infinity"});
-  const char* text = p.text.c_str();
-  int length = int(p.text.size());
-  // No string name is given to glslang: with one, __FILE__ would need
-  // GL_GOOGLE_cpp_style_line_directive, while GLSL ES defines it as the source string number.
-  // Diagnostics map string 0 back to the file name.
-  p.shader->setStringsWithLengths(&text, &length, 1);
   TBuiltInResource res = make_resources(opts);
   bool es_default = opts.default_version == 100 || opts.default_version == 300;
   EProfile profile = es_default ? EEsProfile : ENoProfile;
   bool force = opts.default_version == 300 && src.text.find("#version") == std::string::npos;
-  p.ok = p.shader->parse(&res, opts.default_version, profile, force, false, EShMsgDefault);
+  const EShLanguage language = stage == ir::Stage::kVertex ? EShLangVertex : EShLangFragment;
+  auto parse = [&](glslang::TShader& shader, const std::string& t) {
+    const char* text = t.c_str();
+    int length = int(t.size());
+    // No string name is given to glslang: with one, __FILE__ would need
+    // GL_GOOGLE_cpp_style_line_directive, while GLSL ES defines it as the source string number.
+    // Diagnostics map string 0 back to the file name.
+    shader.setStringsWithLengths(&text, &length, 1);
+    return shader.parse(&res, opts.default_version, profile, force, false, EShMsgDefault);
+  };
+  // `(a = b).length()`: glslang folds the length of a sized array and drops the expression with
+  // its side effects. A first parse finds each length; the text is then rewritten to `(E, N)`,
+  // which evaluates E and has the value N.
+  std::vector<LengthOfExpression> lengths = find_lengths_of_expressions(p.text);
+  if (!lengths.empty()) {
+    // The probe is the rewrite with every N = 0: each comma's left operand is E, whose type
+    // holds the length. The commas' places are the same in the final text.
+    std::string probe_text = p.text;
+    glslang::TShader probe(language);
+    if (rewrite_lengths_of_expressions(probe_text, lengths, std::vector<int>(lengths.size(), 0)) &&
+        parse(probe, probe_text) && probe.getIntermediate()->getTreeRoot()) {
+      ArrayCommas commas;
+      probe.getIntermediate()->getTreeRoot()->traverse(&commas);
+      std::vector<int> values(lengths.size(), -1);
+      for (size_t k = 0; k < lengths.size(); ++k)
+        for (const ArrayCommas::Found& c : commas.found)
+          if (c.line == lengths[k].comma_at.line && c.column == lengths[k].comma_at.column) values[k] = c.length;
+      std::vector<LengthOfExpression> found;
+      std::vector<int> known;
+      for (size_t k = 0; k < lengths.size(); ++k)
+        if (values[k] >= 0) {
+          found.push_back(lengths[k]);
+          known.push_back(values[k]);
+        }
+      std::string rewritten = p.text;
+      if (!found.empty() && rewrite_lengths_of_expressions(rewritten, found, known)) p.text = rewritten;
+    }
+  }
+  p.ok = parse(*p.shader, p.text);
   parse_info_log(p.shader->getInfoLog(), src.name, src.text, diags);
   bool es_source = p.ok && p.shader->getIntermediate()->getProfile() == EEsProfile;
   if (es_source && !check_extension_placement(src, diags)) p.ok = false;

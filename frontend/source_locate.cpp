@@ -349,3 +349,103 @@ std::string binary32_literals(const std::string& source, std::vector<Binary32Lit
 }
 
 }  // namespace fragcheck::frontend
+
+namespace fragcheck::frontend {
+
+std::vector<LengthOfExpression> find_lengths_of_expressions(const std::string& source) {
+  std::vector<bool> code(source.size(), false);
+  std::vector<TextPos> pos(source.size());
+  walk_code(source, true, [&](size_t i, int line, int col, bool) {
+    code[i] = true;
+    pos[i] = TextPos{line, col};
+    return true;
+  });
+  auto skip_space_back = [&](size_t k) {  // the last code character before k, or npos
+    while (k > 0) {
+      --k;
+      if (code[k] && !std::isspace(static_cast<unsigned char>(source[k]))) return k;
+    }
+    return std::string::npos;
+  };
+  auto skip_space = [&](size_t k) {
+    while (k < source.size() && (!code[k] || std::isspace(static_cast<unsigned char>(source[k])))) ++k;
+    return k;
+  };
+  std::vector<LengthOfExpression> out;
+  for (size_t i = source.find("length"); i != std::string::npos; i = source.find("length", i + 1)) {
+    if (!code[i] || (i > 0 && is_ident_char(source[i - 1])) || (i + 6 < source.size() && is_ident_char(source[i + 6])))
+      continue;
+    size_t open = skip_space(i + 6);
+    if (open >= source.size() || source[open] != '(') continue;
+    size_t close = skip_space(open + 1);
+    if (close >= source.size() || source[close] != ')') continue;
+    size_t dot = skip_space_back(i);
+    if (dot != std::string::npos && source.find('\n', dot) < close) continue;  // lines must not move
+    if (dot == std::string::npos || source[dot] != '.') continue;
+    size_t rparen = skip_space_back(dot);
+    if (rparen == std::string::npos || source[rparen] != ')' || source.find('\n', rparen) < dot) continue;
+    // The matching '(' of the receiver's last ')'.
+    int depth = 0;
+    size_t lparen = std::string::npos;
+    for (size_t k = rparen + 1; k-- > 0;) {
+      if (!code[k]) continue;
+      if (source[k] == ')') ++depth;
+      else if (source[k] == '(' && --depth == 0) {
+        lparen = k;
+        break;
+      }
+    }
+    if (lparen == std::string::npos) continue;
+    LengthOfExpression e;
+    e.receiver_end = rparen + 1;
+    e.method_end = close + 1;
+    e.at = pos[i];
+    // A call or constructor: a name (or a `T[n]` array constructor) right before the '('.
+    size_t before = skip_space_back(lparen);
+    if (before != std::string::npos && (is_ident_char(source[before]) || source[before] == ']')) {
+      size_t b = before;
+      if (source[b] == ']') {  // float[2](...): back over [2] and the type name
+        while (b > 0 && source[b] != '[') --b;
+        b = skip_space_back(b);
+        if (b == std::string::npos) continue;
+      }
+      while (b > 0 && is_ident_char(source[b - 1])) --b;
+      e.receiver_begin = b;
+      e.parenthesized = false;
+    } else {
+      e.receiver_begin = lparen;
+      e.parenthesized = true;
+    }
+    // (E).length() -> (E, N): the ',' takes the place of E's ')'. f(x).length() -> (f(x), N):
+    // f(x) moves one column right, so the ',' is two right of its ')'. Both on that line.
+    e.comma_at = pos[rparen];
+    if (!e.parenthesized) e.comma_at.column += 2;
+    out.push_back(e);
+  }
+  return out;
+}
+
+bool rewrite_lengths_of_expressions(std::string& source, const std::vector<LengthOfExpression>& found,
+                                    const std::vector<int>& lengths) {
+  // Right to left, so earlier positions stay valid.
+  for (size_t k = found.size(); k-- > 0;) {
+    const LengthOfExpression& e = found[k];
+    const std::string n = std::to_string(lengths[k]);
+    const size_t span = e.method_end - e.receiver_begin;
+    std::string repl;
+    if (e.parenthesized) {
+      // (E).length()  ->  (E, N)  padded: E keeps its columns.
+      const std::string inner = source.substr(e.receiver_begin, e.receiver_end - 1 - e.receiver_begin);
+      repl = inner + ", " + n + ")";
+    } else {
+      // f(x).length()  ->  (f(x), N)  padded: the call moves one column right.
+      repl = "(" + source.substr(e.receiver_begin, e.receiver_end - e.receiver_begin) + ", " + n + ")";
+    }
+    if (repl.size() > span) return false;
+    repl += std::string(span - repl.size(), ' ');
+    source.replace(e.receiver_begin, span, repl);
+  }
+  return true;
+}
+
+}  // namespace fragcheck::frontend

@@ -74,6 +74,25 @@ struct Binary32Literal {
 /// have no same-length double overflow and are reported in `found` without a rewrite.
 std::string binary32_literals(const std::string& source, std::vector<Binary32Literal>* found);
 
+/// `E.length()` where E ends in ')': a parenthesized expression, a call or a constructor, whose
+/// evaluation may have side effects (`(a = b).length()`, `float[2](f(i++), 1.0).length()`).
+/// glslang folds the length of a sized array to a constant and drops E; rewritten as
+/// `(E, N)`, E is evaluated and the value is still N.
+struct LengthOfExpression {
+  size_t receiver_begin = 0;  // E's first character
+  size_t receiver_end = 0;    // one past E's closing ')'
+  size_t method_end = 0;      // one past the method's ')'
+  bool parenthesized = false; // E is `( ... )` itself (not a call)
+  TextPos at;                 // where "length" is
+  TextPos comma_at;           // where the rewrite's ',' is (glslang places the sequence there)
+};
+std::vector<LengthOfExpression> find_lengths_of_expressions(const std::string& source);
+
+/// `source` with each occurrence rewritten as `(E, N)` (N = lengths[k]), keeping the length of
+/// the text and, for a parenthesized E, every column. False when one does not fit.
+bool rewrite_lengths_of_expressions(std::string& source, const std::vector<LengthOfExpression>& found,
+                                    const std::vector<int>& lengths);
+
 /// The `#version` directive's position (even after comments, where ES 3.00 forbids it).
 TextPos find_version_directive(const std::string& source);
 
