@@ -69,6 +69,11 @@ add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/check_pack
          ${CMAKE_SOURCE_DIR})
 set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600 RESOURCE_LOCK build_tree)
 
+# The project's own varying cases (conformance/cases/varyings): matrix arrays compared with ==.
+add_test(NAME conformance_varyings
+  COMMAND $<TARGET_FILE:fragcheck> test ${CMAKE_SOURCE_DIR}/conformance/cases/varyings/mat2_arrays.shader_test)
+set_tests_properties(conformance_varyings PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
+
 # `fragcheck stability` names the guilty place of each stiff example (examples/stability,
 # docs/precision.md): the mediump varying for the world offset, the normal's normalize for the
 # 10,000 shininess.

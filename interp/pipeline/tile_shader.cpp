@@ -19,10 +19,15 @@ namespace fragcheck::interp::pipeline {
 
 namespace {
 
-/// Interpolates one varying for all lanes: perspective-correct or linear weights.
+/// Interpolates one varying for all lanes: perspective-correct or linear weights. In the plane
+/// form a0 + w1 (a1 - a0) + w2 (a2 - a0), as GPUs and Mesa set up attribute planes, so that a
+/// varying with the same value at the three vertices arrives as exactly that value: the sum
+/// w0 a0 + w1 a1 + w2 a2 misses it by the weights' rounding (3 became 2.9999998, and a
+/// shader's `m[1][1] == vec2(3.0, 4.0)` failed).
 FRAGCHECK_KERNEL_CLONES void interpolate(const float (*w)[kLanes], float a0, float a1, float a2,
                                          float* out) {
-  for (int l = 0; l < kLanes; ++l) out[l] = w[0][l] * a0 + w[1][l] * a1 + w[2][l] * a2;
+  const float d1 = a1 - a0, d2 = a2 - a0;
+  for (int l = 0; l < kLanes; ++l) out[l] = a0 + (w[1][l] * d1 + w[2][l] * d2);
 }
 
 /// Writes one fully covered, fully live 8x8 tile of float outputs row by row: `src[k]` holds
