@@ -1,5 +1,7 @@
 #include "base/text_file.h"
 
+#include "base/atomic_file.h"
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -17,7 +19,8 @@ bool read_text_file(const std::string& path, std::string* out) {
 }
 
 bool write_text_file(const std::string& path, const std::string& text, std::string* error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  AtomicFile file(path);  // in full or not at all (a full disk, an interrupted run)
+  std::ofstream out(file.temp_path(), std::ios::binary | std::ios::trunc);
   if (!out) {
     if (error) *error = "cannot write '" + path + "': " + std::strerror(errno);
     return false;
@@ -28,7 +31,7 @@ bool write_text_file(const std::string& path, const std::string& text, std::stri
     if (error) *error = "cannot write '" + path + "': the write did not complete";
     return false;
   }
-  return true;
+  return file.commit(error);
 }
 
 }  // namespace fragcheck

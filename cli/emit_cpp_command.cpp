@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/output.h"
+#include "base/text_file.h"
 #include "cli/precision_option.h"
 #include "codegen/header/cpp_types.h"
 #include "codegen/header/header_emitter.h"
@@ -81,11 +82,9 @@ int run_emit_cpp_command(const EmitCppOptions& opts) {
     if (old) was << old.rdbuf();
     if (old && was.str() == h.text) return 0;
   }
-  std::ofstream out(opts.output, std::ios::binary);
-  out << h.text;
-  out.close();
-  if (!out) {
-    std::fprintf(stderr, "%s: error: cannot write file\n", opts.output.c_str());
+  std::string why;
+  if (!write_text_file(opts.output, h.text, &why)) {  // atomically: never a half-written header
+    std::fprintf(stderr, "%s: error: %s\n", opts.output.c_str(), why.c_str());
     return 2;
   }
   return 0;

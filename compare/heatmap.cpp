@@ -2,12 +2,14 @@
 // strip, written through OpenImageIO (heatmap.h).
 #include "compare/heatmap.h"
 
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <array>
 #include <stdexcept>
 
+#include "base/atomic_file.h"
 #include "compare/compared_image.h"
 
 namespace fragcheck::compare {
@@ -63,13 +65,14 @@ bool write_rgb(const std::string& path, int width, int height,
               "cannot write '" + path + "': the image is empty (" + detail::size_text(width, height) + ")");
     return false;
   }
-  auto out = OIIO::ImageOutput::create(path);
+  AtomicFile file(path);  // in full or not at all; the temporary keeps the extension
+  auto out = OIIO::ImageOutput::create(file.temp_path());
   if (!out) {
     set_error(error, "cannot write '" + path + "': " + OIIO::geterror());
     return false;
   }
   OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  if (!out->open(path, spec)) {
+  if (!out->open(file.temp_path(), spec)) {
     set_error(error, "cannot write '" + path + "': " + out->geterror());
     return false;
   }
@@ -82,6 +85,11 @@ bool write_rgb(const std::string& path, int width, int height,
   if (!ok) set_error(error, "cannot write '" + path + "': " + out->geterror());
   if (!out->close() && ok) {
     set_error(error, "cannot finish '" + path + "': " + out->geterror());
+    return false;
+  }
+  std::string why;
+  if (ok && !file.commit(&why)) {
+    set_error(error, why);
     return false;
   }
   return ok;

@@ -1,11 +1,13 @@
 #include "scene/image_io.h"
 
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
+#include "base/atomic_file.h"
 #include "texture/mipmap.h"
 
 namespace fragcheck::scene {
@@ -225,13 +227,14 @@ bool load_image_rgba8(const std::string& path, Image8* out, std::string* error) 
 
 bool write_image(const std::string& path, const interp::Framebuffer& fb, std::string* error) {
   bool exr = path.size() > 4 && path.substr(path.size() - 4) == ".exr";
-  auto out = OIIO::ImageOutput::create(path);
+  AtomicFile file(path);  // in full or not at all; the temporary keeps the extension
+  auto out = OIIO::ImageOutput::create(file.temp_path());
   if (!out) {
     *error = "cannot write '" + path + "': " + OIIO::geterror();
     return false;
   }
   OIIO::ImageSpec spec(fb.width, fb.height, 4, exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-  if (!out->open(path, spec)) {
+  if (!out->open(file.temp_path(), spec)) {
     *error = "cannot write '" + path + "': " + out->geterror();
     return false;
   }
@@ -249,8 +252,11 @@ bool write_image(const std::string& path, const interp::Framebuffer& fb, std::st
     ok = out->write_image(OIIO::TypeDesc::UINT8, rows.data());
   }
   if (!ok) *error = "cannot write '" + path + "': " + out->geterror();
-  out->close();
-  return ok;
+  if (!out->close() && ok) {
+    *error = "cannot finish '" + path + "': " + out->geterror();
+    return false;
+  }
+  return ok && file.commit(error);
 }
 
 }  // namespace fragcheck::scene

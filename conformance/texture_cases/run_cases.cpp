@@ -6,6 +6,7 @@
 #include <fstream>
 #include <future>
 #include <memory>
+#include <sstream>
 
 #include "base/check.h"
 #include "base/stopwatch.h"
@@ -217,11 +218,7 @@ std::vector<CaseResult> run_texture_case_files(const std::vector<std::string>& f
 }
 
 bool write_texture_results(const std::string& path, const std::vector<TextureCaseRow>& rows, std::string* error) {
-  std::ofstream out(path);
-  if (!out) {
-    *error = path + ": error: cannot write the results table";
-    return false;
-  }
+  std::ostringstream out;  // written whole at the end, atomically
   const bool md = path.ends_with(".md");
   auto agreement = [](const TextureCaseRow& r, const std::string& engine) -> const EngineAgreement* {
     for (const EngineAgreement& a : r.engines)
@@ -275,8 +272,9 @@ bool write_texture_results(const std::string& path, const std::vector<TextureCas
     }
     out << arr.dump(1) << "\n";
   }
-  if (!out) {
-    *error = path + ": error: writing the results table failed";
+  std::string why;
+  if (!write_text_file(path, out.str(), &why)) {
+    *error = path + ": error: " + why;
     return false;
   }
   return true;
