@@ -1,5 +1,6 @@
 // Executor: structured control flow over execution masks, and the op kernels.
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -464,8 +465,11 @@ void Executor<P>::sample(const ir::Inst& i) {
   if constexpr (P::kWide) {
     // The texture unit takes binary32 operands: narrow them into io_, sample there, and widen
     // the four results back into the file.
-    std::vector<ir::Reg> regs;
-    ir::for_each_tex_operand(stage_.module->tex_ops[size_t(i.imm)], [&](ir::Reg r) { regs.push_back(r); });
+    // The module's tex op names the same operands in the same order, with their registers'
+    // types (at most 12: sampler, 4 coordinates, lod or bias, 3 + 3 gradients).
+    std::array<ir::Reg, 12> regs{};
+    size_t n = 0;
+    ir::for_each_tex_operand(stage_.module->tex_ops[size_t(i.imm)], [&](ir::Reg r) { regs[n++] = r; });
     size_t k = 0;
     ir::for_each_tex_operand(t, [&](ir::Reg s) { narrow(s, stage_.module->regs[regs[k++]].type); });
     sample_binary32(i, t);

@@ -58,6 +58,15 @@ struct WordOf<double> {
 };
 template <class R>
 using word_t = typename WordOf<R>::type;
+/// The inverse: the real type a register word holds.
+template <class W>
+struct RealOf {
+  using type = float;
+};
+template <>
+struct RealOf<uint64_t> {
+  using type = double;
+};
 
 // The libm and IEEE functions at the real type: the binary32 functions for float, binary64
 // (glibc's double libm) for double.

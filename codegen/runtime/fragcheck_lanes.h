@@ -91,16 +91,8 @@ inline uint64_t write_mask(uint64_t exec, uint64_t batch) {
 // Quad derivatives, fine differencing (lane 4q + x + 2y), for all lanes as Executor::inst, on
 // 32-bit words (binary32) or fp64's 64-bit ones (binary64).
 template <class Word>
-struct RealOf {
-  using type = float;
-};
-template <>
-struct RealOf<uint64_t> {
-  using type = double;
-};
-template <class Word>
 inline void dfdx(const Word* a, Word* d) {
-  using R = typename RealOf<Word>::type;
+  using R = typename sem::RealOf<Word>::type;
   auto at = [&](int l) { return sem::from_word<R>(a[l]); };
   for (int q = 0; q < kLanes; q += 4) {
     const Word top = Word(sem::to_word(sem::FSub(at(q + 1), at(q))));
@@ -111,7 +103,7 @@ inline void dfdx(const Word* a, Word* d) {
 }
 template <class Word>
 inline void dfdy(const Word* a, Word* d) {
-  using R = typename RealOf<Word>::type;
+  using R = typename sem::RealOf<Word>::type;
   auto at = [&](int l) { return sem::from_word<R>(a[l]); };
   for (int q = 0; q < kLanes; q += 4) {
     const Word left = Word(sem::to_word(sem::FSub(at(q + 2), at(q))));

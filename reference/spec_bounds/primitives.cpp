@@ -121,19 +121,21 @@ Interval ceil(const Interval& a) {
   return r;
 }
 // With a NaN operand the result may be either operand (implementations differ).
-Interval min(const Interval& a, const Interval& b) {
-  Interval r = a.has_numbers() && b.has_numbers() ? Interval::of(std::min(a.lo, b.lo), std::min(a.hi, b.hi)) : Interval{};
+namespace {
+template <class F>
+Interval min_or_max(const Interval& a, const Interval& b, F pick) {
+  Interval r = a.has_numbers() && b.has_numbers() ? Interval::of(pick(a.lo, b.lo), pick(a.hi, b.hi)) : Interval{};
   if (a.nan) r = r | b;
   if (b.nan) r = r | a;
   r.nan = a.nan || b.nan;
   return r;
 }
+}  // namespace
+Interval min(const Interval& a, const Interval& b) {
+  return min_or_max(a, b, [](double x, double y) { return std::min(x, y); });
+}
 Interval max(const Interval& a, const Interval& b) {
-  Interval r = a.has_numbers() && b.has_numbers() ? Interval::of(std::max(a.lo, b.lo), std::max(a.hi, b.hi)) : Interval{};
-  if (a.nan) r = r | b;
-  if (b.nan) r = r | a;
-  r.nan = a.nan || b.nan;
-  return r;
+  return min_or_max(a, b, [](double x, double y) { return std::max(x, y); });
 }
 
 // ---- Square roots.
