@@ -26,6 +26,8 @@
 #include "engines/run_engines.h"
 #include "scene/prepared_scene.h"
 #include "scene/scene.h"
+#include "spec_check/pixel_bounds.h"
+#include "spec_check/verdict.h"
 
 namespace fragcheck::cli {
 
@@ -351,6 +353,86 @@ json print_interp_against_each(const std::vector<Row>& rows, const std::string& 
   return cross;
 }
 
+/// --tolerance spec: every engine's pixels against the precision tables' bounds, printed and
+/// returned for the report. `nonconformant` is set when some engine has a pixel outside.
+json print_spec_verdicts(const scene::Scene& scene, const std::vector<Row>& rows, int threads, bool* nonconformant,
+                         bool* failed) {
+  spec_check::PixelBounds bounds;
+  std::string error;
+  if (!spec_check::compute_pixel_bounds(scene, threads, &bounds, &error)) {
+    std::fprintf(stderr, "%s: error: no spec bounds: %s\n", scene.path.c_str(), error.c_str());
+    *failed = true;
+    return {{"error", error}};
+  }
+  using spec_check::PixelStatus;
+  const size_t bounded = bounds.count(PixelStatus::kBounded), unbounded = bounds.count(PixelStatus::kUnbounded),
+               edge = bounds.count(PixelStatus::kEdge);
+  std::printf("\nagainst the spec's bounds (GLSL ES precision tables, interval evaluation; %.0f ms)\n",
+              bounds.evaluate_ms);
+  // How tight the bounds are: the allowed RGBA8 values per channel, on average and at most.
+  double width_sum = 0;
+  int width_max = 0;
+  for (size_t p = 0; p < bounds.status.size(); ++p)
+    if (bounds.status[p] == PixelStatus::kBounded)
+      for (int k = 0; k < bounds.channels; ++k) {
+        const int w = bounds.hi[p * 4 + size_t(k)] - bounds.lo[p * 4 + size_t(k)] + 1;
+        width_sum += w;
+        width_max = std::max(width_max, w);
+      }
+  const double width_mean = bounded ? width_sum / double(bounded * size_t(bounds.channels)) : 0.0;
+  std::printf("%zu pixel(s) covered: %zu bounded (%.2f allowed RGBA8 values per channel on average, %d at most), "
+              "%zu unbounded, %zu edge (not judged)\n",
+              bounded + unbounded + edge, bounded, width_mean, width_max, unbounded, edge);
+  // Why bounds blew up, most frequent first.
+  std::vector<std::pair<size_t, size_t>> why(bounds.reasons.size());
+  for (size_t k = 0; k < why.size(); ++k) why[k] = {0, k};
+  for (size_t p = 0; p < bounds.status.size(); ++p)
+    if (bounds.status[p] == PixelStatus::kUnbounded) why[bounds.reason[p]].first++;
+  std::sort(why.begin(), why.end(), [](auto& a, auto& b) { return a.first > b.first; });
+  json reasons = json::array();
+  for (size_t k = 0; k < why.size(); ++k) {
+    if (k < 5) std::printf("  unbounded at %zu px: %s\n", why[k].first, bounds.reasons[why[k].second].c_str());
+    reasons.push_back({{"pixels", why[k].first}, {"why", bounds.reasons[why[k].second]}});
+  }
+  std::printf("%-20s %10s %10s %10s %10s %8s %10s  %s\n", "engine", "judged px", "inside", "outside", "unbounded",
+              "edge", "cover diff", "verdict");
+  json engines_json = json::array();
+  for (const Row& r : rows) {
+    if (!r.run.ok) continue;
+    const spec_check::EngineVerdict v = spec_check::judge(bounds, r.run.image);
+    const char* verdict = v.judged == 0 ? "no verdict (nothing bounded)" : v.conformant() ? "conformant" : "NON-CONFORMANT";
+    if (v.judged && !v.conformant()) *nonconformant = true;
+    std::printf("%-20s %10llu %10llu %10llu %10llu %8llu %10llu  %s\n", r.run.name.c_str(),
+                (unsigned long long)v.judged, (unsigned long long)v.inside, (unsigned long long)v.outside,
+                (unsigned long long)v.unbounded, (unsigned long long)v.edge, (unsigned long long)v.coverage_differs,
+                verdict);
+    json outside = json::array();
+    for (const spec_check::OutsidePixel& o : v.first_outside) {
+      if (outside.size() < 3)
+        std::printf("  %s: pixel (%d, %d) channel %c: %d, allowed %d..%d\n", r.run.name.c_str(), o.x, o.y,
+                    "RGBA"[o.channel], o.value, o.lo, o.hi);
+      outside.push_back({{"x", o.x}, {"y", o.y}, {"channel", o.channel}, {"value", o.value}, {"lo", o.lo}, {"hi", o.hi}});
+    }
+    engines_json.push_back({{"engine", r.run.name},
+                            {"judged", v.judged},
+                            {"inside", v.inside},
+                            {"outside", v.outside},
+                            {"unbounded", v.unbounded},
+                            {"edge", v.edge},
+                            {"coverage_differs", v.coverage_differs},
+                            {"verdict", v.judged == 0 ? "none" : v.conformant() ? "conformant" : "non-conformant"},
+                            {"first_outside", outside}});
+  }
+  return {{"bounded_pixels", bounded},
+          {"allowed_values_mean", width_mean},
+          {"allowed_values_max", width_max},
+          {"unbounded_pixels", unbounded},
+          {"edge_pixels", edge},
+          {"unbounded_reasons", reasons},
+          {"evaluate_ms", bounds.evaluate_ms},
+          {"engines", engines_json}};
+}
+
 /// report.json, the side-by-side and heat-map images of every engine, error_vs_time.svg.
 bool write_outputs(const CompareOptions& opts, const std::vector<Row>& rows, const Row* ref,
                    const compare::Tolerance& tol, const json& report, const std::vector<compare::PlotPoint>& plot,
@@ -433,6 +515,13 @@ int run_compare_command(const CompareOptions& opts) {
         if (seen.insert(d.str()).second) std::fprintf(stderr, "%s\n", d.str().c_str());
   }
 
+  json spec;
+  if (opts.tolerance == "spec") {
+    bool nonconformant = false, failed = false;
+    spec = print_spec_verdicts(scene, rows, opts.threads, &nonconformant, &failed);
+    if (failed || (opts.strict && nonconformant)) status = 1;
+  }
+
   json report = {{"scene", scene.path},
                  {"width", scene.width},
                  {"height", scene.height},
@@ -441,6 +530,7 @@ int run_compare_command(const CompareOptions& opts) {
                  {"tolerance", {{"rgba8_steps", tol.rgba8_steps}, {"abs", tol.abs}, {"channels", tol.channels}}},
                  {"engines", json::array()},
                  {"interp_against", cross}};
+  if (!spec.is_null()) report["spec_bounds"] = spec;
   std::vector<compare::PlotPoint> plot;
   for (const Row& r : rows) {
     report["engines"].push_back(run_json(r));
@@ -473,7 +563,11 @@ Command add_compare_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "interpreter threads (0 = one per core)");
   cmd->add_option("--sweep", o->sweep, "tessellation=8,16,32,...: error against cost per tessellation");
   cmd->add_option("--mesa-timeout", o->mesa_timeout_s, "seconds before a Mesa render is killed");
-  cmd->add_flag("--strict", o->strict, "exit 1 when an engine exceeds the tolerance");
+  cmd->add_flag("--strict", o->strict, "exit 1 when an engine exceeds the tolerance (or, with --tolerance spec, is not conformant)");
+  cmd->add_option("--tolerance", o->tolerance,
+                  "scene: the scene file's tolerance against --against; spec: also judge every engine per pixel "
+                  "against the GLSL ES precision tables' bounds")
+      ->check(CLI::IsMember({"scene", "spec"}));
   add_precision_option(cmd, &o->precision);
   add_precisions_option(cmd, &o->precisions);
   add_ub_option(cmd, &o->ub);

@@ -25,9 +25,13 @@ struct CompareOptions {
   std::optional<ir::PrecisionPolicy> precision;   // the evaluators' precision (else the scene's)
   std::vector<ir::PrecisionPolicy> precisions;    // one more row per evaluator and policy: "interp@fp16"
   ir::UbPolicy ub = ir::UbPolicy::kWarn;          // undefined operations in the shaders
+  /// "scene" (the scene file's tolerance against --against) or "spec": judge every engine per
+  /// pixel against the precision tables' bounds (spec_check/), as well.
+  std::string tolerance = "scene";
 };
 
-/// Returns the exit code: 0 when every engine ran (and, with strict, stayed within tolerance),
+/// Returns the exit code: 0 when every engine ran (and, with strict, stayed within tolerance
+/// and, under --tolerance spec, was conformant),
 /// 1 when the scene is bad or an engine failed (the others are still reported).
 int run_compare_command(const CompareOptions& opts);
 

@@ -7,9 +7,6 @@
 
 namespace fragcheck::engines {
 
-namespace {
-/// The interpreter's texture for a prepared one: the levels converted from their upload bytes
-/// (texture/texel_convert.h). False with a message naming the level for malformed data.
 bool interp_texture(const scene::PreparedTexture& t, texture::Texture* out, std::string* error) {
   out->target = t.target;
   out->format = t.format;
@@ -26,8 +23,6 @@ bool interp_texture(const scene::PreparedTexture& t, texture::Texture* out, std:
   }
   return true;
 }
-
-}  // namespace
 
 interp::DrawResult draw_with_interpreter(const scene::Scene& scene, const scene::PreparedScene& prepared,
                                          int threads, interp::FragmentCapture* capture, interp::Framebuffer* fb,

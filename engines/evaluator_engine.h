@@ -14,6 +14,10 @@
 
 namespace fragcheck::engines {
 
+/// The interpreter's texture for a prepared one: the levels converted from their upload bytes
+/// (texture/texel_convert.h). False with a message naming the level for malformed data.
+bool interp_texture(const scene::PreparedTexture& t, texture::Texture* out, std::string* error);
+
 /// The render state the interpreter uses for the scene (api, depth test, culling, threads).
 interp::RenderState render_state(const scene::Scene& scene, const scene::PreparedScene& prepared, int threads);
 

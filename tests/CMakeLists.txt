@@ -133,3 +133,14 @@ add_test(NAME stability_bad_sweep
           --sweep material.no_such_field=1)
 set_tests_properties(stability_bad_sweep PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "scene.json: error: --sweep: the scene has no numeric field 'material.no_such_field'")
+
+# compare --tolerance spec (docs/precision.md, "Judging against the spec"): on each bundled
+# example every engine gets a verdict, and the interpreter and both Mesa drivers are conformant.
+foreach(example phong gouraud seed textured-sphere)
+  add_test(NAME spec_bounds_${example}
+    COMMAND $<TARGET_FILE:fragcheck> compare ${CMAKE_SOURCE_DIR}/examples/${example}/scene.json --tolerance spec
+            --engines interp,mesa-llvmpipe,mesa-softpipe)
+  set_tests_properties(spec_bounds_${example} PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "interp +[0-9]+ .* conformant\n.*mesa-llvmpipe +[0-9]+ .* conformant\n.*mesa-softpipe +[0-9]+ .* conformant"
+    FAIL_REGULAR_EXPRESSION "NON-CONFORMANT|no verdict")
+endforeach()

@@ -76,6 +76,13 @@ Interval clamp(const FloatFormat& f, double lo, double hi, bool nan) {
   if (f.infinities == Maybe::kNo) {
     r.hi = std::min(r.hi, maxv);
     r.lo = std::max(r.lo, -maxv);
+  } else {
+    // A finite bound beyond the range overflows: to the infinity (round to nearest) or to the
+    // largest value (any other rounding), so the hull reaches both.
+    if (r.hi > maxv && std::isfinite(r.hi)) r.hi = kInf;
+    if (r.lo < -maxv && std::isfinite(r.lo)) r.lo = -kInf;
+    if (r.hi < -maxv) r.hi = -maxv;
+    if (r.lo > maxv) r.lo = maxv;
   }
   // Underflow anywhere inside may flush to 0.
   if (lo <= hi && f.subnormals != Maybe::kYes && lo < std::ldexp(1.0, f.min_exp) && hi > -std::ldexp(1.0, f.min_exp))

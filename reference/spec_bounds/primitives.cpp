@@ -16,8 +16,9 @@ constexpr double kPi = 3.14159265358979323846;
 /// One double ULP outward on each side: room for the host's own rounding.
 Interval widen(Interval r) {
   if (!r.has_numbers()) return r;
-  r.lo = std::nextafter(r.lo, -kInf);
-  r.hi = std::nextafter(r.hi, kInf);
+  // Infinite bounds are exact (nextafter would make -inf into -DBL_MAX).
+  if (std::isfinite(r.lo)) r.lo = std::nextafter(r.lo, -kInf);
+  if (std::isfinite(r.hi)) r.hi = std::nextafter(r.hi, kInf);
   return r;
 }
 
@@ -168,7 +169,11 @@ double exp_ulps(Precision p, double arg) {
 template <class F>
 Interval exp_like(const Interval& x, Precision p, F f) {
   const FloatFormat& fmt = format_of(p);
-  Interval r = monotone(x, true, f, [&](double v, double arg) { return fmt.ulp(v, exp_ulps(p, arg)); });
+  // At an infinite argument the result is exact (0 or inf); the (3 + 2|x|) ULP rule would
+  // otherwise allow an infinite error at exp(-inf) = 0.
+  Interval r = monotone(x, true, f, [&](double v, double arg) {
+    return std::isinf(arg) ? 0.0 : fmt.ulp(v, exp_ulps(p, arg));
+  });
   r.lo = std::max(r.lo, 0.0);  // the codomain
   r = fmt.round_out(r);
   r.nan = x.nan;
