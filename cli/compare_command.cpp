@@ -355,8 +355,9 @@ json print_interp_against_each(const std::vector<Row>& rows, const std::string& 
 
 /// --tolerance spec: every engine's pixels against the precision tables' bounds, printed and
 /// returned for the report. `nonconformant` is set when some engine has a pixel outside.
-json print_spec_verdicts(const scene::Scene& scene, const std::vector<Row>& rows, int threads, bool* nonconformant,
-                         bool* failed) {
+json print_spec_verdicts(const scene::Scene& scene, const std::vector<Row>& rows, const CompareOptions& opts,
+                         bool* nonconformant, bool* failed) {
+  const int threads = opts.threads;
   spec_check::PixelBounds bounds;
   std::string error;
   if (!spec_check::compute_pixel_bounds(scene, threads, &bounds, &error)) {
@@ -399,7 +400,19 @@ json print_spec_verdicts(const scene::Scene& scene, const std::vector<Row>& rows
   json engines_json = json::array();
   for (const Row& r : rows) {
     if (!r.run.ok) continue;
-    const spec_check::EngineVerdict v = spec_check::judge(bounds, r.run.image);
+    std::vector<spec_check::PixelVerdict> map;
+    const spec_check::EngineVerdict v = spec_check::judge(bounds, r.run.image, opts.out_dir.empty() ? nullptr : &map);
+    if (!opts.out_dir.empty() && !map.empty()) {
+      // Where each verdict fell: the per-pixel answer, unbounded pixels included.
+      std::error_code ec;
+      fs::create_directories(opts.out_dir, ec);
+      std::string err;
+      if (!compare::write_rgb_image((fs::path(opts.out_dir) / (r.run.name + "_spec.png")).string(), bounds.width,
+                                    bounds.height, spec_check::verdict_map_rgb(map), &err)) {
+        std::fprintf(stderr, "fragcheck compare: %s\n", err.c_str());
+        *failed = true;
+      }
+    }
     const char* verdict = v.judged == 0 ? "no verdict (nothing bounded)" : v.conformant() ? "conformant" : "NON-CONFORMANT";
     if (v.judged && !v.conformant()) *nonconformant = true;
     std::printf("%-20s %10llu %10llu %10llu %10llu %8llu %10llu  %s\n", r.run.name.c_str(),
@@ -518,7 +531,7 @@ int run_compare_command(const CompareOptions& opts) {
   json spec;
   if (opts.tolerance == "spec") {
     bool nonconformant = false, failed = false;
-    spec = print_spec_verdicts(scene, rows, opts.threads, &nonconformant, &failed);
+    spec = print_spec_verdicts(scene, rows, opts, &nonconformant, &failed);
     if (failed || (opts.strict && nonconformant)) status = 1;
   }
 

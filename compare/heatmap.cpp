@@ -139,4 +139,9 @@ bool write_side_by_side(const std::string& path, const EngineImage& test_image,
   }
 }
 
+bool write_rgb_image(const std::string& path, int width, int height, const std::vector<uint8_t>& bottom_up,
+                     std::string* error) {
+  return write_rgb(path, width, height, bottom_up, error);
+}
+
 }  // namespace fragcheck::compare

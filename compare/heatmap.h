@@ -2,7 +2,9 @@
 // and test | reference | heat map side by side. Written through OpenImageIO.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "compare/image.h"
 #include "compare/metrics.h"
@@ -22,5 +24,10 @@ bool write_heatmap(const std::string& path, const EngineImage& test, const Engin
 bool write_side_by_side(const std::string& path, const EngineImage& test,
                         const EngineImage& reference, const Tolerance& tolerance,
                         std::string* error);
+
+/// RGB pixels (width*height*3, bottom row first, as images here are held) to an image file
+/// written atomically; false with `error` set.
+bool write_rgb_image(const std::string& path, int width, int height, const std::vector<uint8_t>& bottom_up,
+                     std::string* error);
 
 }  // namespace fragcheck::compare

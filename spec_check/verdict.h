@@ -25,6 +25,15 @@ struct EngineVerdict {
   bool conformant() const { return judged > 0 && outside == 0; }
 };
 
-EngineVerdict judge(const PixelBounds& bounds, const compare::EngineImage& image);
+/// What the judge said of one pixel, for maps.
+enum class PixelVerdict : uint8_t { kNotCovered, kInside, kOutside, kUnbounded, kEdge, kCoverageDiffers };
+
+/// `per_pixel` (optional) receives each pixel's verdict, row 0 = bottom.
+EngineVerdict judge(const PixelBounds& bounds, const compare::EngineImage& image,
+                    std::vector<PixelVerdict>* per_pixel = nullptr);
+
+/// A verdict map as RGB (bottom row first): inside dark green, outside red, unbounded magenta,
+/// edge grey, covered by one side only yellow, covered by neither black.
+std::vector<uint8_t> verdict_map_rgb(const std::vector<PixelVerdict>& per_pixel);
 
 }  // namespace fragcheck::spec_check

@@ -102,7 +102,11 @@ TEST(SpecBounds, TheInterpreterIsInsideAndAMovedPixelIsCaught) {
   const size_t p = pixel(b, 5, 11) * 4;
   run.image.rgba8.clear();
   run.image.rgba[p + 2] += 3.0f / 255.0f;
-  v = spec_check::judge(b, run.image);
+  std::vector<spec_check::PixelVerdict> map;
+  v = spec_check::judge(b, run.image, &map);
+  ASSERT_EQ(map.size(), size_t(64 * 64));
+  EXPECT_EQ(map[pixel(b, 5, 11)], spec_check::PixelVerdict::kOutside);
+  EXPECT_EQ(map[pixel(b, 6, 11)], spec_check::PixelVerdict::kInside);
   EXPECT_FALSE(v.conformant());
   EXPECT_EQ(v.outside, 1u);
   ASSERT_EQ(v.first_outside.size(), 1u);
