@@ -5,15 +5,30 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 
 namespace fragcheck {
 
-bool read_text_file(const std::string& path, std::string* out) {
+bool read_text_file(const std::string& path, std::string* out, std::string* error, size_t max_bytes) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return false;
+  if (!in) {
+    if (error) *error = std::strerror(errno);
+    return false;
+  }
+  // In chunks, so that a file that never ends (a device, a pipe) stops at the limit.
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, size_t(in.gcount()));
+    if (text.size() > max_bytes) {
+      if (error) *error = "is larger than " + std::to_string(max_bytes >> 20) + " MiB, the limit for an input file";
+      return false;
+    }
+    if (in.eof()) break;
+  }
+  if (in.bad()) {
+    if (error) *error = errno ? std::strerror(errno) : "read error";
+    return false;
+  }
   *out = std::move(text);
   return true;
 }

@@ -25,8 +25,9 @@ struct IrOptions {
 
 int run_ir(const IrOptions& o) {
   std::string text;
-  if (!read_text_file(o.file, &text)) {
-    std::fprintf(stderr, "%s: error: cannot read file\n", o.file.c_str());
+  std::string why;
+  if (!read_text_file(o.file, &text, &why)) {
+    std::fprintf(stderr, "%s: error: cannot read file: %s\n", o.file.c_str(), why.c_str());
     return 2;
   }
   ir::Stage stage = o.stage == "vertex" || (o.stage.empty() && o.file.ends_with(".vert")) ? ir::Stage::kVertex

@@ -10,14 +10,19 @@
 #include <glslang/Public/ShaderLang.h>
 
 #include <pthread.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <cstring>
+#include <new>
 #include <exception>
 #include <memory>
 #include <mutex>
 #include <sstream>
 
 #include "frontend/lower.h"
+#include "frontend/macro_budget.h"
 #include "frontend/source_locate.h"
 #include "base/check.h"
 #include "ir/passes/passes.h"
@@ -290,6 +295,17 @@ ParsedStage parse_stage(const ShaderSource& src, ir::Stage stage, const CompileO
     diags.push_back(Diagnostic{Severity::kError, src.name, 0, 0,
                                "shader source is too large (" + std::to_string(src.text.size()) +
                                    " bytes; the limit is " + std::to_string(opts.max_source_bytes) + ")"});
+    return p;
+  }
+  const MacroBudgetResult budget = check_macro_budget(src.text, opts.max_expanded_tokens);
+  if (!budget.ok) {
+    char bound[32];
+    std::snprintf(bound, sizeof bound, "%.3g", budget.macro_tokens);
+    diags.push_back(Diagnostic{Severity::kError, src.name, int(budget.line), int(budget.column),
+                               (budget.macro.empty() ? std::string("the text here") : "macro '" + budget.macro + "'") +
+                                   " expands to up to " + bound + " tokens, past the limit of " +
+                                   std::to_string(uint64_t(opts.max_expanded_tokens)) +
+                                   " tokens for the whole shader (nested macros grow exponentially)"});
     return p;
   }
   // Float literals are binary32 values (GLSL ES 3.00 §4.1.4); glslang keeps them in double
@@ -578,6 +594,82 @@ void run_with_large_stack(F&& f) {
   if (ctx.error) std::rethrow_exception(ctx.error);
 }
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+/// The process's address space now, in bytes (/proc/self/statm's first field); 0 if unknown.
+size_t address_space_in_use() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  unsigned long pages = 0;
+  const bool ok = std::fscanf(f, "%lu", &pages) == 1;
+  std::fclose(f);
+  return ok ? size_t(pages) * size_t(sysconf(_SC_PAGESIZE)) : 0;
+}
+
+/// While alive, the process may grow its address space by at most `budget` bytes, so that a
+/// compile glslang cannot finish fails with std::bad_alloc instead of exhausting the machine.
+/// Compiles are serialized (glslang_mutex), and other threads are idle while one runs. A
+/// tighter limit already in place (ulimit -v) is kept.
+class MemoryCeiling {
+ public:
+  explicit MemoryCeiling(size_t budget) {
+    if (kSanitized || budget == 0 || getrlimit(RLIMIT_AS, &old_) != 0) return;
+    const size_t now = address_space_in_use();
+    if (now == 0) return;
+    const rlim_t want = rlim_t(now + budget);
+    if (old_.rlim_cur != RLIM_INFINITY && old_.rlim_cur <= want) return;
+    rlimit r = old_;
+    r.rlim_cur = want;
+    active_ = setrlimit(RLIMIT_AS, &r) == 0;
+  }
+  ~MemoryCeiling() {
+    if (active_) setrlimit(RLIMIT_AS, &old_);
+  }
+  MemoryCeiling(const MemoryCeiling&) = delete;
+  MemoryCeiling& operator=(const MemoryCeiling&) = delete;
+
+ private:
+  rlimit old_{};
+  bool active_ = false;
+};
+
+/// Runs `f` (which fills `r`) under the compile's memory ceiling; a compile that runs out is
+/// an error naming the source and the limit.
+template <class R, class F>
+void under_memory_ceiling(const CompileOptions& opts, const std::string& source_name, R& r, F&& f) {
+  {
+    MemoryCeiling ceiling(opts.max_compile_memory);
+    try {
+      f();
+      return;
+    } catch (const std::bad_alloc&) {
+      // Unwinding freed glslang's pools; the message is built below, with the ceiling gone.
+    }
+  }
+  r = R{};
+  if constexpr (requires { r.status; }) r.status = R::Status::kCompileError;
+  r.diagnostics.push_back(Diagnostic{Severity::kError, source_name, 0, 0,
+                                     "compiling needed more than " + std::to_string(opts.max_compile_memory >> 20) +
+                                         " MiB of memory, the limit for one compile (CompileOptions::max_compile_memory)"});
+}
+
+std::string names_of(const std::vector<ShaderSource>& a, const std::vector<ShaderSource>& b) {
+  std::string s;
+  for (const auto* list : {&a, &b})
+    for (const ShaderSource& src : *list) s += (s.empty() ? "" : ", ") + src.name;
+  return s;
+}
+
 StageResult compile_stage_here(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts);
 FunctionsResult lower_functions_here(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts);
 BuildResult build_program_here(const std::vector<ShaderSource>& vertex,
@@ -614,14 +706,14 @@ void prune_unused_varyings(ir::Module& vs, const ir::Module& fs, const CompileOp
 StageResult compile_stage(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts) {
   std::lock_guard<std::mutex> lock(glslang_mutex());
   StageResult r;
-  run_with_large_stack([&] { r = compile_stage_here(src, stage, opts); });
+  run_with_large_stack([&] { under_memory_ceiling(opts, src.name, r, [&] { r = compile_stage_here(src, stage, opts); }); });
   return r;
 }
 
 FunctionsResult lower_functions(const ShaderSource& src, ir::Stage stage, const CompileOptions& opts) {
   std::lock_guard<std::mutex> lock(glslang_mutex());
   FunctionsResult r;
-  run_with_large_stack([&] { r = lower_functions_here(src, stage, opts); });
+  run_with_large_stack([&] { under_memory_ceiling(opts, src.name, r, [&] { r = lower_functions_here(src, stage, opts); }); });
   return r;
 }
 
@@ -634,7 +726,9 @@ BuildResult build_program(const std::vector<ShaderSource>& vertex,
                           const std::vector<ShaderSource>& fragment, const CompileOptions& opts) {
   std::lock_guard<std::mutex> lock(glslang_mutex());
   BuildResult r;
-  run_with_large_stack([&] { r = build_program_here(vertex, fragment, opts); });
+  run_with_large_stack([&] {
+    under_memory_ceiling(opts, names_of(vertex, fragment), r, [&] { r = build_program_here(vertex, fragment, opts); });
+  });
   return r;
 }
 

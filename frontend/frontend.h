@@ -53,6 +53,13 @@ struct CompileOptions {
   /// Longest accepted source text per compilation unit, in bytes. glslang recurses over its
   /// tree, so the source length bounds the stack a flat `u+u+...+u` needs (see frontend.cpp).
   size_t max_source_bytes = 1u << 20;
+  /// Most tokens the preprocessor may produce, by the bound of frontend/macro_budget.h: a
+  /// source whose macros expand further is refused before glslang runs.
+  double max_expanded_tokens = double(1u << 21);
+  /// Address space a compile may add to the process, in bytes (0: no ceiling). Beyond it
+  /// glslang's allocations fail and the compile ends with an error instead of exhausting the
+  /// machine. Not applied in sanitizer builds, which reserve terabytes of shadow memory.
+  size_t max_compile_memory = size_t(640) << 20;
 };
 
 struct BuildResult {

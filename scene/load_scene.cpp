@@ -21,8 +21,9 @@ using namespace detail;
 
 bool load_scene(const std::string& path, Scene* scene, Diagnostics* diags) {
   scene->path = path;
-  if (!read_text_file(path, &scene->text)) {
-    diags->push_back(Diagnostic{Severity::kError, path, 0, 0, "cannot read scene file"});
+  std::string why;
+  if (!read_text_file(path, &scene->text, &why)) {
+    diags->push_back(Diagnostic{Severity::kError, path, 0, 0, "cannot read scene file: " + why});
     return false;
   }
   json j;

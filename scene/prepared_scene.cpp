@@ -94,12 +94,13 @@ std::vector<UniformLeaf> uniform_leaves(const PreparedUniform& u) {
 bool prepare_scene(const Scene& scene, PreparedScene* out, Diagnostics* diags) {
   SceneErrors err{scene, diags};
   Stopwatch t0;
-  if (!read_text_file(scene.vertex_shader, &out->vertex_text)) {
-    err.error("vertex_shader", "cannot read vertex shader '" + scene.vertex_shader + "'");
+  std::string why;
+  if (!read_text_file(scene.vertex_shader, &out->vertex_text, &why)) {
+    err.error("vertex_shader", "cannot read vertex shader '" + scene.vertex_shader + "': " + why);
     return false;
   }
-  if (!read_text_file(scene.fragment_shader, &out->fragment_text)) {
-    err.error("fragment_shader", "cannot read fragment shader '" + scene.fragment_shader + "'");
+  if (!read_text_file(scene.fragment_shader, &out->fragment_text, &why)) {
+    err.error("fragment_shader", "cannot read fragment shader '" + scene.fragment_shader + "': " + why);
     return false;
   }
   out->read_ms = t0.ms();

@@ -265,7 +265,8 @@ bool compute_pixel_bounds(const scene::Scene& original, int threads, PixelBounds
         }
         std::string failure = model.vertex_failure;
         ev.reset();
-        const float* rec = capture.at(x, y);
+        // No inputs: an empty record (at() would index an empty vector).
+        const float* rec = capture.stride ? capture.at(x, y) : nullptr;
         for (size_t i = 0; i < inputs.size() && failure.empty(); ++i) {
           const ir::InterfaceVar& in = *inputs[i];
           const uint32_t base = capture.offsets[i];

@@ -8,8 +8,9 @@ target_link_libraries(fragcheck_tests PRIVATE fragcheck_cli fragcheck_mesh fragc
 target_compile_definitions(fragcheck_tests PRIVATE
   FRAGCHECK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FRAGCHECK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
-target_compile_definitions(fragcheck_tests PRIVATE FRAGCHECK_MESA_WORKER="$<TARGET_FILE:fragcheck-mesa-worker>")
-add_dependencies(fragcheck_tests fragcheck-mesa-worker)
+target_compile_definitions(fragcheck_tests PRIVATE FRAGCHECK_MESA_WORKER="$<TARGET_FILE:fragcheck-mesa-worker>"
+  FRAGCHECK_EXE="$<TARGET_FILE:fragcheck>")
+add_dependencies(fragcheck_tests fragcheck-mesa-worker fragcheck)
 add_subdirectory(layering)
 include(codegen/generated_headers.cmake)  # headers emitted by `fragcheck emit-cpp` at build time
 # One ctest test per GoogleTest suite (register_suites.cmake.in says why); run a single test

@@ -3,6 +3,8 @@
 // sees; where dEQP only asserts (debug builds) we report a parse error instead.
 #include "conformance/deqp/parser.h"
 
+#include "base/text_file.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -790,10 +792,8 @@ std::string decode_shader_source(const std::string& body) {
 }
 
 std::optional<std::string> read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return std::nullopt;
+  std::string text;
+  if (!fragcheck::read_text_file(path, &text)) return std::nullopt;  // bounded (base/text_file.h)
   return text;
 }
 

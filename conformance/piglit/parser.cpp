@@ -2,6 +2,8 @@
 // refer to upstream shader_runner.c / parser_utils.c / piglit-vbo.cpp.
 #include "conformance/piglit/parser.h"
 
+#include "base/text_file.h"
+
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
@@ -723,16 +725,14 @@ ShaderTest parse_shader_test(std::string_view text, const std::string& path) {
 }
 
 ShaderTest load_shader_test(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text, why;
+  if (!read_text_file(path, &text, &why)) {  // bounded (base/text_file.h)
     ShaderTest t;
     t.path = path;
-    t.errors.push_back({0, "could not read file"});
+    t.errors.push_back({0, "could not read file: " + why});
     return t;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_shader_test(ss.str(), path);
+  return parse_shader_test(text, path);
 }
 
 }  // namespace fragcheck::conformance::piglit
