@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FRAGCHECK_WERROR "Treat warnings as errors" OFF)
 option(FRAGCHECK_SANITIZE "Build with ASan + UBSan" OFF)
+option(FRAGCHECK_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
 
 find_package(Threads REQUIRED)          # must precede glslang (its config lacks find_dependency)
 find_package(glslang CONFIG REQUIRED)
@@ -32,6 +33,10 @@ if(FRAGCHECK_SANITIZE)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
+if(FRAGCHECK_FUZZ)
+  # Coverage instrumentation for every library; fuzz/ links libFuzzer's driver into its targets.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 # Strict IEEE: results must stay within the spec's precision, so no fast-math anywhere.
 add_compile_options(-fno-fast-math -ffp-contract=off)
 
@@ -49,8 +54,10 @@ add_subdirectory(scene)
 add_subdirectory(compare)
 add_subdirectory(engines)
 add_subdirectory(spec_check)
+add_subdirectory(fuzz_diff)
 add_subdirectory(conformance)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 add_subdirectory(bench)
 
 enable_testing()

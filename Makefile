@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 PRESET ?= release
 
-.PHONY: all bootstrap configure build demo test sanitize bench texture-conformance differential package install architecture-graph clean
+.PHONY: all bootstrap configure build demo test sanitize fuzz fuzz-diff bench texture-conformance differential package install architecture-graph clean
 
 all: build
 
@@ -30,6 +30,24 @@ sanitize: bootstrap
 	@cmake --preset asan >/dev/null
 	@cmake --build --preset asan -j $(JOBS) --target fragcheck_tests lighting_unit_test
 	ctest --preset asan -j $(JOBS) -L unit
+
+# The libFuzzer targets (fuzz/, docs/robustness.md "Fuzzing"), built with clang 14 under ASan +
+# UBSan in build-fuzz, each run for FUZZ_SECONDS; fails on any crash, leak, timeout, OOM or
+# sanitizer report, leaving the input in build-fuzz/artifacts.
+FUZZ_SECONDS ?= 60
+fuzz:
+	@scripts/bootstrap fuzz
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	scripts/run_fuzz build-fuzz $(FUZZ_SECONDS)
+
+# Random differential testing against both Mesa drivers (docs/robustness.md): FUZZ_DIFF_COUNT
+# generated shaders from FUZZ_DIFF_SEED, disagreements reduced into $(BUILD)/fuzz-diff.
+FUZZ_DIFF_COUNT ?= 10000
+FUZZ_DIFF_SEED ?= 1
+fuzz-diff: build
+	./$(BUILD)/fragcheck fuzz-diff --count $(FUZZ_DIFF_COUNT) --seed $(FUZZ_DIFF_SEED) \
+	  --engines interp,cpp,mesa-softpipe,mesa-llvmpipe --out $(BUILD)/fuzz-diff
 
 bench: build
 	./$(BUILD)/fragcheck_bench
@@ -63,4 +81,4 @@ architecture-graph: configure
 	scripts/architecture_graph $(BUILD) docs/architecture-graph.svg
 
 clean:
-	rm -rf build build-asan build-debug
+	rm -rf build build-asan build-debug build-fuzz

@@ -22,5 +22,6 @@ Command add_test_command(CLI::App& app);
 Command add_compare_command(CLI::App& app);
 Command add_emit_cpp_command(CLI::App& app);
 Command add_stability_command(CLI::App& app);
+Command add_fuzz_diff_command(CLI::App& app);
 
 }  // namespace fragcheck::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   const std::vector<cli::Command> commands = {
       cli::add_ir_command(app),      cli::add_render_command(app),   cli::add_test_command(app),
       cli::add_compare_command(app), cli::add_emit_cpp_command(app), cli::add_stability_command(app),
+      cli::add_fuzz_diff_command(app),
   };
   CLI11_PARSE(app, argc, argv);
   try {

@@ -138,6 +138,18 @@ std::string tail(const std::string& s, size_t max) { return s.size() <= max ? s 
 
 std::mutex g_mutex;
 std::map<std::string, void*> g_loaded;  // cache path -> dlopen handle, this process
+
+/// A cache object's check, kept beside it in "<entry>.so.sum": its size and FNV-1a digest.
+/// dlopen would map a truncated or corrupted object and run whatever its bytes are, so an
+/// entry is loaded only when its bytes still have the digest written when it was built
+/// (FNV-1a finds accidental damage, not a forgery: the cache is the user's own folder).
+std::string object_digest(const std::string& path) {
+  std::string bytes = read_file(path);
+  if (bytes.empty()) return "";
+  char digest[48];
+  std::snprintf(digest, sizeof digest, "%zu %016llx\n", bytes.size(), static_cast<unsigned long long>(fnv1a(bytes)));
+  return digest;
+}
 std::map<std::string, std::string> g_versions;
 std::atomic<uint64_t> g_counter{0};
 
@@ -262,6 +274,7 @@ size_t prune_cache(const std::string& dir, int64_t max_bytes, const std::string&
     std::error_code rm;
     fs::remove(e.so, rm);
     fs::remove(e.cpp, rm);
+    fs::remove(fs::path(e.so).concat(".sum"), rm);
     total -= e.bytes;
     ++removed;
   }
@@ -322,7 +335,16 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
     return out.handle != nullptr;
   };
   struct stat st {};
-  if (stat(out.path.c_str(), &st) == 0 && load()) {
+  const std::string sum_path = out.path + ".sum";
+  const bool present = stat(out.path.c_str(), &st) == 0;
+  const bool intact = present && !read_file(sum_path).empty() && object_digest(out.path) == read_file(sum_path);
+  if (present && !intact) {
+    // Truncated, damaged, or written without its check: rebuilt below, never loaded.
+    std::remove(out.path.c_str());
+    std::remove(sum_path.c_str());
+    out.rebuilt_damaged = true;
+  }
+  if (intact && load()) {
     out.cached = true;
     // A hit counts as a use: pruning removes the least recently used entries first.
     std::error_code ec;
@@ -361,6 +383,18 @@ LoadedObject compile_and_load(const std::string& source, const std::string& name
     }
     // The source stays next to its object (<hash>.cpp) for reading what ran.
     std::rename(src.c_str(), (out.path.substr(0, out.path.size() - 3) + ".cpp").c_str());
+    // The check goes into place before the object, so a reader that finds the object finds it.
+    {
+      const std::string sum_tmp = unique + ".sum";
+      std::ofstream f(sum_tmp, std::ios::binary);
+      f << object_digest(obj);
+      f.close();
+      if (!f || std::rename(sum_tmp.c_str(), sum_path.c_str()) != 0) {
+        std::remove(sum_tmp.c_str());
+        std::remove(obj.c_str());
+        return fail("cannot write the cache entry's check " + sum_path);
+      }
+    }
     if (std::rename(obj.c_str(), out.path.c_str()) != 0) {
       std::remove(obj.c_str());
       return fail("cannot move the object into the cache: " + std::string(std::strerror(errno)));

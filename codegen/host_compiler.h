@@ -28,6 +28,9 @@ struct LoadedObject {
   bool cached = false;     // found in the cache (disk or this process), no compile ran
   double compile_ms = 0;   // host compiler wall time when it ran
   double load_ms = 0;      // dlopen
+  /// The cache held this entry truncated or damaged (its bytes no longer match its .sum
+  /// check): it was removed and rebuilt, never loaded.
+  bool rebuilt_damaged = false;
   void* symbol(const char* name) const;
 };
 

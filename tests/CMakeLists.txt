@@ -145,3 +145,20 @@ foreach(example phong gouraud seed textured-sphere)
     PASS_REGULAR_EXPRESSION "interp +[0-9]+ .* conformant\n.*mesa-llvmpipe +[0-9]+ .* conformant\n.*mesa-softpipe +[0-9]+ .* conformant"
     FAIL_REGULAR_EXPRESSION "NON-CONFORMANT|no verdict")
 endforeach()
+
+# Fuzz inputs replayed without libFuzzer (fuzz/CMakeLists.txt): the committed seeds and every
+# input a fuzzing run found a bug with (fuzz/regressions/<target>).
+foreach(name IN LISTS FRAGCHECK_FUZZ_NAMES)
+  add_test(NAME fuzz_replay_${name}
+    COMMAND fragcheck_fuzz_replay_${name} ${CMAKE_SOURCE_DIR}/fuzz/corpus/${name} ${CMAKE_SOURCE_DIR}/fuzz/regressions/${name})
+  set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS unit TIMEOUT 300)
+  add_dependencies(fragcheck_tests fragcheck_fuzz_replay_${name})
+endforeach()
+
+# fragcheck fuzz-diff (docs/robustness.md, "Random differential testing"): a short run against
+# softpipe finds nothing (the 10,000-program campaign is `make fuzz-diff`).
+add_test(NAME fuzz_diff_softpipe
+  COMMAND $<TARGET_FILE:fragcheck> fuzz-diff --count 12 --seed 1000 --engines interp,mesa-softpipe
+          --out ${CMAKE_CURRENT_BINARY_DIR}/fuzz-diff)
+set_tests_properties(fuzz_diff_softpipe PROPERTIES LABELS unit TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "12 program\\(s\\) from seed 1000 on interp,mesa-softpipe: [0-9]+ judged against the spec's bounds, 0 disagreement")

@@ -4,6 +4,8 @@
 // so a wrong mask, a wrong op or a misordered lane shows up as a different pixel.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <unistd.h>
 
 #include <bit>
@@ -480,6 +482,55 @@ TEST(HostCompiler, CacheKeepsUnderItsSizeDroppingLeastRecentlyUsed) {
   EXPECT_FALSE(fs::exists(paths[0]));
   EXPECT_FALSE(fs::exists(paths[2]));
   fs::remove_all(dir);
+}
+
+/// What a new process makes of the cache entry for `src`, in a child: 0 rebuilt because
+/// damaged, 1 loaded from the cache, 2 anything else. The child inherits the objects this
+/// process loaded, so the test never loads the entry itself.
+int child_verdict(const std::string& src, const codegen::HostCompilerOptions& o) {
+  pid_t pid = fork();
+  if (pid == 0) {
+    codegen::LoadedObject c = codegen::compile_and_load(src, "probe.frag", o);
+    auto fn = c.ok ? reinterpret_cast<interp::StageKernelFn>(c.symbol("probe")) : nullptr;
+    const bool runs = fn && fn(nullptr) == 7;
+    _exit(!runs ? 2 : c.rebuilt_damaged && !c.cached ? 0 : c.cached && !c.rebuilt_damaged ? 1 : 2);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 3;
+}
+
+TEST(HostCompiler, ADamagedCacheEntryIsRebuiltNotLoaded) {
+  namespace fs = std::filesystem;
+  // Built by a child, so that this process never loads the entry and each child looks at disk.
+  codegen::HostCompilerOptions o{"", fresh_dir("damaged"), 60};
+  const std::string src = codegen::emit_preamble() + "extern \"C\" int32_t probe(fc::KernelContext*) { return 7; }\n";
+  ASSERT_EQ(child_verdict(src, o), 2);  // the first build: neither cached nor damaged
+  std::string so;
+  for (const auto& e : fs::directory_iterator(o.cache_dir))
+    if (e.path().extension() == ".so") so = e.path().string();
+  ASSERT_FALSE(so.empty());
+  ASSERT_TRUE(fs::exists(so + ".sum"));
+  EXPECT_EQ(child_verdict(src, o), 1);  // intact: loaded
+  // Truncated (a full disk, a killed copy): detected and rebuilt.
+  fs::resize_file(so, fs::file_size(so) / 2);
+  EXPECT_EQ(child_verdict(src, o), 0);
+  EXPECT_EQ(child_verdict(src, o), 1);
+  // One byte changed in the middle, which dlopen would still map: detected and rebuilt.
+  {
+    std::fstream f(so, std::ios::in | std::ios::out | std::ios::binary);
+    const std::streamoff middle = std::streamoff(fs::file_size(so) / 2);
+    f.seekg(middle);
+    const char old = char(f.get());
+    f.seekp(middle);
+    f.put(char(old ^ 0x5a));
+  }
+  EXPECT_EQ(child_verdict(src, o), 0);
+  // No check beside the object (a cache from before checks existed): rebuilt.
+  fs::remove(so + ".sum");
+  EXPECT_EQ(child_verdict(src, o), 0);
+  EXPECT_EQ(child_verdict(src, o), 1);
+  fs::remove_all(o.cache_dir);
 }
 
 TEST(HostCompiler, SecondBuildIsACacheHit) {
