@@ -17,14 +17,16 @@ void remove_scratch() {
 }  // namespace
 
 const std::string& scratch_dir() {
-  static const std::string dir = [] {
+  // Never destroyed: the exit handler that removes the directory runs after static
+  // destructors would have run, and reads it.
+  static const std::string* const dir = [] {
     const char* tmp = std::getenv("TMPDIR");
-    std::string d = std::string(tmp && *tmp ? tmp : "/tmp") + "/fragcheck-fuzz-" + std::to_string(getpid());
-    std::filesystem::create_directories(d);
+    auto* d = new std::string(std::string(tmp && *tmp ? tmp : "/tmp") + "/fragcheck-fuzz-" + std::to_string(getpid()));
+    std::filesystem::create_directories(*d);
     std::atexit(remove_scratch);
     return d;
   }();
-  return dir;
+  return *dir;
 }
 
 std::string write_scratch(const std::string& name, const uint8_t* data, size_t size) {

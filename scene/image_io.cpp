@@ -81,9 +81,17 @@ bool load_image_levels(const std::string& path, texture::TexelFormat format, boo
   }
   // MIP levels of subimage 0, or else the subimages as levels.
   std::vector<std::pair<int, int>> which;  // (subimage, miplevel)
-  for (int m = 0; in->seek_subimage(0, m); ++m) which.push_back({0, m});
+  // A full chain of a 4096-texel side has 13 levels: a file claiming more is not read beyond
+  // them (each further level would be read before its size is known to be wrong).
+  constexpr int kMaxLevels = 13;
+  for (int m = 0; m <= kMaxLevels && in->seek_subimage(0, m); ++m) which.push_back({0, m});
   if (which.size() <= 1)
-    for (int s = 1; in->seek_subimage(s, 0); ++s) which.push_back({s, 0});
+    for (int s = 1; s <= kMaxLevels && in->seek_subimage(s, 0); ++s) which.push_back({s, 0});
+  if (which.size() > size_t(kMaxLevels)) {
+    *error = "image '" + path + "' has more than " + std::to_string(kMaxLevels) +
+             " levels, more than a full chain of the largest texture";
+    return false;
+  }
   if (which.empty()) which.push_back({0, 0});
   if (!all_levels) which.resize(1);
   out->clear();
@@ -102,7 +110,9 @@ bool load_image_levels(const std::string& path, texture::TexelFormat format, boo
                std::to_string(texture::kMaxTextureSize) + " per side (and one slice per file)";
       return false;
     }
-    const int nch = std::max(1, spec.nchannels);
+    // At most four channels are read: the rest would never reach a texel, and a file may
+    // claim thousands of them.
+    const int nch = std::clamp(spec.nchannels, 1, 4);
     OIIO::TypeDesc type = fi.normalized ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
     // A float format from an 8- or 16-bit file: k / (2^n - 1) computed here in double and
     // rounded once (OpenImageIO's own conversion may be an ulp off).
@@ -197,9 +207,10 @@ bool load_image_rgba8(const std::string& path, Image8* out, std::string* error) 
              "; textures are limited to " + std::to_string(texture::kMaxTextureSize) + " per side";
     return false;
   }
-  int channels = std::clamp(spec.nchannels, 1, 4);
-  std::vector<uint8_t> data(size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, data.data())) {
+  // At most four channels are read (a file may claim thousands).
+  const int channels = std::clamp(spec.nchannels, 1, 4);
+  std::vector<uint8_t> data(size_t(spec.width) * spec.height * size_t(channels));
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, data.data())) {
     *error = "cannot decode image '" + path + "': " + in->geterror();
     return false;
   }
@@ -207,7 +218,7 @@ bool load_image_rgba8(const std::string& path, Image8* out, std::string* error) 
   std::vector<uint8_t> rgba(size_t(spec.width) * spec.height * 4);
   for (int y = 0; y < spec.height; ++y)
     for (int x = 0; x < spec.width; ++x) {
-      const uint8_t* s = &data[(size_t(spec.height - 1 - y) * spec.width + x) * spec.nchannels];
+      const uint8_t* s = &data[(size_t(spec.height - 1 - y) * spec.width + x) * size_t(channels)];
       uint8_t* d = &rgba[(size_t(y) * spec.width + x) * 4];
       if (channels <= 2) {
         d[0] = d[1] = d[2] = s[0];

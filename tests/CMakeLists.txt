@@ -74,6 +74,12 @@ set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 600 RESOURCE_
 add_test(NAME conformance_varyings
   COMMAND $<TARGET_FILE:fragcheck> test ${CMAKE_SOURCE_DIR}/conformance/cases/varyings/mat2_arrays.shader_test)
 set_tests_properties(conformance_varyings PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
+# The literal and side-effect siblings of issue 15's wrong results, written from the specs.
+add_test(NAME conformance_literals_side_effects
+  COMMAND $<TARGET_FILE:fragcheck> test ${CMAKE_SOURCE_DIR}/conformance/cases/literals/es3_literals.shader_test
+          ${CMAKE_SOURCE_DIR}/conformance/cases/side_effects/es1_side_effects.shader_test
+          ${CMAKE_SOURCE_DIR}/conformance/cases/side_effects/es3_side_effects.shader_test)
+set_tests_properties(conformance_literals_side_effects PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "3 passed, 0 failed")
 
 # `fragcheck stability` names the guilty place of each stiff example (examples/stability,
 # docs/precision.md): the mediump varying for the world offset, the normal's normalize for the
